@@ -1,0 +1,118 @@
+cmake_minimum_required(VERSION 3.25)
+project(handjog VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(HANDJOG_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(HANDJOG_BUILD_TESTS "Build the GoogleTest suites" ON)
+
+# every dependency comes from Debian's packages (scripts/install-deps.sh)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(mujoco 2.2 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PNG REQUIRED)
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+
+# the source tree's root, so tools and tests find models/ scenarios/ traces/
+set(HANDJOG_SOURCE_DIR ${CMAKE_SOURCE_DIR})
+
+set(HANDJOG_WARNINGS -Wall -Wextra -Wpedantic)
+if(HANDJOG_WERROR)
+  list(APPEND HANDJOG_WARNINGS -Werror)
+endif()
+
+# handjog_module(NAME DIR DEPS...): one static library per source folder, target
+# handjog_NAME with alias handjog::NAME, every .cc of DIR (not recursing), the same
+# warnings everywhere. Headers are included as "DIR/file.h" from the source root.
+function(handjog_module name dir)
+  file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cc)
+  if(_srcs)
+    set(_kind PUBLIC)
+    add_library(handjog_${name} STATIC ${_srcs})
+    target_compile_options(handjog_${name} PRIVATE ${HANDJOG_WARNINGS})
+  else()
+    # a folder still being written has no sources yet: headers only
+    set(_kind INTERFACE)
+    add_library(handjog_${name} INTERFACE)
+  endif()
+  add_library(handjog::${name} ALIAS handjog_${name})
+  target_include_directories(handjog_${name} ${_kind} ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
+  target_compile_definitions(handjog_${name} ${_kind}
+    HANDJOG_SOURCE_DIR="${HANDJOG_SOURCE_DIR}")
+  target_link_libraries(handjog_${name} ${_kind} ${ARGN})
+endfunction()
+
+handjog_module(core       src/core       Eigen3::Eigen)
+handjog_module(kinematics src/kinematics handjog::core urdfdom::urdfdom_model)
+handjog_module(hand       src/hand       handjog::core yaml-cpp nlohmann_json::nlohmann_json)
+handjog_module(gesture    src/gesture    handjog::core)
+handjog_module(teleop     src/teleop     handjog::core handjog::kinematics)
+handjog_module(safety     src/safety     handjog::core handjog::kinematics yaml-cpp)
+handjog_module(stack      src/stack      handjog::core handjog::kinematics handjog::gesture
+                                         handjog::teleop handjog::safety yaml-cpp)
+handjog_module(backend    src/backend/sim handjog::core mujoco::mujoco)
+handjog_module(render     render         handjog::core mujoco::mujoco ${OSMESA_LIBRARY} PNG::PNG)
+get_target_property(_rtype handjog_render TYPE)
+if(_rtype STREQUAL "INTERFACE_LIBRARY")
+  target_include_directories(handjog_render INTERFACE ${OSMESA_INCLUDE_DIR})
+else()
+  target_include_directories(handjog_render PUBLIC ${OSMESA_INCLUDE_DIR})
+endif()
+handjog_module(scenario   src/scenario   handjog::stack handjog::hand handjog::backend
+                                         handjog::render yaml-cpp nlohmann_json::nlohmann_json)
+
+file(GLOB _app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cc)
+if(_app_srcs)
+  add_executable(handjog ${_app_srcs})
+  target_compile_options(handjog PRIVATE ${HANDJOG_WARNINGS})
+  target_link_libraries(handjog PRIVATE handjog::scenario CLI11::CLI11)
+endif()
+
+if(HANDJOG_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  # one test executable per tests/ folder, linking the module it mirrors
+  function(handjog_tests name)
+    file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${name}/*_test.cc)
+    if(NOT _srcs)
+      return()
+    endif()
+    add_executable(${name}_tests ${_srcs})
+    target_compile_options(${name}_tests PRIVATE ${HANDJOG_WARNINGS})
+    target_link_libraries(${name}_tests PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
+    gtest_discover_tests(${name}_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                         DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
+  endfunction()
+  handjog_tests(core        handjog::core)
+  handjog_tests(kinematics  handjog::kinematics mujoco::mujoco)
+  handjog_tests(hand        handjog::hand)
+  handjog_tests(gesture     handjog::gesture)
+  handjog_tests(teleop      handjog::teleop)
+  handjog_tests(safety      handjog::safety)
+  handjog_tests(stack       handjog::stack handjog::hand)
+  handjog_tests(backend     handjog::backend)
+  handjog_tests(render      handjog::render)
+  handjog_tests(scenario    handjog::scenario)
+  handjog_tests(integration handjog::scenario)
+
+  # every scenario file is a test of its own: the runner's exit code is the verdict
+  file(GLOB _scenarios CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
+  foreach(_s ${_scenarios})
+    get_filename_component(_n ${_s} NAME_WE)
+    add_test(NAME scenario.${_n}
+             COMMAND handjog scenario ${_s} --out ${CMAKE_BINARY_DIR}/scenario-out
+             WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(scenario.${_n} PROPERTIES LABELS scenario)
+  endforeach()
+endif()

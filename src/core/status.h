@@ -1,0 +1,67 @@
+#pragma once
+// Per-cycle status codes (MoveIt Servo's style): what the safety layer did and why.
+// Every stage of the SafetyFilter reports one code; a cycle's StepStatus keeps the
+// set of codes raised (a bitmask) and the most severe one.
+
+#include <cstdint>
+#include <string_view>
+
+namespace handjog {
+
+// Ordered by severity: a later code outranks an earlier one.
+enum class SafetyCode : std::uint8_t {
+  kOk = 0,
+  kSoftening,            // ramping up after (re)acquiring the hands
+  kScaledForSpeed,       // Cartesian or joint speed cap scaled the command
+  kScaledForSingularity, // damped least squares near a singular configuration
+  kScaledForJointLimit,  // a joint approaches its position limit
+  kScaledForWall,        // outward motion toward a wall is ramped down
+  kHaltJointLimit,       // a joint is at its limit margin: only releasing motion
+  kHaltWall,             // at a wall: only motion back or along it
+  kHaltDisengaged,       // no motion requested (not engaged, hold)
+  kHaltStaleInput,       // no fresh hand frame for too long
+  kHaltInvalidInput,     // NaN / Inf / absurd input rejected
+  kCount
+};
+
+inline constexpr int kNumSafetyCodes = static_cast<int>(SafetyCode::kCount);
+
+// Stable snake_case name of a code, for reports and overlays.
+constexpr std::string_view SafetyCodeName(SafetyCode c) {
+  switch (c) {
+    case SafetyCode::kOk: return "ok";
+    case SafetyCode::kSoftening: return "softening";
+    case SafetyCode::kScaledForSpeed: return "scaled_for_speed";
+    case SafetyCode::kScaledForSingularity: return "scaled_for_singularity";
+    case SafetyCode::kScaledForJointLimit: return "scaled_for_joint_limit";
+    case SafetyCode::kScaledForWall: return "scaled_for_wall";
+    case SafetyCode::kHaltJointLimit: return "halt_joint_limit";
+    case SafetyCode::kHaltWall: return "halt_wall";
+    case SafetyCode::kHaltDisengaged: return "halt_disengaged";
+    case SafetyCode::kHaltStaleInput: return "halt_stale_input";
+    case SafetyCode::kHaltInvalidInput: return "halt_invalid_input";
+    case SafetyCode::kCount: break;
+  }
+  return "unknown";
+}
+
+// The set of codes raised in one cycle plus the most severe one.
+struct StepStatus {
+  std::uint32_t raised = 0;  // bit i set <=> SafetyCode(i) raised
+  SafetyCode worst = SafetyCode::kOk;
+
+  // Raise a code this cycle. Real-time safe.
+  constexpr void Raise(SafetyCode c) {
+    raised |= 1u << static_cast<unsigned>(c);
+    if (static_cast<int>(c) > static_cast<int>(worst)) worst = c;
+  }
+  constexpr bool Has(SafetyCode c) const {
+    return (raised >> static_cast<unsigned>(c)) & 1u;
+  }
+  constexpr void Merge(const StepStatus& o) {
+    for (int i = 0; i < kNumSafetyCodes; ++i)
+      if ((o.raised >> i) & 1u) Raise(static_cast<SafetyCode>(i));
+  }
+};
+
+}  // namespace handjog

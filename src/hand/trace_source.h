@@ -1,0 +1,23 @@
+#pragma once
+// A HandSource replaying an expanded Trace on the caller's clock.
+
+#include <cstddef>
+
+#include "hand/hand_source.h"
+#include "hand/trace.h"
+
+namespace handjog::hand {
+
+class TraceSource final : public HandSource {
+ public:
+  // The trace must outlive the source. `start` is the clock time of the trace's t = 0.
+  explicit TraceSource(const Trace& trace, TimeNs start = 0) : trace_(trace), start_(start) {}
+  bool Poll(TimeNs now, HandFrame* out) noexcept override;
+
+ private:
+  const Trace& trace_;
+  TimeNs start_;
+  std::size_t next_ = 0;
+};
+
+}  // namespace handjog::hand

@@ -1,0 +1,49 @@
+#pragma once
+// Forward kinematics, the geometric Jacobian and damped least squares for a
+// RobotModel. All functions are pure, allocation-free and noexcept: real-time safe.
+
+#include <array>
+
+#include "core/types.h"
+#include "kinematics/robot_model.h"
+
+namespace handjog::kinematics {
+
+// Frames of one configuration, all in the base frame: joint i's frame (after its
+// rotation) for i = 0..5, then tool0 and tcp.
+struct ChainFrames {
+  std::array<Isometry3d, kNumJoints> joint;
+  Isometry3d tool0 = Isometry3d::Identity();
+  Isometry3d tcp = Isometry3d::Identity();
+};
+
+// Every frame of configuration q (rad).
+void ComputeFrames(const RobotModel& model, const Vector6d& q, ChainFrames* out) noexcept;
+
+// Pose of the TCP in the base frame.
+Isometry3d TcpPose(const RobotModel& model, const Vector6d& q) noexcept;
+
+// Geometric Jacobian of the TCP point in the base frame: rows 0..2 linear velocity
+// (m/s per rad/s), rows 3..5 angular velocity, so twist = J * qd.
+Matrix6d TcpJacobian(const RobotModel& model, const Vector6d& q) noexcept;
+
+// Same Jacobian from precomputed frames.
+Matrix6d JacobianFromFrames(const RobotModel& model, const ChainFrames& f) noexcept;
+
+// Geometric Jacobian of an arbitrary point p (base frame) rigidly attached to the
+// link after joint `link` (0..5): only columns 0..link are non-zero. 3 x 6, linear part.
+Eigen::Matrix<double, 3, 6> PointJacobian(const RobotModel& model, const ChainFrames& f,
+                                          int link, const Vector3d& p) noexcept;
+
+// Damped least squares: qd = J^T (J J^T + lambda^2 I)^-1 twist.
+Vector6d DampedLeastSquares(const Matrix6d& jacobian, const Vector6d& twist,
+                            double lambda) noexcept;
+
+// Smallest singular value of the Jacobian (0 at a singularity).
+double MinSingularValue(const Matrix6d& jacobian) noexcept;
+
+// Orientation error as a rotation vector (rad): the rotation taking `from` to `to`,
+// expressed in the base frame.
+Vector3d RotationError(const Matrix3d& from, const Matrix3d& to) noexcept;
+
+}  // namespace handjog::kinematics
