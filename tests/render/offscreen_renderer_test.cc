@@ -1,0 +1,342 @@
+#include "render/offscreen_renderer.h"
+
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <new>
+#include <stdexcept>
+#include <string>
+
+#include "render/image.h"
+
+// counts C++ heap allocations in this test binary while enabled (MuJoCo and Mesa
+// use malloc and are not seen)
+namespace {
+std::atomic<bool> g_count_allocations{false};
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (g_count_allocations.load(std::memory_order_relaxed)) {
+    g_allocations.fetch_add(1, std::memory_order_relaxed);
+  }
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return ::operator new(size); }
+// not inlined, so GCC does not see free() meet new and warn about a mismatch
+[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { ::operator delete(p); }
+void operator delete(void* p, std::size_t) noexcept { ::operator delete(p); }
+void operator delete[](void* p, std::size_t) noexcept { ::operator delete(p); }
+
+namespace handjog::render {
+namespace {
+
+// A red box on a grey floor, a blue box in geom group 2 (shown) and a green box
+// in group 3 (hidden), and a fixed camera looking at the red box.
+constexpr char kSceneXml[] = R"(
+<mujoco model="render_test">
+  <visual><global offwidth="640" offheight="480"/></visual>
+  <asset>
+    <material name="red" rgba="1 0 0 1"/>
+    <material name="grey" rgba="0.5 0.5 0.5 1"/>
+  </asset>
+  <worldbody>
+    <light pos="0 0 3" dir="0 0 -1"/>
+    <geom name="floor" type="plane" size="3 3 0.1" material="grey"/>
+    <body name="box" pos="0 0 0.2">
+      <joint name="slide" type="slide" axis="0 1 0"/>
+      <geom name="red_box" type="box" size="0.15 0.15 0.15" material="red"/>
+    </body>
+    <geom name="group2_box" type="box" pos="0 0.5 0.15" size="0.1 0.1 0.1"
+          rgba="0 0 1 1" group="2"/>
+    <geom name="group3_box" type="box" pos="0 -0.5 0.15" size="0.1 0.1 0.1"
+          rgba="0 1 0 1" group="3"/>
+    <camera name="front" pos="1.2 0 0.5" xyaxes="0 1 0 -0.3 0 1"/>
+  </worldbody>
+</mujoco>
+)";
+
+struct ModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+struct DataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+
+// Loads an MJCF string through MuJoCo's virtual file system.
+std::unique_ptr<mjModel, ModelDeleter> LoadXmlString(const char* xml) {
+  auto vfs = std::make_unique<mjVFS>();  // ~2 MB: keep it off the stack
+  mj_defaultVFS(vfs.get());
+  const int size = static_cast<int>(std::strlen(xml));
+  if (mj_makeEmptyFileVFS(vfs.get(), "scene.xml", size) != 0) return nullptr;
+  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), "scene.xml")], xml, size);
+  char error[1000] = "";
+  mjModel* m = mj_loadXML("scene.xml", vfs.get(), error, sizeof(error));
+  mj_deleteVFS(vfs.get());
+  EXPECT_NE(m, nullptr) << error;
+  return std::unique_ptr<mjModel, ModelDeleter>(m);
+}
+
+class RendererTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    model_ = LoadXmlString(kSceneXml);
+    ASSERT_NE(model_, nullptr);
+    data_.reset(mj_makeData(model_.get()));
+    mj_forward(model_.get(), data_.get());
+  }
+
+  Image RenderWith(OffscreenRenderer& renderer, const CameraSpec& cam,
+                   const OverlayText& overlay = {}) {
+    Image image;
+    renderer.Render(model_.get(), data_.get(), cam, overlay, &image);
+    return image;
+  }
+
+  static CameraSpec Front() {
+    CameraSpec cam;
+    cam.fixed_camera = "front";
+    return cam;
+  }
+
+  std::unique_ptr<mjModel, ModelDeleter> model_;
+  std::unique_ptr<mjData, DataDeleter> data_;
+};
+
+const std::uint8_t* Pixel(const Image& image, int x, int y) {
+  return image.rgb.data() + (static_cast<std::size_t>(y) * image.width + x) * 3;
+}
+
+bool IsRed(const std::uint8_t* p) { return p[0] > 120 && p[1] < 60 && p[2] < 60; }
+bool IsBlue(const std::uint8_t* p) { return p[2] > 120 && p[0] < 60 && p[1] < 60; }
+bool IsGreen(const std::uint8_t* p) { return p[1] > 120 && p[0] < 60 && p[2] < 60; }
+
+// Pixels in [x0, x1) x [y0, y1) for which pred holds.
+template <typename Pred>
+int Count(const Image& image, int x0, int y0, int x1, int y1, Pred pred) {
+  int n = 0;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) n += pred(Pixel(image, x, y)) ? 1 : 0;
+  }
+  return n;
+}
+
+// True when the two images differ anywhere in [x0, x1) x [y0, y1).
+bool RegionDiffers(const Image& a, const Image& b, int x0, int y0, int x1, int y1) {
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      if (std::memcmp(Pixel(a, x, y), Pixel(b, x, y), 3) != 0) return true;
+    }
+  }
+  return false;
+}
+
+TEST_F(RendererTest, ImageHasRequestedSizeAndIsNotBlank) {
+  OffscreenRenderer renderer(model_.get(), 640, 480);
+  EXPECT_EQ(renderer.width(), 640);
+  EXPECT_EQ(renderer.height(), 480);
+  const Image image = RenderWith(renderer, Front());
+  ASSERT_EQ(image.width, 640);
+  ASSERT_EQ(image.height, 480);
+  ASSERT_EQ(image.rgb.size(), 640u * 480u * 3u);
+
+  // variance of the grey level over the whole picture
+  double sum = 0, sum_sq = 0;
+  const int n = image.width * image.height;
+  for (int i = 0; i < n; ++i) {
+    const double v = (image.rgb[3 * i] + image.rgb[3 * i + 1] + image.rgb[3 * i + 2]) / 3.0;
+    sum += v;
+    sum_sq += v * v;
+  }
+  const double mean = sum / n;
+  EXPECT_GT(sum_sq / n - mean * mean, 100.0);
+}
+
+TEST_F(RendererTest, RedBoxIsInTheCentreAndTheRightWayUp) {
+  OffscreenRenderer renderer(model_.get(), 640, 480);
+  const Image image = RenderWith(renderer, Front());
+  // the box fills the centre
+  EXPECT_GT(Count(image, 288, 208, 352, 272, IsRed), 64 * 64 * 9 / 10);
+  // the camera looks down at the floor: the bottom rows are floor, not sky, which
+  // a missing row flip would swap
+  const auto grey = [](const std::uint8_t* p) {
+    return p[0] > 40 && std::abs(p[0] - p[1]) < 20 && std::abs(p[1] - p[2]) < 20;
+  };
+  EXPECT_GT(Count(image, 0, 470, 640, 480, grey), 640 * 10 / 2);
+}
+
+TEST_F(RendererTest, FreeCameraSeesTheBox) {
+  OffscreenRenderer renderer(model_.get(), 640, 480);
+  CameraSpec cam;  // free camera
+  cam.lookat[0] = 0;
+  cam.lookat[1] = 0;
+  cam.lookat[2] = 0.2;
+  cam.distance = 1.5;
+  cam.azimuth_deg = 180;
+  cam.elevation_deg = -20;
+  const Image image = RenderWith(renderer, cam);
+  EXPECT_GT(Count(image, 300, 220, 340, 260, IsRed), 40 * 40 * 9 / 10);
+}
+
+TEST_F(RendererTest, ShowsGeomGroupTwoAndHidesGroupThree) {
+  OffscreenRenderer renderer(model_.get(), 640, 480);
+  const Image image = RenderWith(renderer, Front());
+  EXPECT_GT(Count(image, 0, 0, 640, 480, IsBlue), 500);
+  EXPECT_EQ(Count(image, 0, 0, 640, 480, IsGreen), 0);
+}
+
+TEST_F(RendererTest, FollowsTheState) {
+  OffscreenRenderer renderer(model_.get(), 640, 480);
+  const Image before = RenderWith(renderer, Front());
+  // slide the box out of the camera's centre
+  data_->qpos[0] = 0.6;
+  mj_forward(model_.get(), data_.get());
+  const Image after = RenderWith(renderer, Front());
+  EXPECT_GT(Count(before, 310, 230, 330, 250, IsRed), 0);
+  EXPECT_EQ(Count(after, 310, 230, 330, 250, IsRed), 0);
+}
+
+TEST_F(RendererTest, OverlayTextChangesOnlyItsCorner) {
+  OffscreenRenderer renderer(model_.get(), 640, 480);
+  const Image plain = RenderWith(renderer, Front());
+  OverlayText overlay;
+  overlay.top_left = {"mode\nspeed", "linear\n0.25 m/s"};
+  const Image with_text = RenderWith(renderer, Front(), overlay);
+  EXPECT_TRUE(RegionDiffers(plain, with_text, 0, 0, 200, 80));
+  EXPECT_FALSE(RegionDiffers(plain, with_text, 320, 240, 640, 480));
+  // each corner lands where it says
+  OverlayText bottom_right;
+  bottom_right.bottom_right = {"t", "1.234 s"};
+  const Image br = RenderWith(renderer, Front(), bottom_right);
+  EXPECT_TRUE(RegionDiffers(plain, br, 440, 400, 640, 480));
+  EXPECT_FALSE(RegionDiffers(plain, br, 0, 0, 320, 240));
+}
+
+TEST_F(RendererTest, SameStateGivesIdenticalBytes) {
+  OffscreenRenderer renderer(model_.get(), 640, 480);
+  OverlayText overlay;
+  overlay.top_right = {"frame", "17"};
+  const Image first = RenderWith(renderer, Front(), overlay);
+  const Image second = RenderWith(renderer, Front(), overlay);
+  EXPECT_EQ(first.rgb, second.rgb);
+}
+
+TEST_F(RendererTest, TwoRenderersOnOneThreadTakeTurns) {
+  OffscreenRenderer a(model_.get(), 640, 480);
+  const Image alone = RenderWith(a, Front());
+  OffscreenRenderer b(model_.get(), 320, 240);
+  const Image small = RenderWith(b, Front());
+  EXPECT_EQ(small.width, 320);
+  EXPECT_EQ(small.height, 240);
+  EXPECT_GT(Count(small, 150, 110, 170, 130, IsRed), 20 * 20 * 9 / 10);
+  // a's context is made current again and draws exactly as before
+  EXPECT_EQ(RenderWith(a, Front()).rgb, alone.rgb);
+}
+
+TEST_F(RendererTest, LargerThanTheModelsOffscreenBuffer) {
+  // the model asks for 640x480; the renderer enlarges the buffer on a copy
+  OffscreenRenderer renderer(model_.get(), 1024, 768);
+  const Image image = RenderWith(renderer, Front());
+  ASSERT_EQ(image.width, 1024);
+  ASSERT_EQ(image.height, 768);
+  EXPECT_GT(Count(image, 462, 334, 562, 434, IsRed), 100 * 100 * 9 / 10);
+  EXPECT_EQ(model_->vis.global.offwidth, 640);
+  EXPECT_EQ(model_->vis.global.offheight, 480);
+}
+
+TEST_F(RendererTest, RenderDoesNotAllocateWhenTheImageIsReused) {
+  OffscreenRenderer renderer(model_.get(), 640, 480);
+  OverlayText overlay;
+  overlay.top_left = {"a fairly long title that does not fit SSO", "and its content"};
+  const CameraSpec front = Front();
+  const CameraSpec free_camera;
+  // warm up: Mesa's llvmpipe JIT-compiles shader variants (on the C++ heap) the
+  // first time it meets a new GL state, so the first frames of each view allocate
+  Image image;
+  for (int i = 0; i < 2; ++i) {
+    renderer.Render(model_.get(), data_.get(), front, overlay, &image);
+    renderer.Render(model_.get(), data_.get(), free_camera, overlay, &image);
+  }
+  g_allocations = 0;
+  g_count_allocations = true;
+  renderer.Render(model_.get(), data_.get(), front, overlay, &image);
+  renderer.Render(model_.get(), data_.get(), free_camera, overlay, &image);
+  g_count_allocations = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+}
+
+TEST_F(RendererTest, UnknownCameraIsAnError) {
+  OffscreenRenderer renderer(model_.get(), 640, 480);
+  CameraSpec cam;
+  cam.fixed_camera = "nope";
+  Image image;
+  try {
+    renderer.Render(model_.get(), data_.get(), cam, {}, &image);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "OffscreenRenderer::Render: model has no camera named 'nope'");
+  }
+}
+
+TEST_F(RendererTest, BadSizeIsAnError) {
+  try {
+    OffscreenRenderer renderer(model_.get(), 0, 480);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "OffscreenRenderer: image size 0x480 is not positive");
+  }
+}
+
+TEST_F(RendererTest, ImageRoundTripsThroughPng) {
+  OffscreenRenderer renderer(model_.get(), 640, 480);
+  const Image image = RenderWith(renderer, Front());
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("handjog_render_" + std::to_string(::getpid()) + ".png"))
+                               .string();
+  WritePng(path, image);
+  const Image read = ReadPng(path);
+  std::filesystem::remove(path);
+  EXPECT_EQ(read.width, image.width);
+  EXPECT_EQ(read.height, image.height);
+  EXPECT_EQ(read.rgb, image.rgb);
+}
+
+// The build directory: the test binary lives in <build>/bin.
+std::filesystem::path BuildDir() {
+  return std::filesystem::read_symlink("/proc/self/exe").parent_path().parent_path();
+}
+
+// Renders the lab cell from its overview camera into <build>/cell.png, for a human
+// to look at the framing.
+TEST(LabCellRender, OverviewCameraToPng) {
+  const std::string path = std::string(HANDJOG_SOURCE_DIR) + "/models/lab_cell.xml";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " does not exist yet";
+  char error[1000] = "";
+  std::unique_ptr<mjModel, ModelDeleter> m(
+      mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
+  ASSERT_NE(m, nullptr) << error;
+  std::unique_ptr<mjData, DataDeleter> d(mj_makeData(m.get()));
+  mj_forward(m.get(), d.get());
+
+  OffscreenRenderer renderer(m.get(), 640, 480);
+  CameraSpec cam;
+  cam.fixed_camera = "overview";
+  OverlayText overlay;
+  overlay.top_left = {"cell", "lab_cell.xml"};
+  Image image;
+  renderer.Render(m.get(), d.get(), cam, overlay, &image);
+  const std::string out = (BuildDir() / "cell.png").string();
+  WritePng(out, image);
+  EXPECT_TRUE(std::filesystem::exists(out));
+}
+
+}  // namespace
+}  // namespace handjog::render
