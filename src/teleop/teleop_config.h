@@ -1,0 +1,54 @@
+#pragma once
+// Options of the teleoperation modes (control guide, "Linear commandment",
+// "Joint-by-joint jogging", "Advanced options", "Hands surveillance"). SI units.
+
+#include <array>
+#include <cstdint>
+
+namespace handjog::teleop {
+
+// Base speed option ("Advanced options"): a factor on every jog speed.
+enum class SpeedOption : std::uint8_t { kSlow = 0, kMedium, kFast };
+
+// Robot-frame dimensions, in twist order [vx vy vz wx wy wz].
+enum class Dimension : std::uint8_t { kTransX = 0, kTransY, kTransZ, kRotX, kRotY, kRotZ };
+
+// Everything the jog modes need. Defaults are the thesis' numbers.
+struct TeleopConfig {
+  // dead band half-widths around the origin: translation (m), rotation (rad)
+  double dead_band_translation_m = 0.100;
+  double dead_band_rotation_rad = 0.5;
+  // joint mode: sphere pitch relative to the origin beyond +-this jogs the joint (rad)
+  double joint_tilt_threshold_rad = 0.5;
+  // base speeds before any factor: m/s, rad/s (Cartesian), rad/s (joint)
+  double base_linear_speed_mps = 0.040;
+  double base_angular_speed_radps = 0.1;
+  double base_joint_speed_radps = 0.2;
+  // speed option and its factors, indexed by SpeedOption (Slow, Medium, Fast)
+  SpeedOption speed = SpeedOption::kMedium;
+  std::array<double, 3> cartesian_speed_factors{0.5, 1.0, 3.0};
+  std::array<double, 3> joint_speed_factors{0.5, 1.0, 1.5};
+  // sphere modulation: speed factor = sphere size / modulation_reference_m
+  bool sphere_modulation = true;
+  double modulation_reference_m = 0.150;
+  // tracking lost for longer than this disengages: a new clap is needed (s)
+  double disengage_after_loss_s = 2.5;
+  // no fresh frame for longer than this counts as tracking lost, even if the last
+  // frame had both hands: a silent sensor must not keep the robot moving (s)
+  double stale_frame_timeout_s = 0.25;
+  // dimension neglect, indexed by Dimension; false = permanently 0
+  std::array<bool, 6> dimension_enabled{true, true, true, true, true, true};
+};
+
+// Throws std::invalid_argument naming the field: every number must be finite and
+// non-negative; modulation_reference_m and stale_frame_timeout_s must be positive;
+// speed must be one of the three options.
+void ValidateTeleopConfig(const TeleopConfig& config);
+
+// The Cartesian factor of config.speed. Real-time safe.
+double CartesianSpeedFactor(const TeleopConfig& config) noexcept;
+
+// The joint factor of config.speed. Real-time safe.
+double JointSpeedFactor(const TeleopConfig& config) noexcept;
+
+}  // namespace handjog::teleop
