@@ -26,7 +26,10 @@ find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 # the source tree's root, so tools and tests find models/ scenarios/ traces/
 set(HANDJOG_SOURCE_DIR ${CMAKE_SOURCE_DIR})
 
-set(HANDJOG_WARNINGS -Wall -Wextra -Wpedantic)
+# GCC 12's middle-end reports false positives from inside Eigen 3.4
+# (-Wmaybe-uninitialized) and yaml-cpp 0.7 (-Wdangling-pointer) even though they are
+# system headers; those two stay off so -Werror judges our code only.
+set(HANDJOG_WARNINGS -Wall -Wextra -Wpedantic -Wno-maybe-uninitialized -Wno-dangling-pointer)
 if(HANDJOG_WERROR)
   list(APPEND HANDJOG_WARNINGS -Werror)
 endif()

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs the Debian packages handjog builds and runs with. Idempotent: does
+# nothing when every package is already there. Runs as root, or through sudo.
+set -euo pipefail
+
+# libqhull-dev: Debian's mujoco CMake config names /usr/include/libqhull_r
+packages=(
+  build-essential cmake pkg-config
+  libmujoco-dev libqhull-dev libeigen3-dev liburdfdom-dev libosmesa6-dev
+  libyaml-cpp-dev nlohmann-json3-dev libboost-dev libcli11-dev libpng-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "install-deps: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
+  sudo="sudo"
+fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"

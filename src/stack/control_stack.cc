@@ -1,0 +1,81 @@
+#include "stack/control_stack.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace handjog::stack {
+
+void ControlStack::Configure(const StackConfig& config) {
+  if (!(config.period_s > 0.0)) throw std::invalid_argument("period_s must be positive");
+  if (!(config.stale_input_s > 0.0)) throw std::invalid_argument("stale_input_s must be positive");
+  if (!(config.softener_s >= 0.0)) throw std::invalid_argument("softener_s must not be negative");
+  config_ = config;
+  gestures_.Configure(config.gestures);
+  teleop_.Configure(config.teleop, config.mode, config.joint);
+  safety_.Configure(config.robot, config.safety, config.period_s);
+  result_ = StepResult{};
+}
+
+void ControlStack::Start(const RobotState& state, TimeNs now) noexcept {
+  safety_.Reset(state);
+  last_fresh_ = now;
+  ever_fresh_ = false;
+  was_tracking_ = false;
+  tracked_before_ = false;
+  ramping_ = false;
+}
+
+double ControlStack::Softener(TimeNs now, bool tracking) noexcept {
+  // after a loss of tracking, ramp linearly from zero to full over softener_s
+  if (tracking && !was_tracking_ && tracked_before_) {
+    ramping_ = true;
+    ramp_start_ = now;
+  }
+  if (tracking) tracked_before_ = true;
+  was_tracking_ = tracking;
+  if (!ramping_) return 1.0;
+  const double t = NsToSeconds(now - ramp_start_);
+  if (config_.softener_s <= 0.0 || t >= config_.softener_s) {
+    ramping_ = false;
+    return 1.0;
+  }
+  return t / config_.softener_s;
+}
+
+const StepResult& ControlStack::Step(TimeNs now, const HandFrame* fresh_frame,
+                                     const RobotState& state) noexcept {
+  (void)state;
+  StepResult& r = result_;
+  r.status = StepStatus{};
+  const Gestures& g = gestures_.Update(fresh_frame);
+  r.gestures = g;
+  if (g.frame_fresh) {
+    last_fresh_ = now;
+    ever_fresh_ = true;
+  } else if (fresh_frame != nullptr) {
+    r.status.Raise(SafetyCode::kHaltInvalidInput);
+  }
+  const bool stale = now - last_fresh_ > SecondsToNs(config_.stale_input_s);
+  r.request = teleop_.Update(g, now);
+  r.softener = Softener(now, g.tracking && !stale);
+  MotionRequest request = r.request;
+  if (stale && request.kind != MotionKind::kHold) {
+    request.kind = MotionKind::kHold;
+  }
+  if (stale) r.status.Raise(SafetyCode::kHaltStaleInput);
+  safety_.Filter(request, r.softener, now, &r.command, &r.status);
+  r.engaged = teleop_.engaged();
+  r.mode = teleop_.mode();
+  r.speed_scale = teleop_.speed_scale();
+  return r;
+}
+
+const char* ModeName(teleop::TeleopMode mode) noexcept {
+  switch (mode) {
+    case teleop::TeleopMode::kLinear: return "linear";
+    case teleop::TeleopMode::kJoint: return "joint";
+  }
+  return "unknown";
+}
+
+}  // namespace handjog::stack
