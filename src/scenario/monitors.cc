@@ -1,0 +1,335 @@
+#include "scenario/monitors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "core/errors.h"
+
+namespace handjog::scenario {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr double kRestSpeed = 1e-3;  // m/s: "at rest" for a point
+constexpr double kRestJointSpeed = 1e-3;  // rad/s
+
+int RequireSite(const mjModel* m, const std::string& name, const std::string& file, int line) {
+  const int id = mj_name2id(m, mjOBJ_SITE, name.c_str());
+  if (id < 0) throw InputError(file, line, "the cell has no site '" + name + "'");
+  return id;
+}
+
+Vector3d SitePos(const mjData* d, int site) {
+  return {d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]};
+}
+
+Vector3d SiteLinearVelocity(const mjModel* m, const mjData* d, int site) {
+  mjtNum v[6];
+  mj_objectVelocity(m, d, mjOBJ_SITE, site, v, 0);
+  return {v[3], v[4], v[5]};
+}
+
+std::string Fmt(double v, int prec = 3) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(prec);
+  s << v;
+  return s.str();
+}
+
+class WallStop final : public Monitor {
+ public:
+  WallStop(const ExpectationSpec& e, const std::string& file, const backend::SimBackend& sim)
+      : spec_(e) {
+    const mjModel* m = sim.model();
+    const std::string geom = "vwall_" + e.wall;
+    const int g = mj_name2id(m, mjOBJ_GEOM, geom.c_str());
+    if (g < 0) throw InputError(file, e.line, "the cell has no wall geom '" + geom + "'");
+    const mjData* d = sim.data();
+    point_ = {d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]};
+    // the geom's local z axis points into the safe side
+    normal_ = {d->geom_xmat[9 * g + 2], d->geom_xmat[9 * g + 5], d->geom_xmat[9 * g + 8]};
+    site_ = RequireSite(m, e.point, file, e.line);
+  }
+  void Observe(const backend::SimBackend& sim) override {
+    min_distance_ = std::min(min_distance_, normal_.dot(SitePos(sim.data(), site_) - point_));
+  }
+  ExpectationResult Finish(const backend::SimBackend& sim) override {
+    Observe(sim);
+    const double final_d = normal_.dot(SitePos(sim.data(), site_) - point_);
+    const double speed = SiteLinearVelocity(sim.model(), sim.data(), site_).norm();
+    ExpectationResult r;
+    r.name = "wall_stop(" + spec_.wall + ")";
+    r.unit = "mm";
+    r.measured = std::max(0.0, -min_distance_) * 1e3;  // penetration
+    r.limit = spec_.limit;
+    const bool rest = speed < kRestSpeed;
+    const bool near = final_d * 1e3 <= spec_.limit2;
+    r.passed = r.measured <= spec_.limit && rest && near;
+    r.figures = {{"penetration_mm", r.measured},
+                 {"min_distance_mm", min_distance_ * 1e3},
+                 {"final_distance_mm", final_d * 1e3},
+                 {"final_speed_mm_s", speed * 1e3},
+                 {"rest_within_mm", spec_.limit2}};
+    r.detail = spec_.point + " penetration " + Fmt(r.measured) + " mm, ends " +
+               Fmt(final_d * 1e3) + " mm from the wall at " + Fmt(speed * 1e3) + " mm/s" +
+               (near ? "" : " (not within " + Fmt(spec_.limit2, 1) + " mm)") +
+               (rest ? "" : " (not at rest)");
+    return r;
+  }
+
+ private:
+  ExpectationSpec spec_;
+  Vector3d point_, normal_;
+  int site_ = -1;
+  double min_distance_ = std::numeric_limits<double>::infinity();
+};
+
+class NoContact final : public Monitor {
+ public:
+  NoContact(const ExpectationSpec& e, const std::string& file, const backend::SimBackend& sim)
+      : spec_(e), watched_(sim.model()->ngeom, 0) {
+    const mjModel* m = sim.model();
+    if (e.geoms.empty()) {
+      for (int g = 0; g < m->ngeom; ++g) watched_[g] = !sim.IsRobotGeom(g);
+    } else {
+      for (const auto& name : e.geoms) {
+        const int g = mj_name2id(m, mjOBJ_GEOM, name.c_str());
+        if (g < 0) throw InputError(file, e.line, "the cell has no geom '" + name + "'");
+        watched_[g] = 1;
+      }
+    }
+  }
+  void Observe(const backend::SimBackend& sim) override {
+    const mjData* d = sim.data();
+    bool touching = false;
+    for (int i = 0; i < d->ncon; ++i) {
+      const mjContact& c = d->contact[i];
+      const bool r1 = sim.IsRobotGeom(c.geom1), r2 = sim.IsRobotGeom(c.geom2);
+      if ((r1 && !r2 && watched_[c.geom2]) || (r2 && !r1 && watched_[c.geom1])) {
+        touching = true;
+        if (first_.empty()) {
+          const int robot = r1 ? c.geom1 : c.geom2, other = r1 ? c.geom2 : c.geom1;
+          const char* rn = mj_id2name(sim.model(), mjOBJ_GEOM, robot);
+          const char* on = mj_id2name(sim.model(), mjOBJ_GEOM, other);
+          first_ = std::string(rn ? rn : "robot geom") + " touched " + (on ? on : "a geom") +
+                   " at t = " + Fmt(NsToSeconds(sim.time()));
+        }
+        deepest_ = std::max(deepest_, -c.dist);
+      }
+    }
+    if (touching) ++steps_;
+  }
+  ExpectationResult Finish(const backend::SimBackend&) override {
+    ExpectationResult r;
+    r.name = "no_contact";
+    r.unit = "steps";
+    r.measured = static_cast<double>(steps_);
+    r.limit = 0;
+    r.passed = steps_ == 0;
+    r.figures = {{"contact_steps", r.measured}, {"deepest_mm", deepest_ * 1e3}};
+    r.detail = steps_ == 0 ? "the robot touched nothing watched" : first_;
+    return r;
+  }
+
+ private:
+  ExpectationSpec spec_;
+  std::vector<char> watched_;
+  long steps_ = 0;
+  double deepest_ = 0.0;
+  std::string first_;
+};
+
+// joint ids and ranges of joint_1..joint_6
+struct JointTable {
+  explicit JointTable(const mjModel* m) {
+    for (int i = 0; i < kNumJoints; ++i) {
+      const std::string n = "joint_" + std::to_string(i + 1);
+      const int j = mj_name2id(m, mjOBJ_JOINT, n.c_str());
+      qpos[i] = m->jnt_qposadr[j];
+      dof[i] = m->jnt_dofadr[j];
+      lower[i] = m->jnt_range[2 * j];
+      upper[i] = m->jnt_range[2 * j + 1];
+    }
+  }
+  int qpos[kNumJoints];
+  int dof[kNumJoints];
+  double lower[kNumJoints];
+  double upper[kNumJoints];
+};
+
+class JointRange final : public Monitor {
+ public:
+  JointRange(const ExpectationSpec& e, const backend::SimBackend& sim)
+      : spec_(e), joints_(sim.model()) {}
+  void Observe(const backend::SimBackend& sim) override {
+    for (int i = 0; i < kNumJoints; ++i) {
+      const double q = sim.data()->qpos[joints_.qpos[i]];
+      const double excess = std::max({0.0, q - joints_.upper[i], joints_.lower[i] - q});
+      if (excess > worst_) {
+        worst_ = excess;
+        worst_joint_ = i + 1;
+      }
+    }
+  }
+  ExpectationResult Finish(const backend::SimBackend& sim) override {
+    Observe(sim);
+    ExpectationResult r;
+    r.name = "joint_range";
+    r.unit = "deg";
+    r.measured = worst_ * kRadToDeg;
+    r.limit = spec_.limit;
+    r.passed = r.measured <= r.limit;
+    r.detail = worst_joint_ == 0 ? "every joint stayed inside its range"
+                                 : "joint_" + std::to_string(worst_joint_) + " left its range by " +
+                                       Fmt(r.measured, 4) + " deg";
+    return r;
+  }
+
+ private:
+  ExpectationSpec spec_;
+  JointTable joints_;
+  double worst_ = 0.0;
+  int worst_joint_ = 0;
+};
+
+class JointLimitStop final : public Monitor {
+ public:
+  JointLimitStop(const ExpectationSpec& e, const backend::SimBackend& sim, double margin_rad)
+      : spec_(e), joints_(sim.model()) {
+    margin_ = spec_.limit >= 0 ? spec_.limit / kRadToDeg : margin_rad;
+  }
+  void Observe(const backend::SimBackend& sim) override {
+    min_room_ = std::min(min_room_, Room(sim));
+  }
+  ExpectationResult Finish(const backend::SimBackend& sim) override {
+    Observe(sim);
+    const int i = spec_.joint - 1;
+    const double room = Room(sim);
+    const double speed = std::abs(sim.data()->qvel[joints_.dof[i]]);
+    ExpectationResult r;
+    r.name = "joint_limit_stop(joint_" + std::to_string(spec_.joint) + "," + spec_.side + ")";
+    r.unit = "deg";
+    r.measured = room * kRadToDeg;  // where it came to rest, inside the limit
+    r.limit = margin_ * kRadToDeg;
+    const bool rest = speed < kRestJointSpeed;
+    r.passed = min_room_ >= 0.0 && room <= margin_ && rest;
+    r.figures = {{"final_room_deg", room * kRadToDeg},
+                 {"min_room_deg", min_room_ * kRadToDeg},
+                 {"final_speed_deg_s", speed * kRadToDeg},
+                 {"margin_deg", margin_ * kRadToDeg}};
+    r.detail = "joint_" + std::to_string(spec_.joint) + " ends " + Fmt(room * kRadToDeg) +
+               " deg inside its " + spec_.side + " limit (closest " +
+               Fmt(min_room_ * kRadToDeg) + " deg) at " + Fmt(speed * kRadToDeg) + " deg/s";
+    return r;
+  }
+
+ private:
+  double Room(const backend::SimBackend& sim) const {
+    const int i = spec_.joint - 1;
+    const double q = sim.data()->qpos[joints_.qpos[i]];
+    return spec_.side == "upper" ? joints_.upper[i] - q : q - joints_.lower[i];
+  }
+  ExpectationSpec spec_;
+  JointTable joints_;
+  double margin_ = 0.0;
+  double min_room_ = std::numeric_limits<double>::infinity();
+};
+
+class TcpSpeedMax final : public Monitor {
+ public:
+  TcpSpeedMax(const ExpectationSpec& e, const std::string& file, const backend::SimBackend& sim)
+      : spec_(e), site_(RequireSite(sim.model(), "tcp", file, e.line)) {}
+  void Observe(const backend::SimBackend& sim) override {
+    max_ = std::max(max_, SiteLinearVelocity(sim.model(), sim.data(), site_).norm());
+  }
+  ExpectationResult Finish(const backend::SimBackend& sim) override {
+    Observe(sim);
+    ExpectationResult r;
+    r.name = "tcp_speed_max";
+    r.unit = "mm/s";
+    r.measured = max_ * 1e3;
+    r.limit = spec_.limit;
+    r.passed = r.measured <= r.limit;
+    r.detail = "peak TCP speed " + Fmt(r.measured, 1) + " mm/s";
+    return r;
+  }
+
+ private:
+  ExpectationSpec spec_;
+  int site_;
+  double max_ = 0.0;
+};
+
+class Moved final : public Monitor {
+ public:
+  Moved(const ExpectationSpec& e, const std::string& file, const backend::SimBackend& sim)
+      : spec_(e), site_(RequireSite(sim.model(), e.point, file, e.line)) {
+    start_ = SitePos(sim.data(), site_);
+  }
+  void Observe(const backend::SimBackend& sim) override {
+    farthest_ = std::max(farthest_, (SitePos(sim.data(), site_) - start_).norm());
+  }
+  ExpectationResult Finish(const backend::SimBackend& sim) override {
+    const double d = (SitePos(sim.data(), site_) - start_).norm();
+    ExpectationResult r;
+    r.name = "moved(" + spec_.point + ")";
+    r.unit = "mm";
+    r.measured = d * 1e3;
+    r.limit = spec_.limit;
+    r.passed = r.measured >= r.limit;
+    r.figures = {{"farthest_mm", farthest_ * 1e3}};
+    r.detail = spec_.point + " ends " + Fmt(r.measured, 1) + " mm from its start";
+    return r;
+  }
+
+ private:
+  ExpectationSpec spec_;
+  int site_;
+  Vector3d start_;
+  double farthest_ = 0.0;
+};
+
+class PhysicsOk final : public Monitor {
+ public:
+  void Observe(const backend::SimBackend& sim) override {
+    const mjData* d = sim.data();
+    for (int i = 0; i < sim.model()->nq; ++i)
+      if (!std::isfinite(d->qpos[i])) finite_ = false;
+  }
+  ExpectationResult Finish(const backend::SimBackend& sim) override {
+    Observe(sim);
+    ExpectationResult r;
+    r.name = "physics_ok";
+    r.unit = "warnings";
+    r.measured = sim.warning_count();
+    r.limit = 0;
+    r.passed = finite_ && sim.warning_count() == 0;
+    r.detail = !finite_ ? "the state became non-finite"
+                        : (sim.warning_count() == 0 ? "no MuJoCo warning"
+                                                    : std::to_string(sim.warning_count()) +
+                                                          " MuJoCo warnings");
+    return r;
+  }
+
+ private:
+  bool finite_ = true;
+};
+
+}  // namespace
+
+std::unique_ptr<Monitor> MakeMonitor(const ExpectationSpec& e, const std::string& file,
+                                     const backend::SimBackend& sim, double joint_margin_rad) {
+  if (e.kind == "wall_stop") return std::make_unique<WallStop>(e, file, sim);
+  if (e.kind == "no_contact") return std::make_unique<NoContact>(e, file, sim);
+  if (e.kind == "joint_range") return std::make_unique<JointRange>(e, sim);
+  if (e.kind == "joint_limit_stop") return std::make_unique<JointLimitStop>(e, sim, joint_margin_rad);
+  if (e.kind == "tcp_speed_max") return std::make_unique<TcpSpeedMax>(e, file, sim);
+  if (e.kind == "moved") return std::make_unique<Moved>(e, file, sim);
+  throw InputError(file, e.line, "unknown expectation '" + e.kind + "'");
+}
+
+std::unique_ptr<Monitor> MakePhysicsMonitor() { return std::make_unique<PhysicsOk>(); }
+
+}  // namespace handjog::scenario

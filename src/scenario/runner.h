@@ -1,0 +1,36 @@
+#pragma once
+// The scenario runner: loads a scenario, runs the full control stack closed loop
+// against the MuJoCo twin on one simulated clock (deterministic, lockstep, faster
+// than real time), judges the expectations from ground truth, renders the frames
+// asked for and writes DIR/<name>/report.json.
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "scenario/monitors.h"
+#include "scenario/scenario_spec.h"
+
+namespace handjog::scenario {
+
+struct RunOptions {
+  std::string out_dir = "out";   // reports and frames go to out_dir/<name>/
+  bool render = true;            // render the frames the scenario asks for
+  bool write = true;             // write report.json and frames
+};
+
+struct ScenarioResult {
+  std::string name;
+  bool passed = false;
+  std::vector<ExpectationResult> expectations;
+  std::string report_path;       // empty when not written
+  std::vector<std::string> frames;
+  nlohmann::json report;         // what report.json holds
+};
+
+// Runs one scenario. Throws InputError for bad input (files, names, values) before
+// anything moves; a failed expectation is a result, not an exception.
+ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options);
+
+}  // namespace handjog::scenario

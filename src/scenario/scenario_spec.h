@@ -1,0 +1,62 @@
+#pragma once
+// ScenarioSpec: one scenarios/*.yaml file — the cell, start pose, hand trace,
+// options and the expectations judged on the simulator's ground truth.
+
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+
+namespace handjog::scenario {
+
+// One expectation as written; `kind` selects the monitor (see monitors.h).
+struct ExpectationSpec {
+  std::string kind;
+  int line = 0;                      // where it was written, for messages
+  std::string wall;                  // wall_stop: vwall_<wall> geom of the cell
+  std::string point = "tcp";         // wall_stop, moved: a site of the model
+  std::vector<std::string> geoms;    // no_contact: obstacle geoms (empty = all non-robot)
+  int joint = 0;                     // joint_limit_stop: 1..6
+  std::string side;                  // joint_limit_stop: lower | upper
+  double limit = 0.0;                // the kind's main limit (units in monitors.h)
+  double limit2 = -1.0;              // the kind's second limit, < 0 = default
+};
+
+struct RenderSpec {
+  std::vector<double> times_s;       // frames to render, sim seconds
+  std::string camera = "overview";   // a camera of the cell, or "free"
+  int width = 640;
+  int height = 480;
+};
+
+struct ScenarioSpec {
+  std::string file;                  // the scenario file itself
+  std::string name;                  // default: the file's stem
+  std::string description;
+  std::string cell;                  // MJCF path (resolved)
+  std::string robot;                 // URDF path (resolved)
+  std::string safety;                // safety config path (resolved)
+  std::string trace;                 // trace path (resolved)
+  Vector6d start_q = Vector6d::Zero();  // rad
+  double start_gripper = 0.0;        // 0 open .. 1 closed
+  std::string mode = "linear";       // linear | joint
+  int joint = 1;                     // joint mode: 1..6
+  std::string speed = "medium";      // slow | medium | fast
+  bool sphere_modulation = true;
+  double control_period_s = 0.004;
+  double physics_dt_s = 0.0;         // 0 = the MJCF's timestep
+  double duration_s = 0.0;           // 0 = the trace's duration
+  std::vector<ExpectationSpec> expect;
+  RenderSpec render;
+};
+
+// Parses a scenario file. Relative paths inside it are looked up in the current
+// directory, then beside the scenario file, then in the source tree.
+// Throws InputError("FILE:LINE: what") on any problem.
+ScenarioSpec LoadScenario(const std::string& path);
+
+// Resolves a path named in `from_file` as LoadScenario does; throws InputError
+// naming from_file and line when nothing exists there.
+std::string ResolvePath(const std::string& name, const std::string& from_file, int line);
+
+}  // namespace handjog::scenario
