@@ -1,0 +1,76 @@
+<!--
+  The lab cell: the IRB 140 + gripper (the same files as irb140.xml), a table with
+  a 0.05 m cube, a back wall, a side cabinet, and the virtual safety walls.
+
+  Virtual walls (vwall_*): drawn only (contype = conaffinity = 0, group 2). Each is a
+  thin box whose centre lies on the wall plane and whose local +z axis points INTO the
+  safe side; monitors read the plane from geom_xpos and the 3rd column of geom_xmat.
+  Their extent is only a drawing: treat each as an infinite plane.
+-->
+<mujoco model="lab_cell">
+  <include file="irb140_defaults.xml"/>
+
+  <!-- same step, integrator and friction cone as irb140.xml (see the reasoning there) -->
+  <option timestep="0.001" integrator="Euler" cone="elliptic" impratio="10"/>
+
+  <visual>
+    <global offwidth="1280" offheight="720"/>
+  </visual>
+
+  <default>
+    <default class="cell">
+      <geom contype="1" conaffinity="1" condim="3" group="0" rgba="0.6 0.6 0.62 1"/>
+    </default>
+    <default class="vwall">
+      <geom type="box" contype="0" conaffinity="0" group="2" rgba="0.2 0.6 1 0.12"/>
+    </default>
+  </default>
+
+  <worldbody>
+    <light name="key" pos="1.5 1.0 3.0" dir="-0.4 -0.3 -1" directional="false"
+           diffuse="0.7 0.7 0.7" castshadow="true"/>
+    <light name="fill" directional="true" pos="0 0 3" dir="0 0 -1" diffuse="0.3 0.3 0.3"
+           castshadow="false"/>
+    <!-- front-left-above, looking at the robot and the table -->
+    <camera name="overview" pos="2.2 1.8 1.7"
+            xyaxes="-0.6974 0.7167 0 -0.3124 -0.3039 0.9000"/>
+
+    <geom name="floor" class="cell" type="plane" size="3 3 0.05" rgba="0.45 0.45 0.45 1"/>
+
+    <include file="irb140_body.xml"/>
+
+    <!-- table: x 0.40..0.90, y -0.40..0.40, top at z = 0.20 -->
+    <geom name="table" class="cell" type="box" pos="0.65 0 0.1" size="0.25 0.4 0.1"
+          rgba="0.55 0.4 0.25 1"/>
+    <!-- physical back wall: x -0.62..-0.58, y -1.2..1.2, z 0..2 -->
+    <geom name="back_wall" class="cell" type="box" pos="-0.6 0 1.0" size="0.02 1.2 1.0"
+          rgba="0.8 0.8 0.78 1"/>
+    <!-- side cabinet: x -0.25..0.25, y 0.55..0.95, z 0..1.0 -->
+    <geom name="cabinet" class="cell" type="box" pos="0 0.75 0.5" size="0.25 0.2 0.5"
+          rgba="0.35 0.4 0.5 1"/>
+
+    <!-- 0.05 m cube resting on the table -->
+    <body name="box" pos="0.55 0 0.225">
+      <freejoint name="box"/>
+      <geom name="box" class="cell" type="box" size="0.025 0.025 0.025" mass="0.2"
+            friction="1.0 0.01 0.0001" rgba="0.85 0.2 0.15 1"/>
+    </body>
+
+    <!-- virtual walls; xyaxes chosen so that local z (= x cross y) is the inward normal.
+         The safe region is x -0.40..0.85, y -0.50..0.50, z 0.22..1.10. -->
+    <geom name="vwall_front" class="vwall" pos="0.85 0 0.55"
+          xyaxes="0 0 1 0 1 0" size="0.55 0.5 0.001"/>
+    <geom name="vwall_back" class="vwall" pos="-0.40 0 0.55"
+          xyaxes="0 1 0 0 0 1" size="0.5 0.55 0.001"/>
+    <geom name="vwall_left" class="vwall" pos="0.225 0.50 0.55"
+          xyaxes="1 0 0 0 0 1" size="0.625 0.55 0.001"/>
+    <geom name="vwall_right" class="vwall" pos="0.225 -0.50 0.55"
+          xyaxes="0 0 1 1 0 0" size="0.55 0.625 0.001"/>
+    <geom name="vwall_ceiling" class="vwall" pos="0.225 0 1.10"
+          xyaxes="0 1 0 1 0 0" size="0.5 0.625 0.001"/>
+    <geom name="vwall_table" class="vwall" pos="0.625 0 0.22"
+          xyaxes="1 0 0 0 1 0" size="0.225 0.4 0.001"/>
+  </worldbody>
+
+  <include file="irb140_actuators.xml"/>
+</mujoco>
