@@ -46,4 +46,17 @@ double MinSingularValue(const Matrix6d& jacobian) noexcept;
 // expressed in the base frame.
 Vector3d RotationError(const Matrix3d& from, const Matrix3d& to) noexcept;
 
+// Closed-form inverse kinematics of an ortho-parallel-wrist arm (the IRB 140 form):
+// all joint frames aligned with the base at q = 0, axes z, y, y, x, y, x, joint 1's
+// axis through the base origin, no lateral (y) offsets, axes 4, 5, 6 meeting at the
+// wrist centre. The link lengths come from `model`, not from constants.
+// Writes up to 8 solutions for the TCP pose `tcp_pose` (base frame) to `solutions`
+// (shoulder front/back x elbow up/down x wrist flip), each within the model's limits
+// with every joint taken at the representative q + 2 pi k closest to 0 that is in
+// range, and returns how many; 0 when the pose is out of reach or the model does not
+// have this form. Singular poses: joint 5 = 0 gives one wrist solution with joint 4 =
+// 0; a wrist centre on axis 1 takes joint 1 = 0 (or pi). Real-time safe.
+int AnalyticIk(const RobotModel& model, const Isometry3d& tcp_pose,
+               std::array<Vector6d, 8>* solutions) noexcept;
+
 }  // namespace handjog::kinematics

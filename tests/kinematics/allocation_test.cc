@@ -1,0 +1,81 @@
+// Proves the kinematics cycle functions never touch the heap: global operator new and
+// delete are replaced for this test binary by versions that count calls.
+
+#include <array>
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "kinematics/kinematics.h"
+#include "kinematics/robot_model.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+
+void* CountedAlloc(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+}  // namespace
+
+void* operator new(std::size_t size) { return CountedAlloc(size); }
+void* operator new[](std::size_t size) { return CountedAlloc(size); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return std::malloc(size == 0 ? 1 : size);
+}
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return std::malloc(size == 0 ? 1 : size);
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace handjog::kinematics {
+namespace {
+
+TEST(AllocationTest, CounterSeesAllocations) {
+  const long before = g_allocations.load();
+  auto* p = new std::array<double, 64>();
+  delete p;
+  EXPECT_EQ(g_allocations.load() - before, 1);
+}
+
+TEST(AllocationTest, CycleFunctionsDoNotAllocate) {
+  // configure (allocates freely)
+  const RobotModel model =
+      RobotModel::FromUrdfFile(std::string(HANDJOG_SOURCE_DIR) + "/models/irb140.urdf");
+  Vector6d q;
+  q << 0.3, 0.2, -0.5, 0.4, 0.8, -0.3;
+  const Vector6d twist = (Vector6d() << 0.1, -0.05, 0.2, 0.3, -0.1, 0.05).finished();
+  ChainFrames frames;
+  std::array<Vector6d, 8> solutions;
+  double sink = 0.0;
+
+  // cycle: no allocation allowed
+  const long before = g_allocations.load();
+  for (int i = 0; i < 100; ++i) {
+    q[0] += 1e-3;
+    ComputeFrames(model, q, &frames);
+    const Matrix6d jac = TcpJacobian(model, q);
+    const Matrix6d jac2 = JacobianFromFrames(model, frames);
+    const auto pj = PointJacobian(model, frames, 3, frames.joint[4].translation());
+    const Vector6d qd = DampedLeastSquares(jac, twist, 0.05);
+    sink += MinSingularValue(jac2) + qd[0] + pj(0, 0);
+    sink += RotationError(frames.tool0.linear(), frames.tcp.linear()).norm();
+    sink += TcpPose(model, q).translation().x();
+    sink += AnalyticIk(model, frames.tcp, &solutions);
+  }
+  const long during = g_allocations.load() - before;
+  EXPECT_EQ(during, 0);
+  EXPECT_TRUE(std::isfinite(sink));
+}
+
+}  // namespace
+}  // namespace handjog::kinematics
