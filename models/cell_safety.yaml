@@ -19,6 +19,7 @@ speeds:
   cartesian_mps: 0.250   # ISO 10218-1 manual reduced speed (T1)
   angular_radps: 1.0
   joint_scale: 1.0       # fraction of each joint's URDF velocity limit
+  joint_accel_radps2: 8.0  # per joint: smooth starts and stops
 singularity:
   sigma: 0.04            # damped least squares starts below this smallest singular value
   lambda: 0.05           # damping at the singularity itself

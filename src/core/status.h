@@ -13,6 +13,7 @@ enum class SafetyCode : std::uint8_t {
   kOk = 0,
   kSoftening,            // ramping up after (re)acquiring the hands
   kScaledForSpeed,       // Cartesian or joint speed cap scaled the command
+  kScaledForAcceleration,  // the change of joint velocity was bounded
   kScaledForSingularity, // damped least squares near a singular configuration
   kScaledForJointLimit,  // a joint approaches its position limit
   kScaledForWall,        // outward motion toward a wall is ramped down
@@ -32,6 +33,7 @@ constexpr std::string_view SafetyCodeName(SafetyCode c) {
     case SafetyCode::kOk: return "ok";
     case SafetyCode::kSoftening: return "softening";
     case SafetyCode::kScaledForSpeed: return "scaled_for_speed";
+    case SafetyCode::kScaledForAcceleration: return "scaled_for_acceleration";
     case SafetyCode::kScaledForSingularity: return "scaled_for_singularity";
     case SafetyCode::kScaledForJointLimit: return "scaled_for_joint_limit";
     case SafetyCode::kScaledForWall: return "scaled_for_wall";

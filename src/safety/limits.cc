@@ -36,4 +36,17 @@ double CommonSpeedScale(const Vector6d& qd, const Vector6d& limit) noexcept {
   return scale;
 }
 
+double LimitAcceleration(const Vector6d& qd_prev, double accel, double dt,
+                         Vector6d* qd) noexcept {
+  const Vector6d change = *qd - qd_prev;
+  const double step = accel * dt;
+  double scale = 1.0;
+  for (int i = 0; i < kNumJoints; ++i) {
+    const double a = std::abs(change[i]);
+    if (a > step) scale = std::min(scale, step / a);
+  }
+  if (scale < 1.0) *qd = qd_prev + change * scale;
+  return scale;
+}
+
 }  // namespace handjog::safety

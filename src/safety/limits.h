@@ -36,4 +36,10 @@ inline double AllowedJointApproach(double room, double stop, double margin, doub
 // factor (keeps the direction of motion).
 double CommonSpeedScale(const Vector6d& qd, const Vector6d& limit) noexcept;
 
+// Moves qd no further from qd_prev than accel * dt allows on any joint, along the
+// straight line from qd_prev to qd (one common factor on the change). Returns the
+// factor in [0, 1] applied to the change.
+double LimitAcceleration(const Vector6d& qd_prev, double accel, double dt,
+                         Vector6d* qd) noexcept;
+
 }  // namespace handjog::safety

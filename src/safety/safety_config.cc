@@ -99,7 +99,9 @@ SafetyConfig ParseSafetyConfig(const std::string& yaml, const std::string& origi
     r.Optional(m, "joint_stop_rad", 0.0, 0.5, &c.joint_stop);
   }
   if (const YAML::Node s = root["speeds"]) {
-    r.CheckKeys(s, {"cartesian_mps", "angular_radps", "joint_scale"}, "speeds");
+    r.CheckKeys(s, {"cartesian_mps", "angular_radps", "joint_scale", "joint_accel_radps2"},
+                "speeds");
+    r.Optional(s, "joint_accel_radps2", 0.1, 1000.0, &c.joint_accel);
     r.Optional(s, "cartesian_mps", 0.0, 2.5, &c.cartesian_speed);
     r.Optional(s, "angular_radps", 0.0, 10.0, &c.angular_speed);
     r.Optional(s, "joint_scale", 0.0, 1.0, &c.joint_speed_scale);

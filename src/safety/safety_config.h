@@ -24,6 +24,7 @@ struct SafetyConfig {
   double cartesian_speed = 0.250;   // m/s TCP speed cap (ISO 10218-1 T1)
   double angular_speed = 1.0;       // rad/s tool rotation cap
   double joint_speed_scale = 1.0;   // fraction of each joint's URDF velocity limit
+  double joint_accel = 8.0;         // rad/s^2 per joint: smooth starts and stops
   double singularity_sigma = 0.04;  // DLS damping starts below this smallest singular value
   double singularity_lambda = 0.05; // DLS damping at a singularity
 };

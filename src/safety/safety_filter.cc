@@ -30,6 +30,7 @@ void SafetyFilter::Reset(const RobotState& state) noexcept {
   // start inside the range even if the robot reports a pose just outside it
   q_ref_ = state.position.cwiseMax(model_.lower()).cwiseMin(model_.upper());
   gripper_ref_ = state.gripper;
+  qd_prev_.setZero();
   kinematics::ComputeFrames(model_, q_ref_, &frames_);
 }
 
@@ -91,6 +92,9 @@ void SafetyFilter::Filter(const MotionRequest& request, double softener, TimeNs 
       qd = request.joint_velocity * soft;
     }
     LimitJoints(&qd, status);
+    // smooth: the change of joint velocity per cycle is bounded
+    if (LimitAcceleration(qd_prev_, config_.joint_accel, period_s_, &qd) < 1.0)
+      status->Raise(SafetyCode::kScaledForAcceleration);
     RecheckCartesian(&qd, status);
     if (!qd.allFinite()) {
       qd.setZero();
@@ -109,7 +113,11 @@ void SafetyFilter::Filter(const MotionRequest& request, double softener, TimeNs 
     next[i] = std::clamp(next[i], lo_i, hi_i);
   }
   qd = (next - q_ref_) / period_s_;
+  // the command starts at this cycle's reference and reaches `next` after one
+  // period at velocity qd: the axis computer interpolates between the two
+  command->position = q_ref_;
   q_ref_ = next;
+  qd_prev_ = qd;
 
   // gripper: grab closes, release opens, the reference holds otherwise
   if (finite && request.kind != MotionKind::kHold) {
@@ -117,7 +125,6 @@ void SafetyFilter::Filter(const MotionRequest& request, double softener, TimeNs 
     if (request.gripper == GripperCommand::kRelease) gripper_ref_ = 0.0;
   }
 
-  command->position = q_ref_;
   command->velocity = qd;
   command->gripper = gripper_ref_;
   command->stamp = now;

@@ -3,7 +3,8 @@
 // robot, as a chain of small stages (each pure, each raising its status code):
 //   input check -> softener -> Cartesian speed cap -> walls (TCP, with one-cycle
 //   prediction) -> damped least squares IK -> joint position limits -> common joint
-//   speed scale -> final Cartesian re-check -> integration to a position reference.
+//   speed scale -> acceleration bound -> final Cartesian re-check (walls win over
+//   smoothness) -> integration to a position reference.
 // The filter always produces a command, "hold" when nothing else is safe.
 // Configure may allocate and throw; Filter is noexcept and allocation-free.
 
@@ -48,6 +49,7 @@ class SafetyFilter {
   double period_s_ = 0.004;
   Vector6d joint_speed_limit_ = Vector6d::Zero();
   Vector6d q_ref_ = Vector6d::Zero();
+  Vector6d qd_prev_ = Vector6d::Zero();   // the last cycle's commanded velocity
   double gripper_ref_ = 0.0;
   kinematics::ChainFrames frames_{};
   bool configured_ = false;

@@ -47,6 +47,8 @@ std::unique_ptr<SimBackend> SimBackend::Load(const std::string& mjcf_path,
     b->finger_qpos_ = m->jnt_qposadr[finger];
     if (m->jnt_limited[finger]) b->finger_open_ = m->jnt_range[2 * finger + 1];
   }
+  b->accel_full_.assign(m->nv, 0.0);
+  b->torque_full_.assign(m->nv, 0.0);
   b->timestep_ = SecondsToNs(m->opt.timestep);
   if (b->timestep_ <= 0) throw InputError(mjcf_path, 0, "timestep must be positive");
   b->Reset(Vector6d::Zero());
@@ -73,6 +75,7 @@ void SimBackend::Reset(const Vector6d& q, double gripper) {
   command_.gripper = gripper;
   command_time_ = 0;
   has_command_ = true;
+  accel_ff_.setZero();
   time_ = 0;
   DeriveGains();
 }
@@ -107,6 +110,12 @@ RobotState SimBackend::ReadState() noexcept {
 }
 
 void SimBackend::WriteCommand(const JointCommand& command) noexcept {
+  // the acceleration the reference implies, for the inertia feed-forward
+  const double dt = NsToSeconds(time_ - command_time_);
+  if (has_command_ && dt > 0.0)
+    accel_ff_ = (command.velocity - command_.velocity) / dt;
+  else
+    accel_ff_.setZero();
   command_ = command;
   command_time_ = time_;
   has_command_ = true;
@@ -127,6 +136,11 @@ void SimBackend::Step() noexcept {
     const double ramp = std::min(over, kWatchdogRampS);
     move_time = drive_.watchdog_s + ramp - 0.5 * ramp * ramp / kWatchdogRampS;
   }
+  // inertia feed-forward M(q) * qdd_ref over the arm's joints
+  std::fill(accel_full_.begin(), accel_full_.end(), 0.0);
+  if (vel_scale == 1.0)
+    for (int i = 0; i < kNumJoints; ++i) accel_full_[dof_adr_[i]] = accel_ff_[i];
+  mj_mulM(model_, data_, torque_full_.data(), accel_full_.data());
   for (int i = 0; i < kNumJoints; ++i) {
     const double q_ref = command_.position[i] + command_.velocity[i] * move_time;
     const double qd_ref = command_.velocity[i] * vel_scale;
@@ -134,7 +148,7 @@ void SimBackend::Step() noexcept {
     const double qd = data_->qvel[dof_adr_[i]];
     // PD with velocity feed-forward plus gravity / Coriolis compensation
     double tau = drive_.kp[i] * (q_ref - q) + drive_.kd[i] * (qd_ref - qd) +
-                 data_->qfrc_bias[dof_adr_[i]];
+                 data_->qfrc_bias[dof_adr_[i]] + torque_full_[dof_adr_[i]];
     tau = std::clamp(tau, -torque_limit_[i], torque_limit_[i]);
     data_->ctrl[motor_[i]] = tau;
   }

@@ -2,12 +2,13 @@
 // SimBackend: the MuJoCo twin of the IRB 140 with its gripper, stepped in lockstep
 // with the caller's clock. Each joint is driven like an industrial axis computer:
 // the reference is interpolated between commands (q_ref + qd_ref * age), a stiff
-// PD position loop with velocity feed-forward and model-based gravity/Coriolis
-// compensation, saturated at the actuator's torque limit (the MJCF ctrlrange).
+// PD position loop with velocity and acceleration feed-forward and model-based
+// inertia, gravity and Coriolis compensation (as ABB's dynamic model does), saturated at the actuator's torque limit (the MJCF ctrlrange).
 
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <mujoco/mujoco.h>
 
@@ -81,6 +82,9 @@ class SimBackend final : public RobotBackend {
   int tcp_site_ = -1;
   int robot_root_body_ = -1;
   JointCommand command_{};
+  Vector6d accel_ff_ = Vector6d::Zero();   // rad/s^2 implied by the last two commands
+  std::vector<mjtNum> accel_full_;         // nv scratch for mj_mulM
+  std::vector<mjtNum> torque_full_;
   TimeNs command_time_ = 0;
   bool has_command_ = false;
   TimeNs time_ = 0;
