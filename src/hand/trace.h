@@ -3,6 +3,8 @@
 // A trace is keyframes of each hand's palm pose and hand state over time plus
 // gesture primitives (clap, fist, ...) and seeded sensor artefacts; expansion at a
 // fixed rate is deterministic: the same file and seed give the same frames.
+// traces/README.md is the format's reference (units, geometry, errors). Loading
+// allocates and throws: configure time only.
 
 #include <cstdint>
 #include <string>

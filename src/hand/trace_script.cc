@@ -1,0 +1,475 @@
+#include "hand/trace_script.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <initializer_list>
+#include <string_view>
+#include <utility>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/errors.h"
+
+namespace handjog::hand {
+
+namespace {
+
+std::string Num(double x) { return FormatNumber(x); }
+
+// 1-based line of a node, 0 when it has none
+int LineOf(const YAML::Node& n) {
+  if (!n.IsDefined()) return 0;
+  const YAML::Mark m = n.Mark();
+  return m.is_null() ? 0 : m.line + 1;
+}
+
+std::string Quote(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a mapping";
+  return "nothing";
+}
+
+std::string Join(std::initializer_list<std::string_view> names) {
+  std::string s;
+  for (const std::string_view n : names) {
+    if (!s.empty()) s += ", ";
+    s += n;
+  }
+  return s;
+}
+
+const char* SideName(HandSide side) { return side == HandSide::kLeft ? "left" : "right"; }
+
+// the parse of one trace text: every failure names origin and line
+class Parser {
+ public:
+  explicit Parser(std::string origin) : origin_(std::move(origin)) {}
+
+  [[noreturn]] void Fail(int line, const std::string& what) const {
+    throw InputError(origin_, line, what);
+  }
+  [[noreturn]] void Fail(const YAML::Node& at, const std::string& what) const {
+    Fail(LineOf(at), what);
+  }
+
+  // a finite number
+  double Number(const YAML::Node& n, const std::string& name) const {
+    double v = 0.0;
+    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v)) {
+      Fail(n, name + " must be a number, not " + Quote(n));
+    }
+    return v;
+  }
+
+  double Positive(const YAML::Node& n, const std::string& name) const {
+    const double v = Number(n, name);
+    if (!(v > 0.0)) Fail(n, name + " must be > 0, not " + Num(v));
+    return v;
+  }
+
+  double NonNegative(const YAML::Node& n, const std::string& name) const {
+    const double v = Number(n, name);
+    if (!(v >= 0.0)) Fail(n, name + " must be >= 0, not " + Num(v));
+    return v;
+  }
+
+  // a time inside the trace, [0, duration]
+  double TimeIn(const YAML::Node& n, const std::string& name, double duration_s) const {
+    const double v = Number(n, name);
+    if (v < 0.0 || v > duration_s) {
+      Fail(n, name + " " + Num(v) + " is outside the trace's [0, " + Num(duration_s) + "]");
+    }
+    return v;
+  }
+
+  Vector3d Vec3(const YAML::Node& n, const std::string& name) const {
+    if (!n.IsSequence() || n.size() != 3) {
+      Fail(n, name + " must be a list of 3 numbers, not " + Quote(n));
+    }
+    return Vector3d(Number(n[0], name + "[0]"), Number(n[1], name + "[1]"),
+                    Number(n[2], name + "[2]"));
+  }
+
+  std::string Name(const YAML::Node& n, const std::string& name) const {
+    if (!n.IsScalar()) Fail(n, name + " must be a name, not " + Quote(n));
+    return n.Scalar();
+  }
+
+ private:
+  std::string origin_;
+};
+
+// the entries of one YAML mapping, checked against the keys it may hold; only keys
+// in `nullable` may be left without a value
+class Fields {
+ public:
+  // null_line > 0: a null `map` is an empty mapping written at that line
+  Fields(const Parser& p, const YAML::Node& map, std::string what,
+         std::initializer_list<std::string_view> allowed,
+         std::initializer_list<std::string_view> nullable = {}, int null_line = 0)
+      : p_(p), what_(std::move(what)), line_(std::max(1, LineOf(map))) {
+    if (map.IsNull() && null_line > 0) {
+      line_ = null_line;
+      return;
+    }
+    if (!map.IsMap()) p.Fail(map, what_ + " must be a mapping, not " + Quote(map));
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      const YAML::Node& key = it->first;
+      if (!key.IsScalar()) p.Fail(key, "keys of " + what_ + " must be plain names");
+      const std::string& k = key.Scalar();
+      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
+        p.Fail(key, "unknown key '" + k + "' in " + what_ + " (expected one of: " +
+                        Join(allowed) + ")");
+      }
+      for (const Entry& e : entries_) {
+        if (e.name == k) p.Fail(key, "duplicate key '" + k + "' in " + what_);
+      }
+      if (it->second.IsNull() &&
+          std::find(nullable.begin(), nullable.end(), k) == nullable.end()) {
+        p.Fail(key, "'" + k + "' in " + what_ + " has no value");
+      }
+      entries_.push_back({k, LineOf(key), it->second});
+    }
+  }
+
+  // the value under key, or nullptr
+  const YAML::Node* Find(std::string_view key) const {
+    const Entry* e = Get(key);
+    return e == nullptr ? nullptr : &e->value;
+  }
+
+  const YAML::Node& Require(std::string_view key) const {
+    const YAML::Node* n = Find(key);
+    if (n == nullptr) p_.Fail(line_, what_ + " needs '" + std::string(key) + "'");
+    return *n;
+  }
+
+  // the line of a key that is present
+  int KeyLine(std::string_view key) const { return Get(key)->key_line; }
+
+  // the mapping's own line (1 when it has none, e.g. an empty document)
+  int line() const { return line_; }
+
+ private:
+  struct Entry {
+    std::string name;
+    int key_line = 0;
+    YAML::Node value;
+  };
+
+  const Entry* Get(std::string_view key) const {
+    for (const Entry& e : entries_) {
+      if (e.name == key) return &e;
+    }
+    return nullptr;
+  }
+
+  const Parser& p_;
+  std::string what_;
+  int line_ = 1;
+  std::vector<Entry> entries_;
+};
+
+// "left" | "right" | "both" (or only the first two)
+std::array<bool, 2> ParseHands(const Parser& p, const YAML::Node& n, const std::string& name,
+                               bool allow_both) {
+  const std::string s = p.Name(n, name);
+  if (s == "left") return {true, false};
+  if (s == "right") return {false, true};
+  if (s == "both" && allow_both) return {true, true};
+  p.Fail(n, "unknown hand '" + s + "' (expected " +
+                (allow_both ? "left, right or both" : "left or right") + ")");
+}
+
+FingerType ParseFinger(const Parser& p, const YAML::Node& n) {
+  const std::string s = p.Name(n, "finger");
+  if (s == "index") return FingerType::kIndex;
+  if (s == "middle") return FingerType::kMiddle;
+  if (s == "ring") return FingerType::kRing;
+  if (s == "pinky") return FingerType::kPinky;
+  p.Fail(n, "unknown finger '" + s + "' (expected index, middle, ring or pinky)");
+}
+
+void ParseHand(const Parser& p, const YAML::Node& node, int key_line, HandSide side,
+               double duration_s, HandScript* hand) {
+  const std::string name = std::string(SideName(side)) + " hand";
+  const Fields f(p, node, name, {"start", "keyframes"}, {"keyframes"}, key_line);
+  hand->listed = true;
+
+  // start pose at t = 0
+  const Fields start(p, f.Require("start"), name + " start", {"palm_mm", "rpy_deg"});
+  PoseKey key;
+  key.palm_mm = p.Vec3(start.Require("palm_mm"), "palm_mm");
+  if (const YAML::Node* r = start.Find("rpy_deg")) key.rpy_deg = p.Vec3(*r, "rpy_deg");
+  hand->keys.push_back(key);
+
+  // later keys: missing fields keep the previous pose
+  const YAML::Node* keyframes = f.Find("keyframes");
+  if (keyframes == nullptr || keyframes->IsNull()) return;
+  if (!keyframes->IsSequence()) {
+    p.Fail(*keyframes, "keyframes must be a list, not " + Quote(*keyframes));
+  }
+  for (const YAML::Node& k : *keyframes) {
+    const Fields kf(p, k, "keyframe", {"t", "palm_mm", "rpy_deg", "ease"});
+    const YAML::Node& tn = kf.Require("t");
+    const double t = p.TimeIn(tn, "keyframe t", duration_s);
+    const double prev = hand->keys.back().t_s;
+    if (!(t > prev)) {
+      p.Fail(tn, "keyframe t " + Num(t) + " is not after the previous keyframe (" + Num(prev) +
+                     ")");
+    }
+    PoseKey next = hand->keys.back();
+    next.t_s = t;
+    next.ease = Ease::kLinear;
+    if (const YAML::Node* n = kf.Find("palm_mm")) next.palm_mm = p.Vec3(*n, "palm_mm");
+    if (const YAML::Node* n = kf.Find("rpy_deg")) next.rpy_deg = p.Vec3(*n, "rpy_deg");
+    if (const YAML::Node* n = kf.Find("ease")) {
+      const std::string e = p.Name(*n, "ease");
+      if (e == "smooth") {
+        next.ease = Ease::kSmooth;
+      } else if (e != "linear") {
+        p.Fail(*n, "unknown ease '" + e + "' (expected linear or smooth)");
+      }
+    }
+    hand->keys.push_back(next);
+  }
+}
+
+void ParseEvent(const Parser& p, const YAML::Node& node, TraceScript* script) {
+  const double duration = script->duration_s;
+  const Fields f(p, node, "event",
+                 {"t", "until", "clap", "fist", "tap", "thumb_shift", "pinch", "lost"}, {"clap"});
+  const YAML::Node& tn = f.Require("t");
+  const double t = p.TimeIn(tn, "event t", duration);
+
+  // exactly one kind per event
+  constexpr std::string_view kKinds[] = {"clap", "fist", "tap", "thumb_shift", "pinch", "lost"};
+  std::string_view kind;
+  const YAML::Node* value = nullptr;
+  for (const std::string_view k : kKinds) {
+    const YAML::Node* n = f.Find(k);
+    if (n == nullptr) continue;
+    if (value != nullptr) {
+      p.Fail(f.line(), "event has both '" + std::string(kind) + "' and '" + std::string(k) +
+                           "'; give one kind per event");
+    }
+    kind = k;
+    value = n;
+  }
+  if (value == nullptr) {
+    p.Fail(f.line(), "event needs one of: clap, fist, tap, thumb_shift, pinch, lost");
+  }
+  const YAML::Node* until = f.Find("until");
+  const int line = LineOf(tn);
+
+  // a listed hand for every hand an event names
+  const auto require_listed = [&](const std::array<bool, 2>& hands, const YAML::Node& at) {
+    for (int s = 0; s < 2; ++s) {
+      if (hands[s] && !script->hands[s].listed) {
+        p.Fail(at, std::string(kind) + " names the " + SideName(static_cast<HandSide>(s)) +
+                       " hand, which is not in hands");
+      }
+    }
+  };
+
+  // clap and tap: instants with their own parameters
+  if (kind == "clap" || kind == "tap") {
+    if (until != nullptr) {
+      p.Fail(*until, "'until' does not apply to a " + std::string(kind));
+    }
+    if (kind == "clap") {
+      const Fields cf(p, *value, "clap", {"approach_s", "gap_mm"}, {}, f.KeyLine("clap"));
+      Clap clap;
+      clap.t_s = t;
+      clap.line = line;
+      if (const YAML::Node* n = cf.Find("approach_s")) {
+        clap.approach_s = p.Positive(*n, "approach_s");
+      }
+      if (const YAML::Node* n = cf.Find("gap_mm")) clap.gap_mm = p.NonNegative(*n, "gap_mm");
+      script->claps.push_back(clap);
+      return;
+    }
+    const Fields tf(p, *value, "tap", {"hand", "finger", "duration_s"});
+    StateEvent e;
+    e.kind = EventKind::kTap;
+    e.line = line;
+    const YAML::Node& hn = tf.Require("hand");
+    e.hands = ParseHands(p, hn, "hand", false);
+    require_listed(e.hands, hn);
+    e.finger = ParseFinger(p, tf.Require("finger"));
+    double d = 0.15;
+    if (const YAML::Node* n = tf.Find("duration_s")) d = p.Positive(*n, "duration_s");
+    e.start_ns = SecondsToNs(t);
+    e.end_ns = e.start_ns + SecondsToNs(d);
+    script->events.push_back(e);
+    return;
+  }
+
+  // the rest: a hand state held on [t, until)
+  StateEvent e;
+  e.line = line;
+  if (kind == "fist") e.kind = EventKind::kFist;
+  if (kind == "thumb_shift") e.kind = EventKind::kThumbShift;
+  if (kind == "pinch") e.kind = EventKind::kPinch;
+  if (kind == "lost") e.kind = EventKind::kLost;
+  e.hands = ParseHands(p, *value, std::string(kind), true);
+  require_listed(e.hands, *value);
+  if (until == nullptr) p.Fail(f.line(), std::string(kind) + " needs 'until'");
+  const double u = p.TimeIn(*until, "until", duration);
+  if (!(u > t)) p.Fail(*until, "until " + Num(u) + " is not after t " + Num(t));
+  e.start_ns = SecondsToNs(t);
+  e.end_ns = SecondsToNs(u);
+  script->events.push_back(e);
+}
+
+// claps: both hands there and far enough apart, windows disjoint
+void CheckClaps(const Parser& p, TraceScript* script) {
+  std::stable_sort(script->claps.begin(), script->claps.end(),
+                   [](const Clap& a, const Clap& b) { return a.t_s < b.t_s; });
+  for (std::size_t i = 0; i < script->claps.size(); ++i) {
+    const Clap& c = script->claps[i];
+    const std::string at = "clap at t " + Num(c.t_s);
+    for (int s = 0; s < 2; ++s) {
+      const char* side = SideName(static_cast<HandSide>(s));
+      if (!script->hands[s].listed) {
+        p.Fail(c.line, at + " needs both hands, but the trace has no " + side + " hand");
+      }
+      const TimeNs t_ns = SecondsToNs(c.t_s);
+      for (const StateEvent& e : script->events) {
+        if (e.kind == EventKind::kLost && e.hands[s] && e.start_ns <= t_ns && t_ns < e.end_ns) {
+          p.Fail(c.line, at + " needs both hands, but the " + side + " hand is lost then (line " +
+                             std::to_string(e.line) + ")");
+        }
+      }
+    }
+    const double dist = (SamplePalm(script->hands[1], c.t_s).palm_mm -
+                         SamplePalm(script->hands[0], c.t_s).palm_mm)
+                            .norm();
+    if (!(dist > c.gap_mm)) {
+      p.Fail(c.line, at + ": the palms are " + Num(dist) + " mm apart, not more than gap_mm " +
+                         Num(c.gap_mm));
+    }
+    if (i > 0) {
+      const Clap& prev = script->claps[i - 1];
+      if (c.t_s - c.approach_s < prev.t_s + prev.approach_s) {
+        p.Fail(c.line, at + " overlaps the clap at t " + Num(prev.t_s) + " (line " +
+                           std::to_string(prev.line) +
+                           "): their approach windows must not overlap");
+      }
+    }
+  }
+}
+
+}  // namespace
+
+std::string FormatNumber(double x) {
+  char buf[64];
+  if (std::isfinite(x) && x == std::floor(x) && std::fabs(x) < 1e15) {
+    std::snprintf(buf, sizeof buf, "%.1f", x);
+    return buf;
+  }
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+TraceScript ParseTraceScript(const std::string& yaml, const std::string& origin) {
+  const Parser p(origin);
+  TraceScript script;
+  script.origin = origin;
+
+  // the document
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    p.Fail(e.mark.is_null() ? 0 : e.mark.line + 1, "YAML syntax error: " + e.msg);
+  }
+  if (!root.IsMap()) {
+    p.Fail(std::max(1, LineOf(root)), "a trace must be a YAML mapping, not " + Quote(root));
+  }
+  const Fields top(p, root, "the trace",
+                   {"version", "rate_hz", "duration_s", "seed", "noise", "hands", "events"},
+                   {"noise", "hands", "events"});
+
+  // header
+  const YAML::Node& version = top.Require("version");
+  const double v = p.Number(version, "version");
+  if (v != 1.0) p.Fail(version, "version must be 1, not " + version.Scalar());
+  const YAML::Node& duration = top.Require("duration_s");
+  script.duration_s = p.Positive(duration, "duration_s");
+  script.duration_line = LineOf(duration);
+  if (const YAML::Node* n = top.Find("rate_hz")) script.rate_hz = p.Positive(*n, "rate_hz");
+  if (const YAML::Node* n = top.Find("seed")) {
+    const std::string s = n->IsScalar() ? n->Scalar() : std::string();
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), script.seed);
+    if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size()) {
+      p.Fail(*n, "seed must be a non-negative integer, not " + Quote(*n));
+    }
+  }
+  if (const YAML::Node* n = top.Find("noise")) {
+    const Fields nf(p, *n, "noise", {"position_mm"}, {}, top.KeyLine("noise"));
+    if (const YAML::Node* s = nf.Find("position_mm")) {
+      script.noise_position_mm = p.NonNegative(*s, "position_mm");
+    }
+  }
+
+  // hands before events: events name hands
+  if (const YAML::Node* n = top.Find("hands")) {
+    const Fields hf(p, *n, "hands", {"left", "right"}, {"left", "right"}, top.KeyLine("hands"));
+    if (const YAML::Node* h = hf.Find("left")) {
+      ParseHand(p, *h, hf.KeyLine("left"), HandSide::kLeft, script.duration_s, &script.hands[0]);
+    }
+    if (const YAML::Node* h = hf.Find("right")) {
+      ParseHand(p, *h, hf.KeyLine("right"), HandSide::kRight, script.duration_s,
+                &script.hands[1]);
+    }
+  }
+  if (const YAML::Node* n = top.Find("events")) {
+    if (!n->IsNull()) {
+      if (!n->IsSequence()) p.Fail(*n, "events must be a list, not " + Quote(*n));
+      for (const YAML::Node& e : *n) ParseEvent(p, e, &script);
+    }
+  }
+  CheckClaps(p, &script);
+  return script;
+}
+
+PalmSample SamplePalm(const HandScript& hand, double t_s) {
+  PalmSample out;
+  if (hand.keys.empty()) return out;
+
+  // hold the last pose after the last key
+  const auto next = std::upper_bound(hand.keys.begin(), hand.keys.end(), t_s,
+                                     [](double t, const PoseKey& k) { return t < k.t_s; });
+  if (next == hand.keys.end()) {
+    out.palm_mm = hand.keys.back().palm_mm;
+    out.rpy_deg = hand.keys.back().rpy_deg;
+    return out;
+  }
+  if (next == hand.keys.begin()) {
+    out.palm_mm = next->palm_mm;
+    out.rpy_deg = next->rpy_deg;
+    return out;
+  }
+
+  // inside [a.t, b.t): s = ease(u), pose = (1 - s) a + s b, exact at both ends
+  const PoseKey& a = *(next - 1);
+  const PoseKey& b = *next;
+  const double dt = b.t_s - a.t_s;
+  const double u = (t_s - a.t_s) / dt;
+  double s = u;
+  double ds_du = 1.0;
+  if (b.ease == Ease::kSmooth) {
+    s = u * u * (3.0 - 2.0 * u);
+    ds_du = 6.0 * u * (1.0 - u);
+  }
+  out.palm_mm = (1.0 - s) * a.palm_mm + s * b.palm_mm;
+  out.velocity_mm_s = (b.palm_mm - a.palm_mm) * (ds_du / dt);
+  out.rpy_deg = (1.0 - s) * a.rpy_deg + s * b.rpy_deg;
+  return out;
+}
+
+}  // namespace handjog::hand
