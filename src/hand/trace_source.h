@@ -1,5 +1,8 @@
 #pragma once
-// A HandSource replaying an expanded Trace on the caller's clock.
+// A HandSource replaying an expanded Trace on the caller's clock: Poll(now) hands out
+// the newest frame with start + timestamp <= now, once. Real-time safe: it copies one
+// frame and never allocates; O(1) amortised (each frame is stepped over once). A
+// clock that goes back returns nothing until it passes the last frame returned.
 
 #include <cstddef>
 
