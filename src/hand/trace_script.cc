@@ -10,6 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "config/yaml_reader.h"
 #include "core/errors.h"
 
 namespace handjog::hand {
@@ -18,160 +19,20 @@ namespace {
 
 std::string Num(double x) { return FormatNumber(x); }
 
-// 1-based line of a node, 0 when it has none
-int LineOf(const YAML::Node& n) {
-  if (!n.IsDefined()) return 0;
-  const YAML::Mark m = n.Mark();
-  return m.is_null() ? 0 : m.line + 1;
-}
-
-std::string Quote(const YAML::Node& n) {
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
-  if (n.IsSequence()) return "a list";
-  if (n.IsMap()) return "a mapping";
-  return "nothing";
-}
-
-std::string Join(std::initializer_list<std::string_view> names) {
-  std::string s;
-  for (const std::string_view n : names) {
-    if (!s.empty()) s += ", ";
-    s += n;
-  }
-  return s;
-}
+using config::LineOf;
+using config::Quote;
+using Parser = config::YamlReader;
+using Fields = config::YamlFields;
 
 const char* SideName(HandSide side) { return side == HandSide::kLeft ? "left" : "right"; }
 
-// the parse of one trace text: every failure names origin and line
-class Parser {
- public:
-  explicit Parser(std::string origin) : origin_(std::move(origin)) {}
-
-  [[noreturn]] void Fail(int line, const std::string& what) const {
-    throw InputError(origin_, line, what);
-  }
-  [[noreturn]] void Fail(const YAML::Node& at, const std::string& what) const {
-    Fail(LineOf(at), what);
-  }
-
-  // a finite number
-  double Number(const YAML::Node& n, const std::string& name) const {
-    double v = 0.0;
-    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v)) {
-      Fail(n, name + " must be a number, not " + Quote(n));
-    }
-    return v;
-  }
-
-  double Positive(const YAML::Node& n, const std::string& name) const {
-    const double v = Number(n, name);
-    if (!(v > 0.0)) Fail(n, name + " must be > 0, not " + Num(v));
-    return v;
-  }
-
-  double NonNegative(const YAML::Node& n, const std::string& name) const {
-    const double v = Number(n, name);
-    if (!(v >= 0.0)) Fail(n, name + " must be >= 0, not " + Num(v));
-    return v;
-  }
-
-  // a time inside the trace, [0, duration]
-  double TimeIn(const YAML::Node& n, const std::string& name, double duration_s) const {
-    const double v = Number(n, name);
-    if (v < 0.0 || v > duration_s) {
-      Fail(n, name + " " + Num(v) + " is outside the trace's [0, " + Num(duration_s) + "]");
-    }
-    return v;
-  }
-
-  Vector3d Vec3(const YAML::Node& n, const std::string& name) const {
-    if (!n.IsSequence() || n.size() != 3) {
-      Fail(n, name + " must be a list of 3 numbers, not " + Quote(n));
-    }
-    return Vector3d(Number(n[0], name + "[0]"), Number(n[1], name + "[1]"),
-                    Number(n[2], name + "[2]"));
-  }
-
-  std::string Name(const YAML::Node& n, const std::string& name) const {
-    if (!n.IsScalar()) Fail(n, name + " must be a name, not " + Quote(n));
-    return n.Scalar();
-  }
-
- private:
-  std::string origin_;
-};
-
-// the entries of one YAML mapping, checked against the keys it may hold; only keys
-// in `nullable` may be left without a value
-class Fields {
- public:
-  // null_line > 0: a null `map` is an empty mapping written at that line
-  Fields(const Parser& p, const YAML::Node& map, std::string what,
-         std::initializer_list<std::string_view> allowed,
-         std::initializer_list<std::string_view> nullable = {}, int null_line = 0)
-      : p_(p), what_(std::move(what)), line_(std::max(1, LineOf(map))) {
-    if (map.IsNull() && null_line > 0) {
-      line_ = null_line;
-      return;
-    }
-    if (!map.IsMap()) p.Fail(map, what_ + " must be a mapping, not " + Quote(map));
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      const YAML::Node& key = it->first;
-      if (!key.IsScalar()) p.Fail(key, "keys of " + what_ + " must be plain names");
-      const std::string& k = key.Scalar();
-      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
-        p.Fail(key, "unknown key '" + k + "' in " + what_ + " (expected one of: " +
-                        Join(allowed) + ")");
-      }
-      for (const Entry& e : entries_) {
-        if (e.name == k) p.Fail(key, "duplicate key '" + k + "' in " + what_);
-      }
-      if (it->second.IsNull() &&
-          std::find(nullable.begin(), nullable.end(), k) == nullable.end()) {
-        p.Fail(key, "'" + k + "' in " + what_ + " has no value");
-      }
-      entries_.push_back({k, LineOf(key), it->second});
-    }
-  }
-
-  // the value under key, or nullptr
-  const YAML::Node* Find(std::string_view key) const {
-    const Entry* e = Get(key);
-    return e == nullptr ? nullptr : &e->value;
-  }
-
-  const YAML::Node& Require(std::string_view key) const {
-    const YAML::Node* n = Find(key);
-    if (n == nullptr) p_.Fail(line_, what_ + " needs '" + std::string(key) + "'");
-    return *n;
-  }
-
-  // the line of a key that is present
-  int KeyLine(std::string_view key) const { return Get(key)->key_line; }
-
-  // the mapping's own line (1 when it has none, e.g. an empty document)
-  int line() const { return line_; }
-
- private:
-  struct Entry {
-    std::string name;
-    int key_line = 0;
-    YAML::Node value;
-  };
-
-  const Entry* Get(std::string_view key) const {
-    for (const Entry& e : entries_) {
-      if (e.name == key) return &e;
-    }
-    return nullptr;
-  }
-
-  const Parser& p_;
-  std::string what_;
-  int line_ = 1;
-  std::vector<Entry> entries_;
-};
+// a time inside the trace, [0, duration]
+double TimeIn(const Parser& p, const YAML::Node& n, const std::string& name, double duration_s) {
+  const double v = p.Number(n, name);
+  if (v < 0.0 || v > duration_s)
+    p.Fail(n, name + " " + Num(v) + " is outside the trace's [0, " + Num(duration_s) + "]");
+  return v;
+}
 
 // "left" | "right" | "both" (or only the first two)
 std::array<bool, 2> ParseHands(const Parser& p, const YAML::Node& n, const std::string& name,
@@ -215,7 +76,7 @@ void ParseHand(const Parser& p, const YAML::Node& node, int key_line, HandSide s
   for (const YAML::Node& k : *keyframes) {
     const Fields kf(p, k, "keyframe", {"t", "palm_mm", "rpy_deg", "ease"});
     const YAML::Node& tn = kf.Require("t");
-    const double t = p.TimeIn(tn, "keyframe t", duration_s);
+    const double t = TimeIn(p, tn, "keyframe t", duration_s);
     const double prev = hand->keys.back().t_s;
     if (!(t > prev)) {
       p.Fail(tn, "keyframe t " + Num(t) + " is not after the previous keyframe (" + Num(prev) +
@@ -243,7 +104,7 @@ void ParseEvent(const Parser& p, const YAML::Node& node, TraceScript* script) {
   const Fields f(p, node, "event",
                  {"t", "until", "clap", "fist", "tap", "thumb_shift", "pinch", "lost"}, {"clap"});
   const YAML::Node& tn = f.Require("t");
-  const double t = p.TimeIn(tn, "event t", duration);
+  const double t = TimeIn(p, tn, "event t", duration);
 
   // exactly one kind per event
   constexpr std::string_view kKinds[] = {"clap", "fist", "tap", "thumb_shift", "pinch", "lost"};
@@ -318,7 +179,7 @@ void ParseEvent(const Parser& p, const YAML::Node& node, TraceScript* script) {
   e.hands = ParseHands(p, *value, std::string(kind), true);
   require_listed(e.hands, *value);
   if (until == nullptr) p.Fail(f.line(), std::string(kind) + " needs 'until'");
-  const double u = p.TimeIn(*until, "until", duration);
+  const double u = TimeIn(p, *until, "until", duration);
   if (!(u > t)) p.Fail(*until, "until " + Num(u) + " is not after t " + Num(t));
   e.start_ns = SecondsToNs(t);
   e.end_ns = SecondsToNs(u);
@@ -364,16 +225,6 @@ void CheckClaps(const Parser& p, TraceScript* script) {
 }
 
 }  // namespace
-
-std::string FormatNumber(double x) {
-  char buf[64];
-  if (std::isfinite(x) && x == std::floor(x) && std::fabs(x) < 1e15) {
-    std::snprintf(buf, sizeof buf, "%.1f", x);
-    return buf;
-  }
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
 
 TraceScript ParseTraceScript(const std::string& yaml, const std::string& origin) {
   const Parser p(origin);

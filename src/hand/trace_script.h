@@ -3,6 +3,7 @@
 // keyframes of each hand and the gesture events, in the file's units (mm, degrees,
 // seconds). trace.cc expands it; traces/README.md is the format's reference.
 
+#include "config/yaml_reader.h"
 #include <array>
 #include <cstdint>
 #include <string>
@@ -73,7 +74,7 @@ struct TraceScript {
 TraceScript ParseTraceScript(const std::string& yaml, const std::string& origin);
 
 // A number for a message: "4.0" for whole values, the shortest exact form otherwise.
-std::string FormatNumber(double x);
+using config::FormatNumber;
 
 // The hand's keyframed pose at time t_s (held after the last key).
 PalmSample SamplePalm(const HandScript& hand, double t_s);

@@ -5,10 +5,14 @@
 #include <limits>
 #include <sstream>
 
+#include "config/yaml_reader.h"
 #include "core/errors.h"
 
 namespace handjog::scenario {
 namespace {
+
+using config::YamlFields;
+using config::YamlReader;
 
 constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kRestSpeed = 1e-3;  // m/s: "at rest" for a point
@@ -38,19 +42,40 @@ std::string Fmt(double v, int prec = 3) {
   return s.str();
 }
 
+// the mapping of an expectation's parameters (null = empty)
+YamlFields Params(const YamlReader& r, const ExpectationSpec& e,
+                  std::initializer_list<std::string_view> allowed) {
+  return YamlFields(r, e.params, e.kind, allowed, {}, e.line);
+}
+
 class WallStop final : public Monitor {
  public:
-  WallStop(const ExpectationSpec& e, const std::string& file, const backend::SimBackend& sim)
-      : spec_(e) {
-    const mjModel* m = sim.model();
+  struct Spec {
+    int line = 0;
+    std::string wall, point = "tcp";
+    double max_penetration_mm = 0.0, rest_within_mm = 50.0;
+  };
+  static Spec Parse(const YamlReader& r, const ExpectationSpec& e) {
+    const YamlFields f = Params(r, e, {"wall", "point", "max_penetration_mm", "rest_within_mm"});
+    Spec s;
+    s.line = e.line;
+    s.wall = r.Name(f.Require("wall"), "wall");
+    if (const YAML::Node* n = f.Find("point")) s.point = r.Name(*n, "point");
+    if (const YAML::Node* n = f.Find("max_penetration_mm"))
+      s.max_penetration_mm = r.NonNegative(*n, "max_penetration_mm");
+    if (const YAML::Node* n = f.Find("rest_within_mm")) s.rest_within_mm = r.NonNegative(*n, "rest_within_mm");
+    return s;
+  }
+  WallStop(const Spec& e, const MonitorContext& c) : spec_(e) {
+    const mjModel* m = c.sim.model();
     const std::string geom = "vwall_" + e.wall;
     const int g = mj_name2id(m, mjOBJ_GEOM, geom.c_str());
-    if (g < 0) throw InputError(file, e.line, "the cell has no wall geom '" + geom + "'");
-    const mjData* d = sim.data();
+    if (g < 0) throw InputError(c.file, e.line, "the cell has no wall geom '" + geom + "'");
+    const mjData* d = c.sim.data();
     point_ = {d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]};
     // the geom's local z axis points into the safe side
     normal_ = {d->geom_xmat[9 * g + 2], d->geom_xmat[9 * g + 5], d->geom_xmat[9 * g + 8]};
-    site_ = RequireSite(m, e.point, file, e.line);
+    site_ = RequireSite(m, e.point, c.file, e.line);
   }
   void Observe(const backend::SimBackend& sim) override {
     min_distance_ = std::min(min_distance_, normal_.dot(SitePos(sim.data(), site_) - point_));
@@ -63,24 +88,24 @@ class WallStop final : public Monitor {
     r.name = "wall_stop(" + spec_.wall + ")";
     r.unit = "mm";
     r.measured = std::max(0.0, -min_distance_) * 1e3;  // penetration
-    r.limit = spec_.limit;
+    r.limit = spec_.max_penetration_mm;
     const bool rest = speed < kRestSpeed;
-    const bool near = final_d * 1e3 <= spec_.limit2;
-    r.passed = r.measured <= spec_.limit && rest && near;
+    const bool near = final_d * 1e3 <= spec_.rest_within_mm;
+    r.passed = r.measured <= r.limit && rest && near;
     r.figures = {{"penetration_mm", r.measured},
                  {"min_distance_mm", min_distance_ * 1e3},
                  {"final_distance_mm", final_d * 1e3},
                  {"final_speed_mm_s", speed * 1e3},
-                 {"rest_within_mm", spec_.limit2}};
+                 {"rest_within_mm", spec_.rest_within_mm}};
     r.detail = spec_.point + " penetration " + Fmt(r.measured) + " mm, ends " +
                Fmt(final_d * 1e3) + " mm from the wall at " + Fmt(speed * 1e3) + " mm/s" +
-               (near ? "" : " (not within " + Fmt(spec_.limit2, 1) + " mm)") +
+               (near ? "" : " (not within " + Fmt(spec_.rest_within_mm, 1) + " mm)") +
                (rest ? "" : " (not at rest)");
     return r;
   }
 
  private:
-  ExpectationSpec spec_;
+  Spec spec_;
   Vector3d point_, normal_;
   int site_ = -1;
   double min_distance_ = std::numeric_limits<double>::infinity();
@@ -88,15 +113,28 @@ class WallStop final : public Monitor {
 
 class NoContact final : public Monitor {
  public:
-  NoContact(const ExpectationSpec& e, const std::string& file, const backend::SimBackend& sim)
-      : spec_(e), watched_(sim.model()->ngeom, 0) {
-    const mjModel* m = sim.model();
+  struct Spec {
+    int line = 0;
+    std::vector<std::string> geoms;
+  };
+  static Spec Parse(const YamlReader& r, const ExpectationSpec& e) {
+    const YamlFields f = Params(r, e, {"with"});
+    Spec s;
+    s.line = e.line;
+    if (const YAML::Node* w = f.Find("with")) {
+      if (!w->IsSequence()) r.Fail(*w, "no_contact 'with' must be a list of geom names");
+      for (const auto& g : *w) s.geoms.push_back(r.Name(g, "geom name"));
+    }
+    return s;
+  }
+  NoContact(const Spec& e, const MonitorContext& c) : watched_(c.sim.model()->ngeom, 0) {
+    const mjModel* m = c.sim.model();
     if (e.geoms.empty()) {
-      for (int g = 0; g < m->ngeom; ++g) watched_[g] = !sim.IsRobotGeom(g);
+      for (int g = 0; g < m->ngeom; ++g) watched_[g] = !c.sim.IsRobotGeom(g);
     } else {
       for (const auto& name : e.geoms) {
         const int g = mj_name2id(m, mjOBJ_GEOM, name.c_str());
-        if (g < 0) throw InputError(file, e.line, "the cell has no geom '" + name + "'");
+        if (g < 0) throw InputError(c.file, e.line, "the cell has no geom '" + name + "'");
         watched_[g] = 1;
       }
     }
@@ -134,7 +172,6 @@ class NoContact final : public Monitor {
   }
 
  private:
-  ExpectationSpec spec_;
   std::vector<char> watched_;
   long steps_ = 0;
   double deepest_ = 0.0;
@@ -161,8 +198,16 @@ struct JointTable {
 
 class JointRange final : public Monitor {
  public:
-  JointRange(const ExpectationSpec& e, const backend::SimBackend& sim)
-      : spec_(e), joints_(sim.model()) {}
+  struct Spec {
+    double max_excess_deg = 0.0;
+  };
+  static Spec Parse(const YamlReader& r, const ExpectationSpec& e) {
+    const YamlFields f = Params(r, e, {"max_excess_deg"});
+    Spec s;
+    if (const YAML::Node* n = f.Find("max_excess_deg")) s.max_excess_deg = r.NonNegative(*n, "max_excess_deg");
+    return s;
+  }
+  JointRange(const Spec& e, const MonitorContext& c) : spec_(e), joints_(c.sim.model()) {}
   void Observe(const backend::SimBackend& sim) override {
     for (int i = 0; i < kNumJoints; ++i) {
       const double q = sim.data()->qpos[joints_.qpos[i]];
@@ -179,7 +224,7 @@ class JointRange final : public Monitor {
     r.name = "joint_range";
     r.unit = "deg";
     r.measured = worst_ * kRadToDeg;
-    r.limit = spec_.limit;
+    r.limit = spec_.max_excess_deg;
     r.passed = r.measured <= r.limit;
     r.detail = worst_joint_ == 0 ? "every joint stayed inside its range"
                                  : "joint_" + std::to_string(worst_joint_) + " left its range by " +
@@ -188,7 +233,7 @@ class JointRange final : public Monitor {
   }
 
  private:
-  ExpectationSpec spec_;
+  Spec spec_;
   JointTable joints_;
   double worst_ = 0.0;
   int worst_joint_ = 0;
@@ -196,9 +241,21 @@ class JointRange final : public Monitor {
 
 class JointLimitStop final : public Monitor {
  public:
-  JointLimitStop(const ExpectationSpec& e, const backend::SimBackend& sim, double margin_rad)
-      : spec_(e), joints_(sim.model()) {
-    margin_ = spec_.limit >= 0 ? spec_.limit / kRadToDeg : margin_rad;
+  struct Spec {
+    int joint = 1;
+    std::string side;
+    double margin_deg = -1.0;  // < 0: the safety config's margin
+  };
+  static Spec Parse(const YamlReader& r, const ExpectationSpec& e) {
+    const YamlFields f = Params(r, e, {"joint", "side", "margin_deg"});
+    Spec s;
+    s.joint = r.Integer(f.Require("joint"), "joint", 1, kNumJoints);
+    s.side = r.OneOf(f.Require("side"), "side", {"lower", "upper"});
+    if (const YAML::Node* n = f.Find("margin_deg")) s.margin_deg = r.InRange(*n, "margin_deg", 0, 90);
+    return s;
+  }
+  JointLimitStop(const Spec& e, const MonitorContext& c) : spec_(e), joints_(c.sim.model()) {
+    margin_ = spec_.margin_deg >= 0 ? spec_.margin_deg / kRadToDeg : c.safety.joint_margin;
   }
   void Observe(const backend::SimBackend& sim) override {
     min_room_ = std::min(min_room_, Room(sim));
@@ -231,7 +288,7 @@ class JointLimitStop final : public Monitor {
     const double q = sim.data()->qpos[joints_.qpos[i]];
     return spec_.side == "upper" ? joints_.upper[i] - q : q - joints_.lower[i];
   }
-  ExpectationSpec spec_;
+  Spec spec_;
   JointTable joints_;
   double margin_ = 0.0;
   double min_room_ = std::numeric_limits<double>::infinity();
@@ -239,8 +296,16 @@ class JointLimitStop final : public Monitor {
 
 class TcpSpeedMax final : public Monitor {
  public:
-  TcpSpeedMax(const ExpectationSpec& e, const std::string& file, const backend::SimBackend& sim)
-      : spec_(e), site_(RequireSite(sim.model(), "tcp", file, e.line)) {}
+  struct Spec {
+    int line = 0;
+    double max_mm_s = 0.0;
+  };
+  static Spec Parse(const YamlReader& r, const ExpectationSpec& e) {
+    const YamlFields f = Params(r, e, {"max_mm_s"});
+    return {e.line, r.NonNegative(f.Require("max_mm_s"), "max_mm_s")};
+  }
+  TcpSpeedMax(const Spec& e, const MonitorContext& c)
+      : spec_(e), site_(RequireSite(c.sim.model(), "tcp", c.file, e.line)) {}
   void Observe(const backend::SimBackend& sim) override {
     max_ = std::max(max_, SiteLinearVelocity(sim.model(), sim.data(), site_).norm());
   }
@@ -250,23 +315,36 @@ class TcpSpeedMax final : public Monitor {
     r.name = "tcp_speed_max";
     r.unit = "mm/s";
     r.measured = max_ * 1e3;
-    r.limit = spec_.limit;
+    r.limit = spec_.max_mm_s;
     r.passed = r.measured <= r.limit;
     r.detail = "peak TCP speed " + Fmt(r.measured, 1) + " mm/s";
     return r;
   }
 
  private:
-  ExpectationSpec spec_;
+  Spec spec_;
   int site_;
   double max_ = 0.0;
 };
 
 class Moved final : public Monitor {
  public:
-  Moved(const ExpectationSpec& e, const std::string& file, const backend::SimBackend& sim)
-      : spec_(e), site_(RequireSite(sim.model(), e.point, file, e.line)) {
-    start_ = SitePos(sim.data(), site_);
+  struct Spec {
+    int line = 0;
+    std::string point = "tcp";
+    double min_mm = 0.0;
+  };
+  static Spec Parse(const YamlReader& r, const ExpectationSpec& e) {
+    const YamlFields f = Params(r, e, {"point", "min_mm"});
+    Spec s;
+    s.line = e.line;
+    if (const YAML::Node* n = f.Find("point")) s.point = r.Name(*n, "point");
+    s.min_mm = r.NonNegative(f.Require("min_mm"), "min_mm");
+    return s;
+  }
+  Moved(const Spec& e, const MonitorContext& c)
+      : spec_(e), site_(RequireSite(c.sim.model(), e.point, c.file, e.line)) {
+    start_ = SitePos(c.sim.data(), site_);
   }
   void Observe(const backend::SimBackend& sim) override {
     farthest_ = std::max(farthest_, (SitePos(sim.data(), site_) - start_).norm());
@@ -277,7 +355,7 @@ class Moved final : public Monitor {
     r.name = "moved(" + spec_.point + ")";
     r.unit = "mm";
     r.measured = d * 1e3;
-    r.limit = spec_.limit;
+    r.limit = spec_.min_mm;
     r.passed = r.measured >= r.limit;
     r.figures = {{"farthest_mm", farthest_ * 1e3}};
     r.detail = spec_.point + " ends " + Fmt(r.measured, 1) + " mm from its start";
@@ -285,7 +363,7 @@ class Moved final : public Monitor {
   }
 
  private:
-  ExpectationSpec spec_;
+  Spec spec_;
   int site_;
   Vector3d start_;
   double farthest_ = 0.0;
@@ -317,17 +395,48 @@ class PhysicsOk final : public Monitor {
   bool finite_ = true;
 };
 
+
+template <class M>
+void Validate(const ExpectationSpec& e, const std::string& file) {
+  (void)M::Parse(YamlReader(file), e);
+}
+
+template <class M>
+std::unique_ptr<Monitor> Make(const ExpectationSpec& e, const MonitorContext& c) {
+  return std::make_unique<M>(M::Parse(YamlReader(c.file), e), c);
+}
+
+// every expectation kind: add a monitor here
+struct Kind {
+  const char* name;
+  void (*validate)(const ExpectationSpec&, const std::string&);
+  std::unique_ptr<Monitor> (*make)(const ExpectationSpec&, const MonitorContext&);
+};
+const Kind kKinds[] = {
+    {"wall_stop", Validate<WallStop>, Make<WallStop>},
+    {"no_contact", Validate<NoContact>, Make<NoContact>},
+    {"joint_range", Validate<JointRange>, Make<JointRange>},
+    {"joint_limit_stop", Validate<JointLimitStop>, Make<JointLimitStop>},
+    {"tcp_speed_max", Validate<TcpSpeedMax>, Make<TcpSpeedMax>},
+    {"moved", Validate<Moved>, Make<Moved>},
+};
+
+const Kind& FindKind(const ExpectationSpec& e, const std::string& file) {
+  for (const Kind& k : kKinds)
+    if (e.kind == k.name) return k;
+  std::string known;
+  for (const Kind& k : kKinds) known += (known.empty() ? "" : ", ") + std::string(k.name);
+  throw InputError(file, e.line, "unknown expectation '" + e.kind + "' (known: " + known + ")");
+}
+
 }  // namespace
 
-std::unique_ptr<Monitor> MakeMonitor(const ExpectationSpec& e, const std::string& file,
-                                     const backend::SimBackend& sim, double joint_margin_rad) {
-  if (e.kind == "wall_stop") return std::make_unique<WallStop>(e, file, sim);
-  if (e.kind == "no_contact") return std::make_unique<NoContact>(e, file, sim);
-  if (e.kind == "joint_range") return std::make_unique<JointRange>(e, sim);
-  if (e.kind == "joint_limit_stop") return std::make_unique<JointLimitStop>(e, sim, joint_margin_rad);
-  if (e.kind == "tcp_speed_max") return std::make_unique<TcpSpeedMax>(e, file, sim);
-  if (e.kind == "moved") return std::make_unique<Moved>(e, file, sim);
-  throw InputError(file, e.line, "unknown expectation '" + e.kind + "'");
+void ValidateExpectation(const ExpectationSpec& e, const std::string& file) {
+  FindKind(e, file).validate(e, file);
+}
+
+std::unique_ptr<Monitor> MakeMonitor(const ExpectationSpec& e, const MonitorContext& c) {
+  return FindKind(e, c.file).make(e, c);
 }
 
 std::unique_ptr<Monitor> MakePhysicsMonitor() { return std::make_unique<PhysicsOk>(); }

@@ -3,16 +3,19 @@
 // site positions and velocities, contacts — never from the controller's own
 // kinematics, so a bug in the stack cannot hide itself.
 //
-// Kinds and units (ExpectationSpec fields):
-//   wall_stop        the point never crosses plane vwall_<wall> by more than `limit` mm
-//                    and ends at rest (< 1 mm/s) within `limit2` mm of it
-//   no_contact       no contact between a robot geom and `geoms` (all others if empty)
-//   joint_range      every joint stays inside its MJCF range (excess <= `limit` deg)
-//   joint_limit_stop joint `joint` ends at rest within `limit` deg inside its `side`
-//                    limit (default: the safety config's joint margin) and never beyond
-//   tcp_speed_max    the TCP's speed never exceeds `limit` mm/s
-//   moved            the point ends at least `limit` mm from where it started
-//   physics_ok       (always added) no MuJoCo warning, every qpos finite
+// Kinds, their parameters (units in the names) and what they demand:
+//   wall_stop {wall, point: tcp, max_penetration_mm: 0, rest_within_mm: 50}
+//       the point never crosses plane vwall_<wall> by more than max_penetration_mm and
+//       ends at rest (< 1 mm/s) within rest_within_mm of it
+//   no_contact {with: [geoms]}   no contact between a robot geom and those geoms
+//       (every non-robot geom when `with` is left out)
+//   joint_range {max_excess_deg: 0}   every joint stays inside its MJCF range
+//   joint_limit_stop {joint, side: lower|upper, margin_deg}   the joint ends at rest
+//       within margin_deg inside that limit (default: the safety config's joint
+//       margin) and never passes it
+//   tcp_speed_max {max_mm_s}   the TCP's speed never exceeds max_mm_s
+//   moved {point: tcp, min_mm}   the point ends at least min_mm from where it started
+//   physics_ok (always added)   no MuJoCo warning, every qpos finite
 
 #include <memory>
 #include <string>
@@ -20,6 +23,8 @@
 #include <vector>
 
 #include "backend/sim/sim_backend.h"
+#include "safety/safety_config.h"
+#include "stack/control_stack.h"
 #include "scenario/scenario_spec.h"
 
 namespace handjog::scenario {
@@ -34,20 +39,32 @@ struct ExpectationResult {
   std::vector<std::pair<std::string, double>> figures;  // more measured numbers
 };
 
+// What a monitor may look at when it is built.
+struct MonitorContext {
+  const backend::SimBackend& sim;
+  const safety::SafetyConfig& safety;
+  std::string file;   // the scenario file, for messages
+};
+
 class Monitor {
  public:
   virtual ~Monitor() = default;
   // Called after every physics step with the backend's ground truth.
   virtual void Observe(const backend::SimBackend& sim) = 0;
+  // Called after every control cycle with what the stack did (for timelines and
+  // counts; verdicts on motion come from Observe's ground truth).
+  virtual void ObserveCycle(TimeNs /*now*/, const stack::StepResult& /*step*/) {}
   // Called once at the end (state made consistent with mj_forward).
   virtual ExpectationResult Finish(const backend::SimBackend& sim) = 0;
 };
 
+// Checks an expectation's kind and parameters without a model (load time); throws
+// InputError naming the scenario file and line.
+void ValidateExpectation(const ExpectationSpec& spec, const std::string& file);
+
 // Builds the monitor for one expectation; throws InputError naming the scenario
 // file and line when the expectation names something the model lacks.
-// `joint_margin_rad` is the safety config's, the default for joint_limit_stop.
-std::unique_ptr<Monitor> MakeMonitor(const ExpectationSpec& spec, const std::string& file,
-                                     const backend::SimBackend& sim, double joint_margin_rad);
+std::unique_ptr<Monitor> MakeMonitor(const ExpectationSpec& spec, const MonitorContext& ctx);
 
 // The monitor every scenario has: physics warnings and finite state.
 std::unique_ptr<Monitor> MakePhysicsMonitor();

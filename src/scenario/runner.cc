@@ -103,8 +103,8 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
     throw InputError(spec.file, 0, e.what());
   }
   std::vector<std::unique_ptr<Monitor>> monitors;
-  for (const auto& e : spec.expect)
-    monitors.push_back(MakeMonitor(e, spec.file, *sim, config.safety.joint_margin));
+  const MonitorContext context{*sim, config.safety, spec.file};
+  for (const auto& e : spec.expect) monitors.push_back(MakeMonitor(e, context));
   monitors.push_back(MakePhysicsMonitor());
 
   std::unique_ptr<render::OffscreenRenderer> renderer;
@@ -144,6 +144,7 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
       const bool fresh = source.Poll(now, &frame);
       const stack::StepResult& r = stack.Step(now, fresh ? &frame : nullptr, sim->ReadState());
       sim->WriteCommand(r.command);
+      for (auto& m : monitors) m->ObserveCycle(now, r);
       ++cycles;
       if (r.engaged) ++engaged_cycles;
       for (int c = 0; c < kNumSafetyCodes; ++c)

@@ -5,21 +5,18 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "core/types.h"
 
 namespace handjog::scenario {
 
-// One expectation as written; `kind` selects the monitor (see monitors.h).
+// One expectation as written: its kind selects the monitor (monitors.h), which
+// reads its own parameters from `params`.
 struct ExpectationSpec {
   std::string kind;
   int line = 0;                      // where it was written, for messages
-  std::string wall;                  // wall_stop: vwall_<wall> geom of the cell
-  std::string point = "tcp";         // wall_stop, moved: a site of the model
-  std::vector<std::string> geoms;    // no_contact: obstacle geoms (empty = all non-robot)
-  int joint = 0;                     // joint_limit_stop: 1..6
-  std::string side;                  // joint_limit_stop: lower | upper
-  double limit = 0.0;                // the kind's main limit (units in monitors.h)
-  double limit2 = -1.0;              // the kind's second limit, < 0 = default
+  YAML::Node params;                 // the mapping under the kind (may be null)
 };
 
 struct RenderSpec {
