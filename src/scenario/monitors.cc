@@ -77,11 +77,11 @@ class WallStop final : public Monitor {
     normal_ = {d->geom_xmat[9 * g + 2], d->geom_xmat[9 * g + 5], d->geom_xmat[9 * g + 8]};
     site_ = RequireSite(m, e.point, c.file, e.line);
   }
-  void Observe(const backend::SimBackend& sim) override {
+  void OnPhysicsStep(const backend::SimBackend& sim) override {
     min_distance_ = std::min(min_distance_, normal_.dot(SitePos(sim.data(), site_) - point_));
   }
   ExpectationResult Finish(const backend::SimBackend& sim) override {
-    Observe(sim);
+    OnPhysicsStep(sim);
     const double final_d = normal_.dot(SitePos(sim.data(), site_) - point_);
     const double speed = SiteLinearVelocity(sim.model(), sim.data(), site_).norm();
     ExpectationResult r;
@@ -139,7 +139,7 @@ class NoContact final : public Monitor {
       }
     }
   }
-  void Observe(const backend::SimBackend& sim) override {
+  void OnPhysicsStep(const backend::SimBackend& sim) override {
     const mjData* d = sim.data();
     bool touching = false;
     for (int i = 0; i < d->ncon; ++i) {
@@ -208,7 +208,7 @@ class JointRange final : public Monitor {
     return s;
   }
   JointRange(const Spec& e, const MonitorContext& c) : spec_(e), joints_(c.sim.model()) {}
-  void Observe(const backend::SimBackend& sim) override {
+  void OnPhysicsStep(const backend::SimBackend& sim) override {
     for (int i = 0; i < kNumJoints; ++i) {
       const double q = sim.data()->qpos[joints_.qpos[i]];
       const double excess = std::max({0.0, q - joints_.upper[i], joints_.lower[i] - q});
@@ -219,7 +219,7 @@ class JointRange final : public Monitor {
     }
   }
   ExpectationResult Finish(const backend::SimBackend& sim) override {
-    Observe(sim);
+    OnPhysicsStep(sim);
     ExpectationResult r;
     r.name = "joint_range";
     r.unit = "deg";
@@ -257,11 +257,11 @@ class JointLimitStop final : public Monitor {
   JointLimitStop(const Spec& e, const MonitorContext& c) : spec_(e), joints_(c.sim.model()) {
     margin_ = spec_.margin_deg >= 0 ? spec_.margin_deg / kRadToDeg : c.safety.joint_margin;
   }
-  void Observe(const backend::SimBackend& sim) override {
+  void OnPhysicsStep(const backend::SimBackend& sim) override {
     min_room_ = std::min(min_room_, Room(sim));
   }
   ExpectationResult Finish(const backend::SimBackend& sim) override {
-    Observe(sim);
+    OnPhysicsStep(sim);
     const int i = spec_.joint - 1;
     const double room = Room(sim);
     const double speed = std::abs(sim.data()->qvel[joints_.dof[i]]);
@@ -306,11 +306,11 @@ class TcpSpeedMax final : public Monitor {
   }
   TcpSpeedMax(const Spec& e, const MonitorContext& c)
       : spec_(e), site_(RequireSite(c.sim.model(), "tcp", c.file, e.line)) {}
-  void Observe(const backend::SimBackend& sim) override {
+  void OnPhysicsStep(const backend::SimBackend& sim) override {
     max_ = std::max(max_, SiteLinearVelocity(sim.model(), sim.data(), site_).norm());
   }
   ExpectationResult Finish(const backend::SimBackend& sim) override {
-    Observe(sim);
+    OnPhysicsStep(sim);
     ExpectationResult r;
     r.name = "tcp_speed_max";
     r.unit = "mm/s";
@@ -346,7 +346,7 @@ class Moved final : public Monitor {
       : spec_(e), site_(RequireSite(c.sim.model(), e.point, c.file, e.line)) {
     start_ = SitePos(c.sim.data(), site_);
   }
-  void Observe(const backend::SimBackend& sim) override {
+  void OnPhysicsStep(const backend::SimBackend& sim) override {
     farthest_ = std::max(farthest_, (SitePos(sim.data(), site_) - start_).norm());
   }
   ExpectationResult Finish(const backend::SimBackend& sim) override {
@@ -371,13 +371,13 @@ class Moved final : public Monitor {
 
 class PhysicsOk final : public Monitor {
  public:
-  void Observe(const backend::SimBackend& sim) override {
+  void OnPhysicsStep(const backend::SimBackend& sim) override {
     const mjData* d = sim.data();
     for (int i = 0; i < sim.model()->nq; ++i)
       if (!std::isfinite(d->qpos[i])) finite_ = false;
   }
   ExpectationResult Finish(const backend::SimBackend& sim) override {
-    Observe(sim);
+    OnPhysicsStep(sim);
     ExpectationResult r;
     r.name = "physics_ok";
     r.unit = "warnings";

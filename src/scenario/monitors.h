@@ -24,6 +24,7 @@
 
 #include "backend/sim/sim_backend.h"
 #include "safety/safety_config.h"
+#include "scenario/closed_loop.h"
 #include "stack/control_stack.h"
 #include "scenario/scenario_spec.h"
 
@@ -46,14 +47,9 @@ struct MonitorContext {
   std::string file;   // the scenario file, for messages
 };
 
-class Monitor {
+// A monitor is a loop observer that ends with a verdict.
+class Monitor : public LoopObserver {
  public:
-  virtual ~Monitor() = default;
-  // Called after every physics step with the backend's ground truth.
-  virtual void Observe(const backend::SimBackend& sim) = 0;
-  // Called after every control cycle with what the stack did (for timelines and
-  // counts; verdicts on motion come from Observe's ground truth).
-  virtual void ObserveCycle(TimeNs /*now*/, const stack::StepResult& /*step*/) {}
   // Called once at the end (state made consistent with mj_forward).
   virtual ExpectationResult Finish(const backend::SimBackend& sim) = 0;
 };

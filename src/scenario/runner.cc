@@ -14,8 +14,8 @@
 #include "hand/trace_source.h"
 #include "kinematics/kinematics.h"
 #include "kinematics/robot_model.h"
-#include "render/image.h"
-#include "render/offscreen_renderer.h"
+#include "scenario/closed_loop.h"
+#include "scenario/frame_writer.h"
 #include "safety/safety_config.h"
 #include "stack/control_stack.h"
 
@@ -49,26 +49,6 @@ void CheckModelsAgree(const ScenarioSpec& spec, const kinematics::RobotModel& ro
     throw InputError(spec.file, 0,
                      "the URDF " + spec.robot + " and the MJCF " + spec.cell +
                          " disagree on the TCP position by " + std::to_string(err * 1e3) + " mm");
-}
-
-std::string FrameName(double t) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "frame_%08.3fs.png", t);
-  return buf;
-}
-
-render::OverlayText Overlay(const ScenarioSpec& spec, TimeNs now, const stack::StepResult& r) {
-  char t[64];
-  std::snprintf(t, sizeof(t), "%.3f s", NsToSeconds(now));
-  char scale[64];
-  std::snprintf(scale, sizeof(scale), "%.2f", r.speed_scale);
-  render::OverlayText o;
-  o.top_left = {"scenario\ntime\nmode\nstate\nspeed factor",
-                spec.name + "\n" + t + "\n" + stack::ModeName(r.mode) + "\n" +
-                    (r.engaged ? "ENGAGED" : "disengaged (clap to start)") + "\n" + scale};
-  o.top_right = {"safety", std::string(SafetyCodeName(r.status.worst))};
-  o.bottom_left = {"hands", r.gestures.tracking ? "tracked" : "not tracked"};
-  return o;
 }
 
 nlohmann::json ExpectationJson(const ExpectationResult& e) {
@@ -107,63 +87,24 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   for (const auto& e : spec.expect) monitors.push_back(MakeMonitor(e, context));
   monitors.push_back(MakePhysicsMonitor());
 
-  std::unique_ptr<render::OffscreenRenderer> renderer;
-  render::CameraSpec camera;
-  if (options.render && options.write && !spec.render.times_s.empty()) {
-    if (spec.render.camera != "free") {
-      if (mj_name2id(sim->model(), mjOBJ_CAMERA, spec.render.camera.c_str()) < 0)
-        throw InputError(spec.file, 0, "render camera '" + spec.render.camera + "' is not in " + spec.cell);
-      camera.fixed_camera = spec.render.camera;
-    }
-    renderer = std::make_unique<render::OffscreenRenderer>(sim->model(), spec.render.width,
-                                                           spec.render.height);
-  }
   const fs::path dir = fs::path(options.out_dir) / spec.name;
   if (options.write) fs::create_directories(dir);
+  std::unique_ptr<FrameWriter> frames;
+  if (options.render && options.write && !spec.render.times_s.empty())
+    frames = std::make_unique<FrameWriter>(spec, *sim, dir.string());
 
   // one simulated clock drives everything
   const double duration = spec.duration_s > 0.0 ? spec.duration_s : trace.duration_s;
   const TimeNs end = SecondsToNs(duration);
-  const TimeNs period = SecondsToNs(spec.control_period_s);
-  const TimeNs dt = sim->timestep();
   hand::TraceSource source(trace);
-  HandFrame frame;
-  stack.Start(sim->ReadState(), 0);
-  std::array<long, kNumSafetyCodes> code_cycles{};
-  long cycles = 0;
-  long engaged_cycles = 0;
-  std::vector<double> render_times = spec.render.times_s;
-  std::sort(render_times.begin(), render_times.end());
-  std::size_t next_render = 0;
+  std::vector<LoopObserver*> observers;
+  for (auto& m : monitors) observers.push_back(m.get());
+  if (frames) observers.push_back(frames.get());
+  const LoopStats stats = RunClosedLoop(stack, source, *sim, LoopLink{}, end,
+                                        SecondsToNs(spec.control_period_s), observers);
   ScenarioResult result;
   result.name = spec.name;
-  render::Image image;
-  TimeNs next_control = 0;
-  for (TimeNs now = 0; now <= end; now += dt) {
-    if (now >= next_control) {
-      const bool fresh = source.Poll(now, &frame);
-      const stack::StepResult& r = stack.Step(now, fresh ? &frame : nullptr, sim->ReadState());
-      sim->WriteCommand(r.command);
-      for (auto& m : monitors) m->ObserveCycle(now, r);
-      ++cycles;
-      if (r.engaged) ++engaged_cycles;
-      for (int c = 0; c < kNumSafetyCodes; ++c)
-        if (r.status.Has(static_cast<SafetyCode>(c))) ++code_cycles[c];
-      next_control += period;
-    }
-    while (renderer && next_render < render_times.size() &&
-           SecondsToNs(render_times[next_render]) <= now) {
-      renderer->Render(sim->model(), sim->mutable_data(), camera, Overlay(spec, now, stack.last()), &image);
-      const fs::path png = dir / FrameName(render_times[next_render]);
-      render::WritePng(png.string(), image);
-      result.frames.push_back(png.string());
-      ++next_render;
-    }
-    if (now == end) break;
-    sim->Step();
-    for (auto& m : monitors) m->Observe(*sim);
-  }
-  mj_forward(sim->model(), sim->mutable_data());
+  if (frames) result.frames = frames->frames();
 
   result.passed = true;
   for (auto& m : monitors) {
@@ -180,14 +121,14 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   j["passed"] = result.passed;
   j["sim_time_s"] = NsToSeconds(end);
   j["wall_time_s"] = wall_s;
-  j["control_cycles"] = cycles;
-  j["engaged_cycles"] = engaged_cycles;
-  j["physics_dt_s"] = NsToSeconds(dt);
+  j["control_cycles"] = stats.cycles;
+  j["engaged_cycles"] = stats.engaged_cycles;
+  j["physics_dt_s"] = NsToSeconds(sim->timestep());
   j["control_period_s"] = spec.control_period_s;
   j["expectations"] = nlohmann::json::array();
   for (const auto& e : result.expectations) j["expectations"].push_back(ExpectationJson(e));
   for (int c = 0; c < kNumSafetyCodes; ++c)
-    j["status_cycles"][std::string(SafetyCodeName(static_cast<SafetyCode>(c)))] = code_cycles[c];
+    j["status_cycles"][std::string(SafetyCodeName(static_cast<SafetyCode>(c)))] = stats.code_cycles[c];
   j["frames"] = nlohmann::json::array();
   for (const auto& f : result.frames) j["frames"].push_back(fs::path(f).filename().string());
   if (options.write) {
