@@ -17,6 +17,12 @@
     <global offwidth="1280" offheight="720"/>
   </visual>
 
+  <asset>
+    <!-- a plain gradient sky instead of black behind the cell -->
+    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.62 0.66 0.72"
+             rgb2="0.25 0.27 0.30" width="64" height="64"/>
+  </asset>
+
   <default>
     <default class="cell">
       <geom contype="1" conaffinity="1" condim="3" group="0" rgba="0.6 0.6 0.62 1"/>
@@ -31,9 +37,10 @@
            diffuse="0.7 0.7 0.7" castshadow="true"/>
     <light name="fill" directional="true" pos="0 0 3" dir="0 0 -1" diffuse="0.3 0.3 0.3"
            castshadow="false"/>
-    <!-- front-left-above, looking at the robot and the table -->
-    <camera name="overview" pos="2.2 1.8 1.7"
-            xyaxes="-0.6974 0.7167 0 -0.3124 -0.3039 0.9000"/>
+    <!-- front-right-above, looking at the robot and the table; the cabinet stays
+         behind the arm instead of in front of it -->
+    <camera name="overview" pos="1.55 -1.25 1.25" fovy="50"
+            xyaxes="0.7348 0.6783 0 -0.2881 0.3121 0.9053"/>
 
     <geom name="floor" class="cell" type="plane" size="3 3 0.05" rgba="0.45 0.45 0.45 1"/>
 
