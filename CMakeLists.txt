@@ -120,6 +120,11 @@ if(HANDJOG_BUILD_TESTS)
   handjog_tests(render      handjog::render)
   handjog_tests(scenario    handjog::scenario)
   handjog_tests(integration handjog::scenario)
+  if(TARGET integration_tests)
+    # the end-to-end tests run the real binary
+    target_compile_definitions(integration_tests PRIVATE HANDJOG_BINARY="$<TARGET_FILE:handjog>")
+    add_dependencies(integration_tests handjog)
+  endif()
 
   # every scenario file is a test of its own: the runner's exit code is the verdict
   file(GLOB _scenarios CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)

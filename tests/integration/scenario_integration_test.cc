@@ -1,0 +1,185 @@
+// End-to-end: the runner and the handjog binary on real scenario files. These prove
+// the checks can fail, that bad input gives exit 2 with one line naming file and
+// line, and that a scenario is bit-identical from run to run.
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "scenario/runner.h"
+#include "scenario/scenario_spec.h"
+
+namespace handjog::scenario {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kRoot = HANDJOG_SOURCE_DIR;
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+CommandResult Handjog(const std::string& args) {
+  const std::string cmd = std::string(HANDJOG_BINARY) + " " + args + " 2>&1";
+  CommandResult r;
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  while (std::fgets(buf, sizeof(buf), p)) r.output += buf;
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("handjog_it_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string WriteFile(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+const ExpectationResult* Find(const ScenarioResult& r, const std::string& name) {
+  for (const auto& e : r.expectations)
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+TEST(ScenarioIntegration, WallStopPassesOnGroundTruth) {
+  RunOptions o;
+  o.write = false;
+  const ScenarioResult r = RunScenario(LoadScenario(kRoot + "/scenarios/wall_stop.yaml"), o);
+  ASSERT_TRUE(r.passed);
+  const ExpectationResult* w = Find(r, "wall_stop(table)");
+  ASSERT_NE(w, nullptr);
+  EXPECT_LE(w->measured, 0.0);  // penetration, mm
+}
+
+TEST(ScenarioIntegration, RemovingTheWallFromTheSafetyConfigFailsTheCheck) {
+  RunOptions o;
+  o.write = false;
+  const ScenarioResult r =
+      RunScenario(LoadScenario(kRoot + "/tests/fixtures/wall_stop_unguarded.yaml"), o);
+  EXPECT_FALSE(r.passed);
+  const ExpectationResult* w = Find(r, "wall_stop(table)");
+  ASSERT_NE(w, nullptr);
+  EXPECT_FALSE(w->passed);
+  EXPECT_GT(w->measured, 1.0);  // the TCP went more than a millimetre through the wall
+}
+
+TEST(ScenarioIntegration, SameScenarioTwiceGivesBitIdenticalReports) {
+  const fs::path out = TempDir("determinism");
+  RunOptions o;
+  o.render = false;
+  o.out_dir = (out / "a").string();
+  ScenarioResult a = RunScenario(LoadScenario(kRoot + "/scenarios/wall_stop.yaml"), o);
+  o.out_dir = (out / "b").string();
+  ScenarioResult b = RunScenario(LoadScenario(kRoot + "/scenarios/wall_stop.yaml"), o);
+  a.report.erase("wall_time_s");
+  b.report.erase("wall_time_s");
+  EXPECT_EQ(a.report.dump(), b.report.dump());
+  EXPECT_GT(a.report["control_cycles"].get<long>(), 1000);
+}
+
+TEST(HandjogCli, WallStopExitsZeroAndWritesReportAndFrames) {
+  const fs::path out = TempDir("cli_pass");
+  const CommandResult r = Handjog("scenario " + kRoot + "/scenarios/wall_stop.yaml --out " + out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "wall_stop" / "report.json"));
+  EXPECT_TRUE(fs::exists(out / "wall_stop" / "frame_0005.000s.png")) << r.output;
+  EXPECT_NE(r.output.find("1 passed, 0 failed"), std::string::npos) << r.output;
+}
+
+TEST(HandjogCli, FailedExpectationExitsOne) {
+  const fs::path out = TempDir("cli_fail");
+  const CommandResult r =
+      Handjog("scenario " + kRoot + "/tests/fixtures/wall_stop_unguarded.yaml --no-render --out " +
+          out.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("FAIL wall_stop_unguarded"), std::string::npos) << r.output;
+}
+
+// bad input: exit 2, exactly one line, naming the file and the line
+void ExpectBadInput(const CommandResult& r, const std::string& expected_line) {
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(r.output, "handjog: " + expected_line + "\n");
+}
+
+TEST(HandjogCli, MalformedScenarioNamesFileAndLine) {
+  const fs::path d = TempDir("bad_scenario");
+  const std::string f = WriteFile(d / "bad.yaml",
+                                  "version: 1\n"
+                                  "trace: traces/wall_stop.yaml\n"
+                                  "start_pose_deg: [0, 0, 0, 0, 90]\n"
+                                  "expect:\n"
+                                  "  - moved: {min_mm: 1}\n");
+  ExpectBadInput(Handjog("scenario " + f), f + ":3: start_pose_deg must be a list of 6 numbers, not a list");
+}
+
+TEST(HandjogCli, UnknownExpectationNamesFileAndLine) {
+  const fs::path d = TempDir("bad_expect");
+  const std::string f = WriteFile(d / "bad.yaml",
+                                  "version: 1\n"
+                                  "trace: traces/wall_stop.yaml\n"
+                                  "expect:\n"
+                                  "  - moved: {min_mm: 1}\n"
+                                  "  - teleport: {}\n");
+  const CommandResult r = Handjog("scenario " + f);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.output.rfind("handjog: " + f + ":5: unknown expectation 'teleport'", 0), 0u) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+}
+
+TEST(HandjogCli, MissingTraceNamesFileAndLine) {
+  const fs::path d = TempDir("missing_trace");
+  const std::string f = WriteFile(d / "bad.yaml",
+                                  "version: 1\n"
+                                  "trace: traces/does_not_exist.yaml\n"
+                                  "expect:\n"
+                                  "  - moved: {min_mm: 1}\n");
+  const CommandResult r = Handjog("scenario " + f);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.output.rfind("handjog: " + f + ":2: file 'traces/does_not_exist.yaml' not found", 0), 0u)
+      << r.output;
+}
+
+TEST(HandjogCli, MalformedTraceNamesFileAndLine) {
+  const fs::path d = TempDir("bad_trace");
+  const std::string t = WriteFile(d / "t.yaml",
+                                  "version: 1\n"
+                                  "duration_s: 2\n"
+                                  "hands:\n"
+                                  "  left:\n"
+                                  "    start: {palm_mm: [0, 200]}\n");
+  ExpectBadInput(Handjog("trace expand " + t + " -o " + (d / "t.jsonl").string()),
+                 t + ":5: palm_mm must be a list of 3 numbers, not a list");
+  EXPECT_FALSE(fs::exists(d / "t.jsonl"));
+}
+
+TEST(HandjogCli, BadFlagIsOneLineExitTwo) {
+  const CommandResult r = Handjog("scenario --frobnicate x.yaml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+}
+
+TEST(HandjogCli, TraceExpandWritesOneFramePerLine) {
+  const fs::path d = TempDir("expand");
+  const CommandResult r =
+      Handjog("trace expand " + kRoot + "/traces/wall_stop.yaml -o " + (d / "w.jsonl").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(d / "w.jsonl");
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) ++n;
+  EXPECT_EQ(n, 1501);  // 7.5 s at 200 Hz, both ends
+}
+
+}  // namespace
+}  // namespace handjog::scenario
