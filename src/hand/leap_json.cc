@@ -78,7 +78,12 @@ void WriteTraceJsonl(const Trace& trace, std::ostream& out) {
   // timeVisible restarts whenever a hand reappears
   std::array<bool, 2> visible{};
   std::array<TimeNs, 2> since{};
-  for (const HandFrame& frame : trace.frames) {
+  std::size_t wire = 0;
+  for (std::size_t k = 0; k < trace.frames.size(); ++k) {
+    const HandFrame& frame = trace.frames[k];
+    // the messages only the wire carries, in their place
+    for (; wire < trace.wire_only.size() && trace.wire_only[wire].before <= k; ++wire)
+      out << trace.wire_only[wire].text << '\n';
     std::array<double, 2> time_visible{};
     for (int s = 0; s < 2; ++s) {
       if (!frame.hands[s].present) {
@@ -93,6 +98,7 @@ void WriteTraceJsonl(const Trace& trace, std::ostream& out) {
     }
     out << FrameToLeapJson(frame, trace.rate_hz, time_visible) << '\n';
   }
+  for (; wire < trace.wire_only.size(); ++wire) out << trace.wire_only[wire].text << '\n';
 }
 
 }  // namespace handjog::hand

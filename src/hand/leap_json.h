@@ -26,7 +26,8 @@ std::string FrameToLeapJson(const HandFrame& frame, double frame_rate_hz,
 
 // Writes every frame of `trace` as one Leap v6 frame object per line ('\n' after
 // each), as the WebSocket service would send them: currentFrameRate = the trace's
-// rate, timeVisible = seconds since the hand's current visible spell began.
+// rate, timeVisible = seconds since the hand's current visible spell began. The
+// trace's wire_only messages are written in their places.
 void WriteTraceJsonl(const Trace& trace, std::ostream& out);
 
 }  // namespace handjog::hand

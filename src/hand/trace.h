@@ -14,16 +14,29 @@
 
 namespace handjog::hand {
 
-// An expanded trace: frames in time order at `rate_hz`, timestamps from 0.
+// A message that exists only on the wire: a frame a HandFrame cannot hold (three
+// hands, a cut-off line). It is sent before frames[before] (frames.size(): at the end).
+struct WireLine {
+  std::size_t before = 0;
+  std::string text;  // one Leap v6 message, no newline
+};
+
+// An expanded trace: frames in send order at `rate_hz`, timestamps from 0 (in time
+// order except where a reorder/duplicate artefact says otherwise), plus the messages
+// only the JSON form carries.
 struct Trace {
   std::string source;           // file it came from
   double rate_hz = 200.0;
   double duration_s = 0.0;
   std::vector<HandFrame> frames;
+  std::vector<WireLine> wire_only;  // sorted by `before`
 };
 
-// Loads and expands a trace file. `rate_hz` <= 0 uses the file's own rate (default
-// 200 Hz). Throws InputError("FILE:LINE: what is wrong") on any malformed content.
+// Loads a trace file: a scripted trace (YAML, expanded at `rate_hz`; <= 0 uses the
+// file's own rate, default 200 Hz) or, for a name ending in .jsonl, a recording
+// (leap_recording.h: frames the parser drops are left out, timestamps start at 0,
+// `rate_hz` is ignored). Throws InputError("FILE:LINE: what is wrong") on any
+// malformed content (a recording: only when it holds no frame at all).
 Trace LoadTraceFile(const std::string& path, double rate_hz = 0.0);
 
 // Same, from YAML text; `origin` names the source in error messages.

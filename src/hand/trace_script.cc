@@ -45,13 +45,15 @@ std::array<bool, 2> ParseHands(const Parser& p, const YAML::Node& n, const std::
                 (allow_both ? "left, right or both" : "left or right") + ")");
 }
 
-FingerType ParseFinger(const Parser& p, const YAML::Node& n) {
+FingerType ParseFinger(const Parser& p, const YAML::Node& n, bool allow_thumb = false) {
   const std::string s = p.Name(n, "finger");
+  if (s == "thumb" && allow_thumb) return FingerType::kThumb;
   if (s == "index") return FingerType::kIndex;
   if (s == "middle") return FingerType::kMiddle;
   if (s == "ring") return FingerType::kRing;
   if (s == "pinky") return FingerType::kPinky;
-  p.Fail(n, "unknown finger '" + s + "' (expected index, middle, ring or pinky)");
+  p.Fail(n, "unknown finger '" + s + "' (expected " +
+                (allow_thumb ? "thumb, " : "") + "index, middle, ring or pinky)");
 }
 
 void ParseHand(const Parser& p, const YAML::Node& node, int key_line, HandSide side,
@@ -102,12 +104,18 @@ void ParseHand(const Parser& p, const YAML::Node& node, int key_line, HandSide s
 void ParseEvent(const Parser& p, const YAML::Node& node, TraceScript* script) {
   const double duration = script->duration_s;
   const Fields f(p, node, "event",
-                 {"t", "until", "clap", "fist", "tap", "thumb_shift", "pinch", "lost"}, {"clap"});
+                 {"t", "until", "clap", "fist", "tap", "thumb_shift", "pinch", "lost", "jitter",
+                  "spikes", "ghost_finger", "nan", "absurd", "swap_hands", "duplicate",
+                  "reorder", "extra_hand", "malformed"},
+                 {"clap", "swap_hands", "duplicate", "reorder", "malformed"});
   const YAML::Node& tn = f.Require("t");
   const double t = TimeIn(p, tn, "event t", duration);
 
   // exactly one kind per event
-  constexpr std::string_view kKinds[] = {"clap", "fist", "tap", "thumb_shift", "pinch", "lost"};
+  constexpr std::string_view kKinds[] = {
+      "clap",   "fist",       "tap",       "thumb_shift", "pinch",      "lost",
+      "jitter", "spikes",     "ghost_finger", "nan",     "absurd",     "swap_hands",
+      "duplicate", "reorder", "extra_hand", "malformed"};
   std::string_view kind;
   const YAML::Node* value = nullptr;
   for (const std::string_view k : kKinds) {
@@ -121,7 +129,9 @@ void ParseEvent(const Parser& p, const YAML::Node& node, TraceScript* script) {
     value = n;
   }
   if (value == nullptr) {
-    p.Fail(f.line(), "event needs one of: clap, fist, tap, thumb_shift, pinch, lost");
+    p.Fail(f.line(),
+           "event needs one of: clap, fist, tap, thumb_shift, pinch, lost, jitter, spikes, "
+           "ghost_finger, nan, absurd, swap_hands, duplicate, reorder, extra_hand, malformed");
   }
   const YAML::Node* until = f.Find("until");
   const int line = LineOf(tn);
@@ -169,15 +179,83 @@ void ParseEvent(const Parser& p, const YAML::Node& node, TraceScript* script) {
     return;
   }
 
-  // the rest: a hand state held on [t, until)
+  // frame artefacts at one instant: the frame at or after t
+  if (kind == "duplicate" || kind == "reorder" || kind == "malformed") {
+    if (until != nullptr) p.Fail(*until, "'until' does not apply to " + std::string(kind));
+    (void)Fields(p, *value, std::string(kind), {}, {}, f.KeyLine(kind));
+    StateEvent e;
+    e.line = line;
+    e.kind = kind == "duplicate" ? EventKind::kDuplicate
+             : kind == "reorder" ? EventKind::kReorder
+                                 : EventKind::kMalformed;
+    e.start_ns = e.end_ns = SecondsToNs(t);
+    script->events.push_back(e);
+    return;
+  }
+
+  // artefacts with parameters, held on [t, until)
+  if (kind == "jitter" || kind == "spikes" || kind == "ghost_finger" || kind == "extra_hand" ||
+      kind == "swap_hands") {
+    StateEvent e;
+    e.line = line;
+    if (until == nullptr) p.Fail(f.line(), std::string(kind) + " needs 'until'");
+    const double u = TimeIn(p, *until, "until", duration);
+    if (!(u > t)) p.Fail(*until, "until " + Num(u) + " is not after t " + Num(t));
+    e.start_ns = SecondsToNs(t);
+    e.end_ns = SecondsToNs(u);
+    if (kind == "jitter") {
+      const Fields jf(p, *value, "jitter", {"hand", "sigma_mm"});
+      e.kind = EventKind::kJitter;
+      const YAML::Node& hn = jf.Require("hand");
+      e.hands = ParseHands(p, hn, "hand", true);
+      require_listed(e.hands, hn);
+      e.amount_mm = p.Positive(jf.Require("sigma_mm"), "sigma_mm");
+    } else if (kind == "spikes") {
+      const Fields sf(p, *value, "spikes", {"hand", "count", "magnitude_mm"});
+      e.kind = EventKind::kSpikes;
+      const YAML::Node& hn = sf.Require("hand");
+      e.hands = ParseHands(p, hn, "hand", true);
+      require_listed(e.hands, hn);
+      e.count = 1;
+      if (const YAML::Node* n = sf.Find("count")) e.count = p.Integer(*n, "count", 1, 100000);
+      e.amount_mm = 100.0;
+      if (const YAML::Node* n = sf.Find("magnitude_mm")) e.amount_mm = p.Positive(*n, "magnitude_mm");
+    } else if (kind == "ghost_finger") {
+      const Fields gf(p, *value, "ghost_finger", {"hand", "finger", "tip_mm"}, {}, f.KeyLine(kind));
+      e.kind = EventKind::kGhostFinger;
+      const YAML::Node& hn = gf.Require("hand");
+      e.hands = ParseHands(p, hn, "hand", false);
+      require_listed(e.hands, hn);
+      e.finger = ParseFinger(p, gf.Require("finger"), true);
+      e.point_mm = p.Vec3(gf.Require("tip_mm"), "tip_mm");
+    } else if (kind == "extra_hand") {
+      const Fields xf(p, *value, "extra_hand", {"palm_mm"}, {}, f.KeyLine(kind));
+      e.kind = EventKind::kExtraHand;
+      e.point_mm = p.Vec3(xf.Require("palm_mm"), "palm_mm");
+    } else {
+      (void)Fields(p, *value, "swap_hands", {}, {}, f.KeyLine(kind));
+      e.kind = EventKind::kSwapHands;
+    }
+    script->events.push_back(e);
+    return;
+  }
+
+  // the rest: a hand state held on [t, until) (nan and absurd: one frame without until)
   StateEvent e;
   e.line = line;
   if (kind == "fist") e.kind = EventKind::kFist;
   if (kind == "thumb_shift") e.kind = EventKind::kThumbShift;
   if (kind == "pinch") e.kind = EventKind::kPinch;
   if (kind == "lost") e.kind = EventKind::kLost;
+  if (kind == "nan") e.kind = EventKind::kNan;
+  if (kind == "absurd") e.kind = EventKind::kAbsurd;
   e.hands = ParseHands(p, *value, std::string(kind), true);
   require_listed(e.hands, *value);
+  if (until == nullptr && (kind == "nan" || kind == "absurd")) {
+    e.start_ns = e.end_ns = SecondsToNs(t);
+    script->events.push_back(e);
+    return;
+  }
   if (until == nullptr) p.Fail(f.line(), std::string(kind) + " needs 'until'");
   const double u = TimeIn(p, *until, "until", duration);
   if (!(u > t)) p.Fail(*until, "until " + Num(u) + " is not after t " + Num(t));

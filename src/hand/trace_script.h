@@ -45,15 +45,27 @@ struct Clap {
   int line = 0;
 };
 
-enum class EventKind : std::uint8_t { kFist, kTap, kThumbShift, kPinch, kLost };
+// Hand states (fist .. lost) and seeded sensor artefacts (jitter .. malformed); see
+// traces/README.md. kExtraHand and kMalformed cannot be held by a HandFrame: they
+// exist only on the wire (Trace::wire_only, the JSONL form).
+enum class EventKind : std::uint8_t {
+  kFist, kTap, kThumbShift, kPinch, kLost,
+  kJitter, kSpikes, kGhostFinger, kNan, kAbsurd, kSwapHands,
+  kDuplicate, kReorder, kExtraHand, kMalformed,
+};
 
-// A hand state held on [start_ns, end_ns) of the trace clock.
+// A hand state or artefact held on [start_ns, end_ns) of the trace clock. Frame
+// artefacts given at an instant (duplicate, reorder, malformed, and nan/absurd
+// without until) hold for the one frame at or after start_ns: end_ns = start_ns.
 struct StateEvent {
   EventKind kind = EventKind::kFist;
   std::array<bool, 2> hands{};  // indexed by HandSide
-  FingerType finger = FingerType::kIndex;  // kTap only
+  FingerType finger = FingerType::kIndex;  // kTap, kGhostFinger
   TimeNs start_ns = 0;
   TimeNs end_ns = 0;
+  double amount_mm = 0.0;       // kJitter: sigma; kSpikes: magnitude
+  int count = 0;                // kSpikes: spikes per hand
+  Vector3d point_mm = Vector3d::Zero();  // kGhostFinger: tip; kExtraHand: palm
   int line = 0;
 };
 

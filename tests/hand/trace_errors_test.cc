@@ -192,12 +192,15 @@ TEST(TraceErrorsTest, EventTimes) {
 TEST(TraceErrorsTest, EventKindsAndNames) {
   const std::string ev = kTwoHands;  // events from line 9
   EXPECT_EQ(ErrorOf(ev + "  - {t: 1.0}\n"),
-            "traces/x.yaml:9: event needs one of: clap, fist, tap, thumb_shift, pinch, lost");
+            "traces/x.yaml:9: event needs one of: clap, fist, tap, thumb_shift, pinch, lost, "
+            "jitter, spikes, ghost_finger, nan, absurd, swap_hands, duplicate, reorder, "
+            "extra_hand, malformed");
   EXPECT_EQ(ErrorOf(ev + "  - {t: 1.0, fist: left, pinch: left, until: 2}\n"),
             "traces/x.yaml:9: event has both 'fist' and 'pinch'; give one kind per event");
   EXPECT_EQ(ErrorOf(ev + "  - {t: 1.0, wave: left}\n"),
             "traces/x.yaml:9: unknown key 'wave' in event (expected one of: t, until, clap, "
-            "fist, tap, thumb_shift, pinch, lost)");
+            "fist, tap, thumb_shift, pinch, lost, jitter, spikes, ghost_finger, nan, absurd, "
+            "swap_hands, duplicate, reorder, extra_hand, malformed)");
   EXPECT_EQ(ErrorOf(ev + "  - {t: 1.0, fist: middle, until: 2}\n"),
             "traces/x.yaml:9: unknown hand 'middle' (expected left, right or both)");
   EXPECT_EQ(ErrorOf(ev + "  - {t: 1.0, fist: [left], until: 2}\n"),

@@ -1,0 +1,78 @@
+#include "hand/leap_recording.h"
+
+#include <algorithm>
+
+#include "config/yaml_reader.h"
+#include "core/errors.h"
+
+namespace handjog::hand {
+
+bool IsRecordingPath(const std::string& path) {
+  constexpr std::string_view kExt = ".jsonl";
+  return path.size() >= kExt.size() && path.compare(path.size() - kExt.size(), kExt.size(), kExt) == 0;
+}
+
+Recording ParseRecording(const std::string& text, const std::string& origin) {
+  Recording rec;
+  rec.trace.source = origin;
+  LeapFrameParser parser;
+  LeapFrame frame;
+  int line_no = 0;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    // one line, without its '\n' (and a '\r' before it)
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string_view line(text.data() + pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line.find_first_not_of(" \t") == std::string_view::npos) continue;
+    ++rec.lines;
+
+    const LeapParseResult r = parser.Parse(line, &frame);
+    switch (r.kind) {
+      case LeapMessageKind::kVersion: ++rec.version_messages; break;
+      case LeapMessageKind::kEvent: ++rec.event_messages; break;
+      case LeapMessageKind::kDropped:
+        ++rec.drops[static_cast<int>(r.drop)];
+        rec.dropped.push_back({line_no, r.drop, r.detail});
+        break;
+      case LeapMessageKind::kFrame:
+        rec.trace.frames.push_back(frame.frame);
+        rec.time_visible_s.push_back(frame.time_visible_s);
+        rec.frame_rate_hz.push_back(frame.frame_rate_hz);
+        break;
+    }
+  }
+  if (rec.trace.frames.empty()) {
+    std::string why = "no frame in the recording";
+    if (!rec.dropped.empty()) {
+      const DroppedLine& d = rec.dropped.front();
+      why += " (" + std::to_string(rec.dropped.size()) + " lines dropped; line " +
+             std::to_string(d.line) + ": " + LeapDropName(d.reason) + ": " + d.detail + ")";
+    }
+    throw InputError(origin, 0, why);
+  }
+
+  // timestamps from 0
+  rec.first_timestamp = rec.trace.frames.front().timestamp;
+  for (HandFrame& f : rec.trace.frames) f.timestamp -= rec.first_timestamp;
+  const std::size_t n = rec.trace.frames.size();
+  rec.trace.duration_s = NsToSeconds(rec.trace.frames.back().timestamp);
+  if (n >= 2 && rec.trace.duration_s > 0.0) {
+    rec.trace.rate_hz = static_cast<double>(n - 1) / rec.trace.duration_s;
+  } else {
+    std::vector<double> rates = rec.frame_rate_hz;
+    std::sort(rates.begin(), rates.end());
+    const double median = rates[rates.size() / 2];
+    rec.trace.rate_hz = median > 0.0 ? median : 200.0;
+  }
+  return rec;
+}
+
+Recording LoadRecordingFile(const std::string& path) {
+  return ParseRecording(config::ReadFile(path, "recording"), path);
+}
+
+}  // namespace handjog::hand
