@@ -23,3 +23,53 @@ speeds:
 singularity:
   sigma: 0.04            # damped least squares starts below this smallest singular value
   lambda: 0.05           # damping at the singularity itself
+  # the thesis' crosser: inside the band a joint keeps at least this speed until it is
+  # out (linear mode), so no joint rests at a singular angle. Joint 3 = -90 deg is the
+  # stretched arm (elbow), joint 5 = 0 the aligned wrist.
+  crossing:
+    enabled: true
+    joints:
+      - {joint: 3, angle_deg: -90, band_deg: 3, speed_radps: 0.4}
+      - {joint: 5, angle_deg: 0, band_deg: 3, speed_radps: 0.8}
+# Keep-out boxes are the obstacles of lab_cell.xml exactly (axis-aligned, m; a test
+# checks them against the MJCF geoms); the spheres below keep wall_stop_m + box
+# clearance away from them. Spheres: points of the robot (link 0 = base, 1..6 =
+# link_1..link_6 frames, all aligned with the base at q = 0; in link_6's frame x
+# points out of the flange, tool z = link_6 x, tool y = link_6 y).
+zones:
+  enabled: true
+  box_clearance_m: 0.010
+  boxes:
+    - {name: table,     min: [0.40, -0.40, 0.0],    max: [0.90, 0.40, 0.20]}
+    - {name: cabinet,   min: [-0.25, 0.55, 0.0],    max: [0.25, 0.95, 1.0]}
+    - {name: box,       min: [0.525, -0.025, 0.20], max: [0.575, 0.025, 0.25]}
+    - {name: back_wall, min: [-0.62, -1.2, 0.0],    max: [-0.58, 1.2, 2.0]}
+  spheres:
+    - {name: tcp,               link: 6, center: [0.16, 0, 0],      radius_m: 0.0}
+    - {name: fingertip_left,    link: 6, center: [0.1775, 0.042, 0],  radius_m: 0.013}
+    - {name: fingertip_right,   link: 6, center: [0.1775, -0.042, 0], radius_m: 0.013}
+    - {name: fingertips_closed, link: 6, center: [0.1775, 0, 0],      radius_m: 0.013}
+    - {name: gripper_housing,   link: 6, center: [0.04, 0, 0],        radius_m: 0.080}
+    - {name: flange,            link: 6, center: [0, 0, 0],           radius_m: 0.040}
+    - {name: wrist,             link: 5, center: [0, 0, 0],           radius_m: 0.060}
+    - {name: forearm,           link: 3, center: [0.19, 0, 0],        radius_m: 0.060}
+    - {name: elbow,             link: 3, center: [0, 0, 0],           radius_m: 0.070}
+# Self-collision: capsules covering each link's geoms (segment a-b in the link's
+# frame, radius); every pair on links at least two apart is checked each cycle.
+self_collision:
+  enabled: true
+  margin_m: 0.030        # approach speed ramps to zero across this band...
+  stop_m: 0.005          # ...reaching zero at this clearance
+  speed_mps: 0.25        # approach speed allowed at the band's outer edge
+  capsules:
+    - {name: link_1_column,   link: 1, a: [0, 0, 0.20],       b: [0, 0, 0.30],        radius_m: 0.125}
+    - {name: link_1_shoulder, link: 1, a: [0.07, -0.10, 0.352], b: [0.07, 0.10, 0.352], radius_m: 0.075}
+    - {name: link_2,          link: 2, a: [0, 0, 0.04],       b: [0, 0, 0.32],        radius_m: 0.079}
+    - {name: link_3,          link: 3, a: [-0.06, 0, 0],      b: [0.19, 0, 0],        radius_m: 0.055}
+    - {name: link_4,          link: 4, a: [0.01, 0, 0],       b: [0.09, 0, 0],        radius_m: 0.040}
+    - {name: link_5,          link: 5, a: [0, -0.02, 0],      b: [0, 0.02, 0],        radius_m: 0.045}
+    - {name: link_6,          link: 6, a: [-0.0075, 0, 0],    b: [-0.0075, 0, 0],     radius_m: 0.036}
+    - {name: gripper_base,    link: 6, a: [0.02, -0.06, 0],   b: [0.02, 0.06, 0],     radius_m: 0.041}
+    - {name: gripper_front,   link: 6, a: [0.06, -0.06, 0],   b: [0.06, 0.06, 0],     radius_m: 0.041}
+    - {name: finger_left,     link: 6, a: [0.08, 0.027, 0],   b: [0.1775, 0.027, 0],  radius_m: 0.030}
+    - {name: finger_right,    link: 6, a: [0.08, -0.027, 0],  b: [0.1775, -0.027, 0], radius_m: 0.030}

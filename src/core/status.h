@@ -15,13 +15,17 @@ enum class SafetyCode : std::uint8_t {
   kScaledForSpeed,       // Cartesian or joint speed cap scaled the command
   kScaledForAcceleration,  // the change of joint velocity was bounded
   kScaledForSingularity, // damped least squares near a singular configuration
+  kCrossingSingularity,  // joint 3 or 5 is being driven through its singular band
   kScaledForJointLimit,  // a joint approaches its position limit
-  kScaledForWall,        // outward motion toward a wall is ramped down
+  kScaledForWall,        // motion toward a wall or keep-out box is ramped down
+  kScaledForCollision,   // two robot links approach each other: ramped down
   kHaltJointLimit,       // a joint is at its limit margin: only releasing motion
-  kHaltWall,             // at a wall: only motion back or along it
+  kHaltWall,             // at a wall or keep-out box: only motion back or along it
+  kHaltCollision,        // two robot links at their stop clearance: only separating
   kHaltDisengaged,       // no motion requested (not engaged, hold)
   kHaltStaleInput,       // no fresh hand frame for too long
   kHaltInvalidInput,     // NaN / Inf / absurd input rejected
+  kHaltLinkLost,         // the robot link is down: hold; a fresh engage is needed
   kCount
 };
 
@@ -35,13 +39,17 @@ constexpr std::string_view SafetyCodeName(SafetyCode c) {
     case SafetyCode::kScaledForSpeed: return "scaled_for_speed";
     case SafetyCode::kScaledForAcceleration: return "scaled_for_acceleration";
     case SafetyCode::kScaledForSingularity: return "scaled_for_singularity";
+    case SafetyCode::kCrossingSingularity: return "crossing_singularity";
     case SafetyCode::kScaledForJointLimit: return "scaled_for_joint_limit";
     case SafetyCode::kScaledForWall: return "scaled_for_wall";
     case SafetyCode::kHaltJointLimit: return "halt_joint_limit";
+    case SafetyCode::kScaledForCollision: return "scaled_for_collision";
     case SafetyCode::kHaltWall: return "halt_wall";
+    case SafetyCode::kHaltCollision: return "halt_collision";
     case SafetyCode::kHaltDisengaged: return "halt_disengaged";
     case SafetyCode::kHaltStaleInput: return "halt_stale_input";
     case SafetyCode::kHaltInvalidInput: return "halt_invalid_input";
+    case SafetyCode::kHaltLinkLost: return "halt_link_lost";
     case SafetyCode::kCount: break;
   }
   return "unknown";

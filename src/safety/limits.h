@@ -42,4 +42,35 @@ double CommonSpeedScale(const Vector6d& qd, const Vector6d& limit) noexcept;
 double LimitAcceleration(const Vector6d& qd_prev, double accel, double dt,
                          Vector6d* qd) noexcept;
 
+// Largest approach speed (>= 0) toward an obstacle at clearance `distance` for the
+// joint-space constraints (zone spheres, self-collision): 0 at or inside `stop`, then
+// growing linearly by cap / margin per metre of room (so `cap` at the band's edge),
+// and never more than reaches `stop` within one cycle `dt`.
+double RampedApproachSpeed(double distance, double stop, double margin, double cap,
+                           double dt) noexcept;
+
+// Signed distance of p from an axis-aligned box (negative inside) and the unit
+// direction in which it grows fastest (outward; the nearest face's normal inside).
+double BoxDistance(const Vector3d& min, const Vector3d& max, const Vector3d& p,
+                   Vector3d* normal) noexcept;
+
+// Closest points of segments p0-p1 and q0-q1 (either may be degenerate); returns
+// their distance.
+double SegmentDistance(const Vector3d& p0, const Vector3d& p1, const Vector3d& q0,
+                       const Vector3d& q1, Vector3d* on_p, Vector3d* on_q) noexcept;
+
+// One linear constraint on the joint velocity: g . qd >= -allowed (allowed >= 0).
+struct JointConstraint {
+  Vector6d g = Vector6d::Zero();
+  double allowed = 0.0;
+};
+
+// Projects qd onto each violated constraint in turn (`passes` sweeps): the least
+// change that satisfies it, so motion along the obstacle stays free. Returns true
+// if qd changed.
+bool ProjectOntoConstraints(const JointConstraint* c, int n, int passes, Vector6d* qd) noexcept;
+
+// The largest common factor in [0, 1] by which qd satisfies every constraint.
+double ConstraintScale(const JointConstraint* c, int n, const Vector6d& qd) noexcept;
+
 }  // namespace handjog::safety

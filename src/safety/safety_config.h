@@ -9,14 +9,66 @@
 
 namespace handjog::safety {
 
+// Fixed capacities, so the cycle never allocates (checked at load time).
+inline constexpr std::size_t kMaxCapsules = 24;
+inline constexpr std::size_t kMaxSpheres = 16;
+inline constexpr std::size_t kMaxZones = 24;   // walls + keep-out boxes
+
 struct Wall {
   std::string name;
   Vector3d point = Vector3d::Zero();   // m, base frame, on the plane
   Vector3d normal = Vector3d::UnitZ(); // unit, pointing into the safe side
 };
 
+// A keep-out box around an obstacle: axis-aligned, base frame (m). The box is the
+// obstacle itself; the zone margins keep robot spheres away from it.
+struct KeepOutBox {
+  std::string name;
+  Vector3d min = Vector3d::Zero();
+  Vector3d max = Vector3d::Zero();
+};
+
+// A sphere of the robot that must stay out of every zone: centre fixed in the frame
+// of link `link` (0..5 = the frame after joint link+1, as kinematics::ChainFrames).
+struct ZoneSphere {
+  std::string name;
+  int link = 5;
+  Vector3d center = Vector3d::Zero();  // m, link frame
+  double radius = 0.0;                 // m
+};
+
+// A capsule of the robot's self-collision model: segment a-b in link `link`'s frame
+// (as ZoneSphere) swept by `radius`.
+struct Capsule {
+  std::string name;
+  int link = 0;
+  Vector3d a = Vector3d::Zero();
+  Vector3d b = Vector3d::Zero();
+  double radius = 0.0;
+};
+
+// A joint whose singular angle must be crossed, never rested in (control guide:
+// the thesis' "singularity crosser" for joints 3 and 5).
+struct CrossingJoint {
+  int joint = 4;              // 0..5
+  double angle = 0.0;         // rad, the singular angle
+  double band = 0.05;         // rad, half-width of the band around it
+  double speed = 0.8;         // rad/s, the least speed while inside the band
+};
+
 struct SafetyConfig {
   std::vector<Wall> walls;
+  std::vector<KeepOutBox> boxes;
+  std::vector<ZoneSphere> spheres;   // besides the TCP, which the Cartesian stage guards
+  bool zones_enabled = true;         // off only in test fixtures (proof checks can fail)
+  double box_clearance = 0.010;      // m: spheres keep this much more from keep-out boxes
+  std::vector<Capsule> capsules;
+  bool self_collision_enabled = true;
+  double self_margin = 0.030;        // m: approach speed ramps to zero across this band
+  double self_stop = 0.005;          // m: ...reaching zero at this clearance
+  double self_speed = 0.250;         // m/s: approach speed allowed at the band's edge
+  std::vector<CrossingJoint> crossings;
+  bool crossing_enabled = true;
   double wall_margin = 0.050;       // m: outward speed ramps to zero across this band
   double wall_stop = 0.002;         // m: the ramp reaches zero this far inside the wall
   double joint_margin = 0.10;       // rad: outward joint speed ramps to zero across this

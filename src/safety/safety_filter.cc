@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "safety/limits.h"
@@ -9,17 +10,37 @@
 namespace handjog::safety {
 namespace {
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// constraints whose clearance exceeds this are left out of the cycle (m)
+constexpr double kFarAway = 0.30;
+// a crossing reversed within this many cycles means the motion turns at the
+// singularity (the reach boundary): the band then acts as a limit
+constexpr long kTurnaroundCycles = 125;
+// m/s: approach speeds this small are rounding, not motion (after a projection)
+constexpr double kApproachTolerance = 1e-9;
+
 bool AllFinite(const Vector6d& v) noexcept { return v.allFinite(); }
+
+int Sign(double v) noexcept { return v > 1e-9 ? 1 : (v < -1e-9 ? -1 : 0); }
 
 }  // namespace
 
 void SafetyFilter::Configure(const kinematics::RobotModel& model, const SafetyConfig& config,
                              double period_s) {
   if (!(period_s > 0.0)) throw std::invalid_argument("control period must be positive");
+  if (config.capsules.size() > kMaxCapsules || config.spheres.size() > kMaxSpheres ||
+      config.walls.size() + config.boxes.size() > kMaxZones)
+    throw std::invalid_argument("safety config exceeds the filter's fixed capacities");
+  for (const CrossingJoint& c : config.crossings)
+    if (c.joint < 0 || c.joint >= kNumJoints || !(c.band > 0.0) || !(c.speed > 0.0))
+      throw std::invalid_argument("bad singularity crossing entry");
   model_ = model;
   config_ = config;
   period_s_ = period_s;
   joint_speed_limit_ = model_.max_velocity() * config_.joint_speed_scale;
+  for (const CrossingJoint& c : config.crossings)
+    if (c.speed > joint_speed_limit_[c.joint])
+      throw std::invalid_argument("singularity crossing speed exceeds the joint's speed limit");
   configured_ = true;
   RobotState zero;
   zero.position = Vector6d::Zero();
@@ -31,13 +52,27 @@ void SafetyFilter::Reset(const RobotState& state) noexcept {
   q_ref_ = state.position.cwiseMax(model_.lower()).cwiseMin(model_.upper());
   gripper_ref_ = state.gripper;
   qd_prev_.setZero();
+  cross_dir_.fill(0);
+  blocked_.fill(false);
+  last_exit_dir_.fill(0);
+  last_exit_cycle_.fill(0);
+  cycle_ = 0;
   kinematics::ComputeFrames(model_, q_ref_, &frames_);
+  BuildConstraints();
+}
+
+double SafetyFilter::Damping(double sigma) const noexcept {
+  if (!(sigma < config_.singularity_sigma)) return 0.0;
+  const double r = std::max(0.0, sigma) / config_.singularity_sigma;
+  return config_.singularity_lambda * std::sqrt(1.0 - r * r);
 }
 
 void SafetyFilter::Filter(const MotionRequest& request, double softener, TimeNs now,
                           JointCommand* command, StepStatus* status) noexcept {
+  ++cycle_;
   Vector6d qd = Vector6d::Zero();
   kinematics::ComputeFrames(model_, q_ref_, &frames_);
+  const int n = BuildConstraints();
 
   // input check: anything non-finite holds
   const bool finite = AllFinite(request.twist) && AllFinite(request.joint_velocity) &&
@@ -65,29 +100,42 @@ void SafetyFilter::Filter(const MotionRequest& request, double softener, TimeNs 
       }
       // walls on the TCP: only the excess approach speed is removed
       const Vector3d p = frames_.tcp.translation();
-      for (int pass = 0; pass < 2; ++pass) {
-        for (const Wall& wall : config_.walls) {
-          if (LimitTowardWall(wall, p, config_.wall_stop, config_.wall_margin,
-                              config_.cartesian_speed, period_s_, &v)) {
-            const bool halted = AllowedApproachSpeed(WallDistance(wall, p), config_.wall_stop,
-                                                     config_.wall_margin, config_.cartesian_speed,
-                                                     period_s_) == 0.0;
-            status->Raise(halted ? SafetyCode::kHaltWall : SafetyCode::kScaledForWall);
+      if (config_.zones_enabled) {
+        for (int pass = 0; pass < 2; ++pass) {
+          for (const Wall& wall : config_.walls) {
+            if (LimitTowardWall(wall, p, config_.wall_stop, config_.wall_margin,
+                                config_.cartesian_speed, period_s_, &v)) {
+              const bool halted = AllowedApproachSpeed(WallDistance(wall, p), config_.wall_stop,
+                                                       config_.wall_margin,
+                                                       config_.cartesian_speed, period_s_) == 0.0;
+              status->Raise(halted ? SafetyCode::kHaltWall : SafetyCode::kScaledForWall);
+            }
           }
         }
       }
       // damped least squares, damping growing as the smallest singular value falls
       const Matrix6d jac = kinematics::JacobianFromFrames(model_, frames_);
-      const double sigma = kinematics::MinSingularValue(jac);
-      double lambda = 0.0;
-      if (sigma < config_.singularity_sigma) {
-        const double r = sigma / config_.singularity_sigma;
-        lambda = config_.singularity_lambda * std::sqrt(1.0 - r * r);
-        status->Raise(SafetyCode::kScaledForSingularity);
-      }
+      const double lambda = Damping(kinematics::MinSingularValue(jac));
+      last_lambda_ = lambda;
+      if (lambda > 0.0) status->Raise(SafetyCode::kScaledForSingularity);
       Vector6d twist;
       twist << v, w;
       qd = kinematics::DampedLeastSquares(jac, twist, lambda);
+      Cross(jac, twist, lambda, &qd, status);
+      // zones and self-collision: the least change of qd that satisfies each, so
+      // motion along a wall or past a link stays free
+      for (int pass = 0; pass < 3; ++pass) {
+        for (int i = 0; i < n; ++i) {
+          const JointConstraint& c = constraints_[i];
+          const double gg = c.g.squaredNorm();
+          if (gg < 1e-12) continue;
+          const double deficit = -c.allowed - c.g.dot(qd);
+          if (deficit <= 0.0) continue;
+          qd += c.g * (deficit / gg);
+          status->Raise(constraint_self_[i] ? SafetyCode::kScaledForCollision
+                                            : SafetyCode::kScaledForWall);
+        }
+      }
     } else {
       qd = request.joint_velocity * soft;
     }
@@ -131,7 +179,128 @@ void SafetyFilter::Filter(const MotionRequest& request, double softener, TimeNs 
   if (status->raised == 0) status->Raise(SafetyCode::kOk);
 }
 
+void SafetyFilter::Cross(const Matrix6d& jac, const Vector6d& twist, double lambda,
+                         Vector6d* qd, StepStatus* status) noexcept {
+  if (!config_.crossing_enabled) return;
+  Matrix6d rest = jac;
+  Vector6d forced = Vector6d::Zero();
+  bool any = false;
+  for (const CrossingJoint& c : config_.crossings) {
+    const int k = c.joint;
+    const double off = q_ref_[k] - c.angle;
+    const double v = (*qd)[k];
+    if (std::abs(off) < c.band) {
+      // inside the band: keep going at no less than the crossing speed until out
+      if (cross_dir_[k] == 0) {
+        int dir = Sign(v);
+        if (dir == 0) dir = Sign(qd_prev_[k]);
+        if (dir == 0 || blocked_[k]) dir = off >= 0.0 ? 1 : -1;  // out the near side
+        cross_dir_[k] = dir;
+      }
+      const int dir = cross_dir_[k];
+      forced[k] = dir * std::max(c.speed, dir * v);
+      rest.col(k).setZero();
+      any = true;
+      continue;
+    }
+    if (cross_dir_[k] != 0) {  // just left the band
+      last_exit_dir_[k] = cross_dir_[k];
+      last_exit_cycle_[k] = cycle_;
+      cross_dir_[k] = 0;
+    }
+    const int into = off > 0.0 ? -Sign(v) : Sign(v);  // +1: heading into the band
+    if (into > 0 && last_exit_dir_[k] != 0 && Sign(v) == -last_exit_dir_[k] &&
+        cycle_ - last_exit_cycle_[k] < kTurnaroundCycles)
+      blocked_[k] = true;
+    if (into < 0) blocked_[k] = false;
+    if (blocked_[k] && into > 0) {
+      // the motion turns here: stop at the band's edge like at a joint limit
+      const double allowed = AllowedJointApproach(std::abs(off), c.band, c.band,
+                                                  joint_speed_limit_[k], period_s_);
+      if (std::abs(v) > allowed) {
+        (*qd)[k] = std::copysign(allowed, v);
+        status->Raise(SafetyCode::kScaledForSingularity);
+      }
+    }
+  }
+  if (!any) return;
+  // the other joints keep the requested twist as well as they can
+  const Vector6d residual = twist - jac * forced;
+  *qd = kinematics::DampedLeastSquares(rest, residual,
+                                       std::max(lambda, config_.singularity_lambda)) +
+        forced;
+  status->Raise(SafetyCode::kCrossingSingularity);
+}
+
+void SafetyFilter::AddConstraint(const Vector6d& g, double allowed, bool self) noexcept {
+  if (num_constraints_ >= kMaxConstraints) return;
+  constraints_[num_constraints_].g = g;
+  constraints_[num_constraints_].allowed = allowed;
+  constraint_self_[num_constraints_] = self;
+  ++num_constraints_;
+}
+
+int SafetyFilter::BuildConstraints() noexcept {
+  num_constraints_ = 0;
+  zone_clearance_ = kInf;
+  self_clearance_ = kInf;
+  auto frame = [this](int link) -> Isometry3d {
+    return link < 0 ? Isometry3d::Identity() : frames_.joint[link];
+  };
+  // clearances are measured even with a stage off (tests and overlays see them)
+  {
+    for (const ZoneSphere& s : config_.spheres) {
+      const Vector3d p = frame(s.link) * s.center;
+      const Eigen::Matrix<double, 3, 6> jp = kinematics::PointJacobian(model_, frames_, s.link, p);
+      auto add = [&](double d, const Vector3d& normal) {
+        zone_clearance_ = std::min(zone_clearance_, d);
+        if (d > kFarAway || !config_.zones_enabled) return;
+        const double allowed = RampedApproachSpeed(d, config_.wall_stop, config_.wall_margin,
+                                                   config_.cartesian_speed, period_s_);
+        AddConstraint(jp.transpose() * normal, allowed, false);
+      };
+      for (const Wall& w : config_.walls) add(WallDistance(w, p) - s.radius, w.normal);
+      for (const KeepOutBox& b : config_.boxes) {
+        Vector3d normal;
+        const double d = BoxDistance(b.min, b.max, p, &normal) - s.radius - config_.box_clearance;
+        add(d, normal);
+      }
+    }
+  }
+  {
+    const int nc = static_cast<int>(config_.capsules.size());
+    for (int i = 0; i < nc; ++i) {
+      const Capsule& a = config_.capsules[i];
+      const Isometry3d fa = frame(a.link);
+      const Vector3d a0 = fa * a.a, a1 = fa * a.b;
+      for (int j = i + 1; j < nc; ++j) {
+        const Capsule& b = config_.capsules[j];
+        if (std::abs(a.link - b.link) < 2) continue;  // same or adjacent links
+        const Isometry3d fb = frame(b.link);
+        Vector3d pa, pb;
+        const double dist = SegmentDistance(a0, a1, fb * b.a, fb * b.b, &pa, &pb);
+        const double d = dist - a.radius - b.radius;
+        self_clearance_ = std::min(self_clearance_, d);
+        if (d > kFarAway || dist < 1e-9 || !config_.self_collision_enabled) continue;
+        const Vector3d normal = (pa - pb) / dist;  // from b toward a
+        const Eigen::Matrix<double, 3, 6> ja = kinematics::PointJacobian(model_, frames_, a.link, pa);
+        const Eigen::Matrix<double, 3, 6> jb = kinematics::PointJacobian(model_, frames_, b.link, pb);
+        const double allowed = RampedApproachSpeed(d, config_.self_stop, config_.self_margin,
+                                                   config_.self_speed, period_s_);
+        AddConstraint((ja - jb).transpose() * normal, allowed, true);
+      }
+    }
+  }
+  return num_constraints_;
+}
+
 void SafetyFilter::LimitJoints(Vector6d* qd, StepStatus* status) const noexcept {
+  // speed limits first: one common factor keeps the direction of motion
+  const double s = CommonSpeedScale(*qd, joint_speed_limit_);
+  if (s < 1.0) {
+    *qd *= s;
+    status->Raise(SafetyCode::kScaledForSpeed);
+  }
   // position limits: per joint, only the approach toward a limit is ramped down
   for (int i = 0; i < kNumJoints; ++i) {
     const double v = (*qd)[i];
@@ -144,12 +313,6 @@ void SafetyFilter::LimitJoints(Vector6d* qd, StepStatus* status) const noexcept 
       status->Raise(allowed == 0.0 ? SafetyCode::kHaltJointLimit
                                    : SafetyCode::kScaledForJointLimit);
     }
-  }
-  // speed limits: one common factor keeps the direction of motion
-  const double s = CommonSpeedScale(*qd, joint_speed_limit_);
-  if (s < 1.0) {
-    *qd *= s;
-    status->Raise(SafetyCode::kScaledForSpeed);
   }
 }
 
@@ -165,16 +328,34 @@ void SafetyFilter::RecheckCartesian(Vector6d* qd, StepStatus* status) const noex
     status->Raise(SafetyCode::kScaledForSpeed);
   }
   const double speed_scale = scale;
-  for (const Wall& wall : config_.walls) {
-    const double toward = -wall.normal.dot(v) * scale;
-    if (toward <= 0.0) continue;
-    const double allowed = AllowedApproachSpeed(WallDistance(wall, p), config_.wall_stop,
-                                                config_.wall_margin, config_.cartesian_speed,
-                                                period_s_);
-    if (toward > allowed) scale *= allowed / toward;
+  if (config_.zones_enabled) {
+    for (const Wall& wall : config_.walls) {
+      const double toward = -wall.normal.dot(v) * scale;
+      if (toward <= 0.0) continue;
+      const double allowed = AllowedApproachSpeed(WallDistance(wall, p), config_.wall_stop,
+                                                  config_.wall_margin, config_.cartesian_speed,
+                                                  period_s_);
+      if (toward > allowed) scale *= allowed / toward;
+    }
   }
-  if (scale < speed_scale)
-    status->Raise(scale == 0.0 ? SafetyCode::kHaltWall : SafetyCode::kScaledForWall);
+  // every zone and self-collision constraint, by the same common factor
+  double zone_scale = scale, self_scale = scale;
+  for (int i = 0; i < num_constraints_; ++i) {
+    const JointConstraint& c = constraints_[i];
+    const double current = std::min(zone_scale, self_scale);
+    const double approach = -c.g.dot(*qd) * current;
+    if (approach <= c.allowed + kApproachTolerance) continue;
+    const double f = c.allowed / approach;
+    if (constraint_self_[i])
+      self_scale = std::min(self_scale, current * f);
+    else
+      zone_scale = std::min(zone_scale, current * f);
+  }
+  if (zone_scale < speed_scale)
+    status->Raise(zone_scale <= 0.0 ? SafetyCode::kHaltWall : SafetyCode::kScaledForWall);
+  if (self_scale < speed_scale)
+    status->Raise(self_scale <= 0.0 ? SafetyCode::kHaltCollision : SafetyCode::kScaledForCollision);
+  scale = std::max(0.0, std::min(zone_scale, self_scale));
   if (scale < 1.0) *qd *= scale;
 }
 

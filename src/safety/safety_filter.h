@@ -2,16 +2,23 @@
 // SafetyFilter: every limit between a MotionRequest and the JointCommand sent to the
 // robot, as a chain of small stages (each pure, each raising its status code):
 //   input check -> softener -> Cartesian speed cap -> walls (TCP, with one-cycle
-//   prediction) -> damped least squares IK -> joint position limits -> common joint
-//   speed scale -> acceleration bound -> final Cartesian re-check (walls win over
-//   smoothness) -> integration to a position reference.
+//   prediction) -> damped least squares IK (damping grows near a singularity) ->
+//   singularity crossing (joints 3 and 5 never rest in their singular band) ->
+//   zones (robot spheres vs walls and keep-out boxes) and self-collision (capsules
+//   of non-adjacent links), projected so that sliding stays free -> joint position
+//   limits -> common joint speed scale -> acceleration bound -> final re-check of
+//   the Cartesian cap, walls, zones and self-collision by one common factor (safety
+//   wins over smoothness) -> integration to a position reference.
 // The filter always produces a command, "hold" when nothing else is safe.
 // Configure may allocate and throw; Filter is noexcept and allocation-free.
+
+#include <array>
 
 #include "core/motion.h"
 #include "core/status.h"
 #include "kinematics/kinematics.h"
 #include "kinematics/robot_model.h"
+#include "safety/limits.h"
 #include "safety/safety_config.h"
 
 namespace handjog::safety {
@@ -38,11 +45,28 @@ class SafetyFilter {
   // The TCP position of the reference (m, base frame), from the last cycle.
   Vector3d tcp_position() const { return frames_.tcp.translation(); }
   bool configured() const { return configured_; }
+  // Smallest clearance (m) of the last cycle between zone spheres and walls/boxes,
+  // and between self-collision capsules (+inf when there are none).
+  double zone_clearance() const { return zone_clearance_; }
+  double self_clearance() const { return self_clearance_; }
+  // The DLS damping used in the last twist cycle.
+  double last_lambda() const { return last_lambda_; }
 
+  // The pieces of the chain, public so that tests can check each stage alone.
+  // Damping for the smallest singular value sigma: 0 above singularity_sigma, then
+  // lambda_max * sqrt(1 - (sigma / sigma0)^2).
+  double Damping(double sigma) const noexcept;
+  // Builds the zone and self-collision constraints at the current reference;
+  // returns how many.
+  int BuildConstraints() noexcept;
+  const JointConstraint* constraints() const { return constraints_.data(); }
  private:
   // Joint-space stages shared by twist and joint requests.
   void LimitJoints(Vector6d* qd, StepStatus* status) const noexcept;
   void RecheckCartesian(Vector6d* qd, StepStatus* status) const noexcept;
+  void Cross(const Matrix6d& jac, const Vector6d& twist, double lambda, Vector6d* qd,
+             StepStatus* status) noexcept;
+  void AddConstraint(const Vector6d& g, double allowed, bool self) noexcept;
 
   kinematics::RobotModel model_;
   SafetyConfig config_;
@@ -53,6 +77,19 @@ class SafetyFilter {
   double gripper_ref_ = 0.0;
   kinematics::ChainFrames frames_{};
   bool configured_ = false;
+  static constexpr int kMaxConstraints =
+      static_cast<int>(kMaxSpheres * kMaxZones + kMaxCapsules * kMaxCapsules / 2);
+  std::array<JointConstraint, kMaxConstraints> constraints_{};
+  std::array<bool, kMaxConstraints> constraint_self_{};
+  int num_constraints_ = 0;
+  std::array<int, kNumJoints> cross_dir_{};   // direction of a crossing under way (0: none)
+  std::array<bool, kNumJoints> blocked_{};    // turnaround: the band acts as a limit
+  std::array<int, kNumJoints> last_exit_dir_{};
+  std::array<long, kNumJoints> last_exit_cycle_{};
+  long cycle_ = 0;
+  double zone_clearance_ = 0.0;
+  double self_clearance_ = 0.0;
+  double last_lambda_ = 0.0;
 };
 
 }  // namespace handjog::safety

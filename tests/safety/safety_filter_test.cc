@@ -1,0 +1,281 @@
+// The SafetyFilter's stages one at a time, with exact numbers where the stage is
+// linear (MoveIt Servo style), and every stage's status code.
+
+#include "safety/safety_filter.h"
+
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "kinematics/kinematics.h"
+#include "safety/limits.h"
+
+namespace handjog::safety {
+namespace {
+
+constexpr double kPeriod = 0.004;
+constexpr double kDeg = M_PI / 180.0;
+
+kinematics::RobotModel Robot() {
+  return kinematics::RobotModel::FromUrdfFile(std::string(HANDJOG_SOURCE_DIR) +
+                                              "/models/irb140.urdf");
+}
+
+SafetyConfig Cell() {
+  return LoadSafetyConfig(std::string(HANDJOG_SOURCE_DIR) + "/models/cell_safety.yaml");
+}
+
+Vector6d Deg(double a, double b, double c, double d, double e, double f) {
+  return (Vector6d() << a, b, c, d, e, f).finished() * kDeg;
+}
+
+struct Fixture {
+  explicit Fixture(SafetyConfig c, const Vector6d& q) {
+    filter.Configure(Robot(), c, kPeriod);
+    RobotState s;
+    s.position = q;
+    filter.Reset(s);
+  }
+  StepStatus Step(const MotionRequest& r, double soft = 1.0) {
+    StepStatus st;
+    filter.Filter(r, soft, 0, &cmd, &st);
+    return st;
+  }
+  SafetyFilter filter;
+  JointCommand cmd;
+};
+
+MotionRequest JointJog(int joint, double v) {
+  MotionRequest r;
+  r.kind = MotionKind::kJointVelocity;
+  r.joint_velocity[joint] = v;
+  return r;
+}
+
+MotionRequest Twist(double vx, double vy, double vz) {
+  MotionRequest r;
+  r.kind = MotionKind::kTwist;
+  r.twist << vx, vy, vz, 0, 0, 0;
+  return r;
+}
+
+// no acceleration bound, so one cycle shows a stage's own effect
+SafetyConfig Unsmoothed() {
+  SafetyConfig c = Cell();
+  c.joint_accel = 1000.0;
+  return c;
+}
+
+TEST(SafetyFilter, OneJogStepMovesTheJointByVelocityTimesPeriod) {
+  Fixture f(Unsmoothed(), Deg(0, 0, 0, 0, 90, 0));
+  const Vector6d q0 = f.filter.reference();
+  const StepStatus st = f.Step(JointJog(0, 0.1));
+  EXPECT_DOUBLE_EQ(f.cmd.velocity[0], 0.1);
+  EXPECT_DOUBLE_EQ(f.filter.reference()[0] - q0[0], 0.1 * kPeriod);
+  EXPECT_EQ(f.cmd.position, q0);  // the command starts at this cycle's reference
+  EXPECT_EQ(st.worst, SafetyCode::kOk);
+}
+
+TEST(SafetyFilter, SoftenerScalesAndReports) {
+  Fixture f(Unsmoothed(), Deg(0, 0, 0, 0, 90, 0));
+  const StepStatus st = f.Step(JointJog(0, 0.1), 0.25);
+  EXPECT_DOUBLE_EQ(f.cmd.velocity[0], 0.025);
+  EXPECT_TRUE(st.Has(SafetyCode::kSoftening));
+}
+
+TEST(SafetyFilter, AccelerationBoundIsOneCommonFactor) {
+  Fixture f(Cell(), Deg(0, 0, 0, 0, 90, 0));
+  MotionRequest r;
+  r.kind = MotionKind::kJointVelocity;
+  r.joint_velocity << 0.2, 0.1, 0, 0, 0, 0;
+  const StepStatus st = f.Step(r);
+  // 8 rad/s^2 * 4 ms = 0.032 rad/s on joint 1, joint 2 in proportion
+  EXPECT_DOUBLE_EQ(f.cmd.velocity[0], 0.032);
+  EXPECT_DOUBLE_EQ(f.cmd.velocity[1], 0.016);
+  EXPECT_TRUE(st.Has(SafetyCode::kScaledForAcceleration));
+}
+
+// the joint-space stages alone: no zones, no TCP cap
+SafetyConfig JointStagesOnly() {
+  SafetyConfig c = Unsmoothed();
+  c.zones_enabled = false;
+  c.self_collision_enabled = false;
+  c.cartesian_speed = 2.5;
+  c.joint_accel = 1e5;
+  return c;
+}
+
+TEST(SafetyFilter, JointSpeedsShareOneScaleFactor) {
+  Fixture f(JointStagesOnly(), Deg(0, 0, 0, 0, 90, 0));
+  MotionRequest r;
+  r.kind = MotionKind::kJointVelocity;
+  r.joint_velocity << 0, 0, 0, 0, 0, 20.0;   // joint 6 limit 450 deg/s
+  r.joint_velocity[3] = 10.0;                // joint 4 limit 360 deg/s
+  const StepStatus st = f.Step(r);
+  const double s = 450.0 * kDeg / 20.0;      // joint 6 is the worst: 7.854 / 20
+  EXPECT_NEAR(f.cmd.velocity[5], 20.0 * s, 1e-9);
+  EXPECT_NEAR(f.cmd.velocity[3], 10.0 * s, 1e-9);  // same factor: direction kept
+  EXPECT_TRUE(st.Has(SafetyCode::kScaledForSpeed));
+}
+
+TEST(SafetyFilter, JointLimitAllowsOnlyReleasingMotion) {
+  const kinematics::RobotModel robot = Robot();
+  Vector6d q = Deg(30, 0, 0, 0, 60, 0);
+  q[0] = robot.upper()[0] - 0.01;  // at the stop band of joint 1
+  Fixture f(JointStagesOnly(), q);
+  StepStatus st = f.Step(JointJog(0, 0.5));
+  EXPECT_DOUBLE_EQ(f.cmd.velocity[0], 0.0);
+  EXPECT_TRUE(st.Has(SafetyCode::kHaltJointLimit));
+  st = f.Step(JointJog(0, -0.5));
+  EXPECT_NEAR(f.cmd.velocity[0], -0.5, 1e-9);
+  EXPECT_FALSE(st.Has(SafetyCode::kHaltJointLimit));
+  // 0.045 rad into the 0.1 rad margin: the ramp allows 45 % of the joint's speed limit
+  q[0] = robot.upper()[0] - 0.01 - 0.045;
+  Fixture g(JointStagesOnly(), q);
+  st = g.Step(JointJog(0, 10.0));
+  EXPECT_NEAR(g.cmd.velocity[0], robot.max_velocity()[0] * 0.45, 1e-9);
+  EXPECT_TRUE(st.Has(SafetyCode::kScaledForJointLimit));
+}
+
+TEST(SafetyFilter, NonFiniteInputHoldsWithAStatus) {
+  Fixture f(Unsmoothed(), Deg(0, 0, 0, 0, 90, 0));
+  f.Step(JointJog(0, 0.3));
+  const Vector6d q = f.filter.reference();
+  MotionRequest r = Twist(0.1, 0, 0);
+  r.twist[2] = std::nan("");
+  StepStatus st = f.Step(r);
+  EXPECT_TRUE(st.Has(SafetyCode::kHaltInvalidInput));
+  EXPECT_EQ(f.cmd.velocity, Vector6d::Zero());
+  EXPECT_EQ(f.filter.reference(), q);
+  st = f.Step(JointJog(2, INFINITY));
+  EXPECT_TRUE(st.Has(SafetyCode::kHaltInvalidInput));
+  st = f.Step(JointJog(2, 0.1), std::nan(""));
+  EXPECT_TRUE(st.Has(SafetyCode::kHaltInvalidInput));
+  EXPECT_EQ(f.filter.reference(), q);
+}
+
+TEST(SafetyFilter, HoldReportsDisengaged) {
+  Fixture f(Unsmoothed(), Deg(0, 0, 0, 0, 90, 0));
+  const StepStatus st = f.Step(MotionRequest{});
+  EXPECT_EQ(st.worst, SafetyCode::kHaltDisengaged);
+  EXPECT_EQ(f.cmd.velocity, Vector6d::Zero());
+}
+
+TEST(SafetyFilter, CartesianCapIs250MmPerSecond) {
+  Fixture f(Unsmoothed(), Deg(0, 20, -10, 0, 60, 0));
+  const StepStatus st = f.Step(Twist(0.0, 1.0, 0.0));
+  const Matrix6d j = kinematics::TcpJacobian(f.filter.model(), f.cmd.position);
+  const Vector3d v = j.topRows<3>() * f.cmd.velocity;
+  EXPECT_NEAR(v.norm(), 0.250, 1e-3);
+  EXPECT_TRUE(st.Has(SafetyCode::kScaledForSpeed));
+}
+
+TEST(SafetyFilter, DampingGrowsTowardTheSingularity) {
+  Fixture f(Cell(), Deg(0, 0, 0, 0, 90, 0));
+  EXPECT_DOUBLE_EQ(f.filter.Damping(0.05), 0.0);
+  EXPECT_DOUBLE_EQ(f.filter.Damping(0.04), 0.0);
+  EXPECT_DOUBLE_EQ(f.filter.Damping(0.02), 0.05 * std::sqrt(0.75));
+  EXPECT_DOUBLE_EQ(f.filter.Damping(0.0), 0.05);
+}
+
+TEST(SafetyFilter, WristSingularityIsCrossedNotHalted) {
+  SafetyConfig c = Cell();
+  c.zones_enabled = false;
+  Fixture f(c, Deg(0, 10, -20, 0, 1.0, 0));   // joint 5 inside its 3 deg band
+  StepStatus st = f.Step(Twist(0.0, 0.0, -0.05));
+  EXPECT_TRUE(st.Has(SafetyCode::kCrossingSingularity));
+  EXPECT_TRUE(st.Has(SafetyCode::kScaledForSingularity));
+  // it leaves the band within bounded time and within the joint's speed limit
+  int cycles = 1;
+  double max_speed = 0.0;
+  while (std::abs(f.filter.reference()[4]) < 3.0 * kDeg && cycles < 1000) {
+    f.Step(Twist(0.0, 0.0, -0.05));
+    max_speed = std::max(max_speed, std::abs(f.cmd.velocity[4]));
+    ++cycles;
+  }
+  // from rest at 8 rad/s^2 up to 0.8 rad/s: out of a 6 deg band in under 0.2 s
+  EXPECT_LT(cycles * kPeriod, 0.2);
+  EXPECT_LE(max_speed, f.filter.model().max_velocity()[4]);
+}
+
+TEST(SafetyFilter, CrossingOffStallsInTheBand) {
+  SafetyConfig c = Cell();
+  c.zones_enabled = false;
+  c.crossing_enabled = false;
+  Fixture f(c, Deg(0, 10, -20, 0, 0.2, 0));
+  const StepStatus st = f.Step(Twist(0.0, 0.0, -0.05));
+  EXPECT_FALSE(st.Has(SafetyCode::kCrossingSingularity));
+}
+
+TEST(SafetyFilter, WallHaltsApproachAndLetsTheTcpSlide) {
+  // tool pointing down, TCP just above the table guard's stop line
+  const kinematics::RobotModel robot = Robot();
+  SafetyConfig c = Unsmoothed();
+  c.spheres.clear();   // the TCP stage alone
+  c.boxes.clear();
+  Vector6d q = Deg(0, 0, 0, 0, 90, 0);
+  Fixture f(c, q);
+  const double z = f.filter.tcp_position().z();
+  ASSERT_GT(z, 0.3);
+  // move the wall to 1 mm + stop below the TCP
+  for (Wall& w : c.walls)
+    if (w.name == "table") w.point.z() = z - 0.002 - 0.001;
+  Fixture g(c, q);
+  StepStatus st = g.Step(Twist(0.1, 0.0, -0.2));
+  const Matrix6d j = kinematics::TcpJacobian(robot, g.cmd.position);
+  const Vector3d v = j.topRows<3>() * g.cmd.velocity;
+  // 1 mm of room: ramp allows 0.25 * 0.001 / 0.05 = 5 mm/s downward
+  EXPECT_NEAR(v.z(), -0.005, 1e-4);
+  EXPECT_NEAR(v.x(), 0.1, 2e-3);   // sliding along the wall stays free
+  EXPECT_TRUE(st.Has(SafetyCode::kScaledForWall));
+}
+
+TEST(SafetyFilter, ZoneSpheresKeepTheirClearanceWhileJogging) {
+  // jog joint 1 so the arm swings toward the left wall: every sphere must stop
+  Fixture f(Cell(), Deg(30, 0, 0, 0, 90, 0));
+  ASSERT_GT(f.filter.zone_clearance(), 0.05);
+  double min_clear = 1.0;
+  StepStatus st;
+  for (int i = 0; i < 2000; ++i) {
+    st = f.Step(JointJog(0, 1.0));
+    min_clear = std::min(min_clear, f.filter.zone_clearance());
+  }
+  EXPECT_TRUE(st.Has(SafetyCode::kScaledForWall) || st.Has(SafetyCode::kHaltWall));
+  EXPECT_LT(std::abs(f.cmd.velocity[0]), 1e-3);  // it came to a stop
+  EXPECT_GE(min_clear, f.filter.config().wall_stop - 1e-6);
+  EXPECT_LT(min_clear, f.filter.config().wall_stop + 1e-3);  // and it got there
+}
+
+TEST(SafetyFilter, SelfCollisionStopsBeforeContactAndSeparatingIsFree) {
+  // fold the gripper toward the forearm: joint 5 up with joint 6 turned 90 deg
+  Fixture f(Cell(), Deg(0, 0, -40, 0, 70, 90));
+  ASSERT_GT(f.filter.self_clearance(), f.filter.config().self_margin);
+  double min_clear = 1.0;
+  StepStatus st;
+  for (int i = 0; i < 1500; ++i) {
+    st = f.Step(JointJog(4, 1.0));
+    min_clear = std::min(min_clear, f.filter.self_clearance());
+  }
+  EXPECT_TRUE(st.Has(SafetyCode::kScaledForCollision) || st.Has(SafetyCode::kHaltCollision));
+  EXPECT_LT(std::abs(f.cmd.velocity[4]), 1e-3);  // it came to a stop
+  EXPECT_GE(min_clear, f.filter.config().self_stop - 1e-6);
+  EXPECT_LT(f.filter.reference()[4], f.filter.model().upper()[4] - 0.011);  // before the limit
+  // unfolding is never limited by the self-collision stage
+  SafetyConfig c = Unsmoothed();
+  Fixture g(c, f.filter.reference());
+  st = g.Step(JointJog(4, -0.5));
+  EXPECT_DOUBLE_EQ(g.cmd.velocity[4], -0.5);
+  EXPECT_FALSE(st.Has(SafetyCode::kHaltCollision));
+}
+
+TEST(SafetyFilter, SelfCollisionOffLetsTheFoldReachTheJointLimit) {
+  SafetyConfig c = Cell();
+  c.self_collision_enabled = false;
+  Fixture f(c, Deg(0, 0, -40, 0, 70, 90));
+  for (int i = 0; i < 1500; ++i) f.Step(JointJog(4, 1.0));
+  EXPECT_LT(f.filter.self_clearance(), 0.0);  // the capsules overlap: nothing stopped it
+}
+
+}  // namespace
+}  // namespace handjog::safety
