@@ -6,27 +6,11 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "render/scene_decor.h"
+
 namespace handjog::render {
-namespace {
-
-// MuJoCo's font size for the image height: readable but not crowding small images.
-int FontScaleFor(int height) {
-  if (height < 400) return mjFONTSCALE_100;
-  if (height <= 900) return mjFONTSCALE_150;
-  return mjFONTSCALE_200;
-}
-
-// Draws one overlay corner, unless it is empty.
-void DrawCorner(const OverlayCorner& corner, int gridpos, mjrRect viewport,
-                const mjrContext& context) {
-  if (corner.title.empty() && corner.content.empty()) return;
-  mjr_overlay(mjFONT_NORMAL, gridpos, viewport, corner.title.c_str(),
-              corner.content.c_str(), &context);
-}
-
-}  // namespace
-
-OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height)
+OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height,
+                                     RenderQuality quality)
     : width_(width), height_(height) {
   // check the arguments
   if (m == nullptr) {
@@ -66,8 +50,11 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height)
   }
 
   // upload meshes, textures and fonts; mjr_makeContext sizes the offscreen
-  // framebuffer from the model, so enlarge it on a copy when it is too small
-  if (m->vis.global.offwidth >= width && m->vis.global.offheight >= height) {
+  // framebuffer (and its multisampling) from the model, so enlarge it, or turn
+  // multisampling off for the fast quality, on a copy
+  const bool fast = quality == RenderQuality::kFast;
+  if (m->vis.global.offwidth >= width && m->vis.global.offheight >= height &&
+      (!fast || m->vis.quality.offsamples == 0)) {
     mjr_makeContext(m, &context_, FontScaleFor(height));
   } else {
     mjModel* copy = mj_copyModel(nullptr, m);
@@ -79,6 +66,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height)
     }
     copy->vis.global.offwidth = std::max(copy->vis.global.offwidth, width);
     copy->vis.global.offheight = std::max(copy->vis.global.offheight, height);
+    if (fast) copy->vis.quality.offsamples = 0;
     mjr_makeContext(copy, &context_, FontScaleFor(height));
     mj_deleteModel(copy);
   }
@@ -99,6 +87,10 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height)
 
   // abstract scene, big enough for the lab cell plus decorations
   mjv_makeScene(m, &scene_, 5000);
+  if (fast) {
+    scene_.flags[mjRND_SHADOW] = 0;
+    scene_.flags[mjRND_REFLECTION] = 0;
+  }
 
   // visible groups: 0-2 for geoms (2 = translucent virtual walls) and sites
   for (int i = 0; i < mjNGROUP; ++i) {
@@ -126,6 +118,13 @@ void OffscreenRenderer::MakeCurrent() {
 
 void OffscreenRenderer::Render(const mjModel* m, mjData* d, const CameraSpec& cam,
                                const OverlayText& overlay, Image* out) {
+  static const std::vector<SceneMarker> kNoMarkers;
+  Render(m, d, cam, overlay, kNoMarkers, out);
+}
+
+void OffscreenRenderer::Render(const mjModel* m, mjData* d, const CameraSpec& cam,
+                               const OverlayText& overlay,
+                               const std::vector<SceneMarker>& markers, Image* out) {
   // check the arguments
   if (m == nullptr || d == nullptr || out == nullptr) {
     throw std::invalid_argument("OffscreenRenderer::Render: null model, data or image");
@@ -157,11 +156,9 @@ void OffscreenRenderer::Render(const mjModel* m, mjData* d, const CameraSpec& ca
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   const mjrRect viewport = {0, 0, width_, height_};
   mjv_updateScene(m, d, &option_, &perturb_, &camera_, mjCAT_ALL, &scene_);
+  AddMarkers(markers, &scene_);
   mjr_render(viewport, &scene_, &context_);
-  DrawCorner(overlay.top_left, mjGRID_TOPLEFT, viewport, context_);
-  DrawCorner(overlay.top_right, mjGRID_TOPRIGHT, viewport, context_);
-  DrawCorner(overlay.bottom_left, mjGRID_BOTTOMLEFT, viewport, context_);
-  DrawCorner(overlay.bottom_right, mjGRID_BOTTOMRIGHT, viewport, context_);
+  DrawOverlay(overlay, viewport, context_);
 
   // read back (bottom row first) and flip into the image (top row first)
   mjr_readPixels(readback_.data(), nullptr, viewport, &context_);

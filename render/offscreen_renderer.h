@@ -38,6 +38,23 @@ struct OverlayCorner {
   std::string content;
 };
 
+// A decoration added to the 3D scene for one frame (e.g. the user's hands where
+// they map to in the robot's frame): a sphere at `from`, or a capsule from `from`
+// to `to`. World frame, metres; rgba in 0..1 (alpha < 1 is translucent).
+struct SceneMarker {
+  enum class Shape { kSphere, kCapsule };
+  Shape shape = Shape::kSphere;
+  double from[3] = {0, 0, 0};
+  double to[3] = {0, 0, 0};   // capsule only
+  double radius = 0.01;       // m
+  float rgba[4] = {1, 1, 1, 1};
+};
+
+// How much the picture costs. kQuality: shadows, reflections and the model's
+// multisampling (about 45 ms a 640x480 frame in software GL, for stills); kFast:
+// no shadows, no reflections, no multisampling (for video and the live window).
+enum class RenderQuality { kQuality, kFast };
+
 // Text drawn over the 3D view, one block per image corner.
 struct OverlayText {
   OverlayCorner top_left;
@@ -66,7 +83,8 @@ class OffscreenRenderer {
   // created. A GL failure inside MuJoCo's mjr_makeContext goes to mju_error, which
   // by default ends the process. Not real-time safe (allocates, uploads meshes and
   // textures; about 0.3 s for the lab cell).
-  explicit OffscreenRenderer(const mjModel* m, int width = 640, int height = 480);
+  explicit OffscreenRenderer(const mjModel* m, int width = 640, int height = 480,
+                             RenderQuality quality = RenderQuality::kQuality);
   ~OffscreenRenderer();
 
   OffscreenRenderer(const OffscreenRenderer&) = delete;
@@ -89,6 +107,10 @@ class OffscreenRenderer {
   // the constructor's, or an unknown fixed camera name.
   void Render(const mjModel* m, mjData* d, const CameraSpec& cam,
               const OverlayText& overlay, Image* out);
+  // The same with `markers` added to the scene (as many as fit the scene's free
+  // geom slots; the rest are dropped).
+  void Render(const mjModel* m, mjData* d, const CameraSpec& cam, const OverlayText& overlay,
+              const std::vector<SceneMarker>& markers, Image* out);
 
   int width() const { return width_; }
   int height() const { return height_; }

@@ -1,4 +1,4 @@
-// handjog scenario FILE... [--out DIR] [--no-render]
+// handjog scenario FILE... [--out DIR] [--no-render] [--video]
 
 #include <cstdio>
 #include <filesystem>
@@ -7,8 +7,10 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "core/errors.h"
 #include "scenario/runner.h"
 #include "scenario/scenario_spec.h"
+#include "scenario/suite_report.h"
 
 namespace handjog::app {
 namespace {
@@ -17,6 +19,7 @@ struct ScenarioArgs {
   std::vector<std::string> files;
   std::string out_dir = "out";
   bool no_render = false;
+  bool video = false;
 };
 
 int RunScenarios(const ScenarioArgs& a) {
@@ -27,15 +30,20 @@ int RunScenarios(const ScenarioArgs& a) {
   scenario::RunOptions options;
   options.out_dir = a.out_dir;
   options.render = !a.no_render;
+  options.video = a.video;
+  if (a.video && a.no_render) throw InputError("--video cannot be combined with --no-render");
   int failed = 0;
+  std::vector<scenario::ScenarioResult> results;
   for (const auto& spec : specs) {
-    const auto r = scenario::RunScenario(spec, options);
+    results.push_back(scenario::RunScenario(spec, options));
+    const auto& r = results.back();
     std::printf("%s %s (%.1f s simulated in %.2f s)\n", r.passed ? "PASS" : "FAIL",
                 spec.name.c_str(), r.report["sim_time_s"].get<double>(),
                 r.report["wall_time_s"].get<double>());
     for (const auto& e : r.expectations)
       std::printf("  %s %-36s %s\n", e.passed ? "ok  " : "FAIL", e.name.c_str(), e.detail.c_str());
     std::printf("  report: %s\n", r.report_path.c_str());
+    if (!r.video.empty()) std::printf("  video: %s\n", r.video.c_str());
     if (!r.frames.empty())
       std::printf("  frames: %s/ (%zu PNG)\n", fs::path(r.frames.front()).parent_path().c_str(),
                   r.frames.size());
@@ -43,6 +51,8 @@ int RunScenarios(const ScenarioArgs& a) {
     if (!r.passed) ++failed;
   }
   std::printf("%zu passed, %d failed\n", specs.size() - failed, failed);
+  if (options.write)
+    std::printf("suite report: %s\n", scenario::WriteSuiteReport(results, a.out_dir).c_str());
   return failed == 0 ? kExitOk : kExitFailed;
 }
 
@@ -53,7 +63,8 @@ void AddScenarioCommand(CLI::App& app, Commands* out) {
   CLI::App* sub = app.add_subcommand("scenario", "run headless closed-loop scenarios");
   sub->add_option("files", args->files, "scenario files (scenarios/*.yaml)")->required();
   sub->add_option("--out", args->out_dir, "output directory for reports and frames (default out)");
-  sub->add_flag("--no-render", args->no_render, "skip rendering frames");
+  sub->add_flag("--no-render", args->no_render, "skip rendering frames, plots and video");
+  sub->add_flag("--video", args->video, "also write <out>/<name>/video.mp4 at 25 fps (ffmpeg)");
   out->push_back({sub, [args] { return RunScenarios(*args); }});
 }
 

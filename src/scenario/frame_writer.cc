@@ -49,8 +49,10 @@ void FrameWriter::RenderDue(TimeNs now, const backend::SimBackend& twin) {
   while (next_ < times_.size() && times_[next_] <= now) {
     // the renderer needs mutable data for its scene update; nothing physical changes
     auto& sim = const_cast<backend::SimBackend&>(twin);
+    static const std::vector<render::SceneMarker> kNoMarkers;
     renderer_->Render(sim.model(), sim.mutable_data(), camera_,
-                      StatusOverlay(spec_.name, now, last_), &image_);
+                      StatusOverlay(spec_.name, now, last_),
+                      hands_ != nullptr ? hands_->markers() : kNoMarkers, &image_);
     char name[64];
     std::snprintf(name, sizeof(name), "frame_%08.3fs.png", NsToSeconds(times_[next_]));
     const std::string path = (std::filesystem::path(dir_) / name).string();

@@ -9,6 +9,7 @@
 #include "render/image.h"
 #include "render/offscreen_renderer.h"
 #include "scenario/closed_loop.h"
+#include "scenario/hand_view.h"
 #include "scenario/scenario_spec.h"
 
 namespace handjog::scenario {
@@ -19,6 +20,8 @@ class FrameWriter final : public LoopObserver {
   FrameWriter(const ScenarioSpec& spec, const backend::SimBackend& twin, std::string dir);
   void OnCycle(TimeNs now, const stack::StepResult& step, const backend::SimBackend& twin) override;
   void OnPhysicsStep(const backend::SimBackend& twin) override;
+  // Draws the hands of `hands` (updated before this observer) in every frame.
+  void set_hand_view(const HandView* hands) { hands_ = hands; }
   // Paths of the frames written so far, in time order.
   const std::vector<std::string>& frames() const { return frames_; }
 
@@ -34,6 +37,7 @@ class FrameWriter final : public LoopObserver {
   render::Image image_;
   stack::StepResult last_{};
   std::vector<std::string> frames_;
+  const HandView* hands_ = nullptr;
 };
 
 // The overlay the original screen showed: where the user is and what the safety

@@ -16,6 +16,10 @@
 #include "kinematics/robot_model.h"
 #include "scenario/closed_loop.h"
 #include "scenario/frame_writer.h"
+#include "scenario/hand_view.h"
+#include "scenario/recorder.h"
+#include "scenario/scenario_plots.h"
+#include "scenario/video_observer.h"
 #include "safety/safety_config.h"
 #include "stack/control_stack.h"
 
@@ -99,12 +103,37 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   hand::TraceSource source(trace);
   std::vector<LoopObserver*> observers;
   for (auto& m : monitors) observers.push_back(m.get());
-  if (frames) observers.push_back(frames.get());
+  // the recorder always runs (plots, series.csv, tests); the hands and the video
+  // only when rendering
+  const RecorderLimits limits{config.robot.lower(), config.robot.upper(),
+                              config.safety.joint_margin, config.safety.wall_margin};
+  Recorder recorder(*sim, limits, static_cast<long>(duration / spec.control_period_s) + 1);
+  observers.push_back(&recorder);
+  const bool rendering = options.render && options.write;
+  HandView hands(stack);
+  if (rendering) observers.push_back(&hands);
+  if (frames) {
+    frames->set_hand_view(&hands);
+    observers.push_back(frames.get());
+  }
+  std::unique_ptr<VideoObserver> video;
+  if (rendering && options.video) {
+    video = std::make_unique<VideoObserver>(spec, *sim, (dir / "video.mp4").string(), end, &hands);
+    observers.push_back(video.get());
+  }
   const LoopStats stats = RunClosedLoop(stack, source, *sim, LoopLink{}, end,
                                         SecondsToNs(spec.control_period_s), observers);
   ScenarioResult result;
   result.name = spec.name;
   if (frames) result.frames = frames->frames();
+  if (video) result.video = video->Finish();
+  result.recording = recorder.recording();
+  if (options.write) WriteRecordingCsv(result.recording, (dir / "series.csv").string());
+  if (rendering) {
+    std::vector<int> joints;
+    for (int j : spec.plot_joints) joints.push_back(j - 1);
+    result.plots = WriteScenarioPlots(result.recording, joints, dir.string());
+  }
 
   result.passed = true;
   for (auto& m : monitors) {
@@ -129,6 +158,12 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   for (const auto& e : result.expectations) j["expectations"].push_back(ExpectationJson(e));
   for (int c = 0; c < kNumSafetyCodes; ++c)
     j["status_cycles"][std::string(SafetyCodeName(static_cast<SafetyCode>(c)))] = stats.code_cycles[c];
+  if (options.write) j["series"] = "series.csv";
+  if (rendering)
+    j["plots"] = {{"response", fs::path(result.plots.response).filename().string()},
+                  {"walls", fs::path(result.plots.walls).filename().string()},
+                  {"timeline", fs::path(result.plots.timeline).filename().string()}};
+  if (video) j["video"] = fs::path(result.video).filename().string();
   j["frames"] = nlohmann::json::array();
   for (const auto& f : result.frames) j["frames"].push_back(fs::path(f).filename().string());
   if (options.write) {

@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "scenario/monitors.h"
+#include "scenario/recorder.h"
+#include "scenario/scenario_plots.h"
 #include "scenario/scenario_spec.h"
 
 namespace handjog::scenario {
@@ -18,6 +20,7 @@ struct RunOptions {
   std::string out_dir = "out";   // reports and frames go to out_dir/<name>/
   bool render = true;            // render the frames the scenario asks for
   bool write = true;             // write report.json and frames
+  bool video = false;            // also write out_dir/<name>/video.mp4 (needs render)
 };
 
 struct ScenarioResult {
@@ -27,6 +30,9 @@ struct ScenarioResult {
   std::string report_path;       // empty when not written
   std::vector<std::string> frames;
   nlohmann::json report;         // what report.json holds
+  Recording recording;           // one sample per control cycle (recorder.h)
+  PlotFiles plots;               // empty paths when not rendered
+  std::string video;             // video.mp4 path, empty when not asked for
 };
 
 // Runs one scenario. Throws InputError for bad input (files, names, values) before

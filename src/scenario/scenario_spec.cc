@@ -39,7 +39,7 @@ ScenarioSpec LoadScenario(const std::string& path) {
   const YamlFields top(r, root, "the scenario",
                        {"version", "name", "description", "cell", "robot", "safety", "trace",
                         "start_pose_deg", "start_gripper", "mode", "joint", "options",
-                        "control_period_s", "physics_dt_s", "duration_s", "expect", "render"});
+                        "control_period_s", "physics_dt_s", "duration_s", "expect", "render", "plots"});
   r.Integer(top.Require("version"), "version", 1, 1);
 
   ScenarioSpec s;
@@ -99,6 +99,14 @@ ScenarioSpec LoadScenario(const std::string& path) {
     if (const YAML::Node* v = f.Find("camera")) s.render.camera = r.Name(*v, "camera");
     if (const YAML::Node* v = f.Find("width")) s.render.width = r.Integer(*v, "width", 16, 4096);
     if (const YAML::Node* v = f.Find("height")) s.render.height = r.Integer(*v, "height", 16, 4096);
+  }
+  if ((n = top.Find("plots"))) {
+    const YamlFields f(r, *n, "plots", {"joints"});
+    if (const YAML::Node* j = f.Find("joints")) {
+      if (!j->IsSequence() || j->size() == 0 || j->size() > kNumJoints)
+        r.Fail(*j, "plots.joints must be a list of 1 to 6 joint numbers");
+      for (const auto& x : *j) s.plot_joints.push_back(r.Integer(x, "plot joint", 1, kNumJoints));
+    }
   }
   return s;
 }

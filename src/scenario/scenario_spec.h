@@ -45,6 +45,7 @@ struct ScenarioSpec {
   double duration_s = 0.0;           // 0 = the trace's duration
   std::vector<ExpectationSpec> expect;
   RenderSpec render;
+  std::vector<int> plot_joints;      // joints (1..6) of the response plot; empty: the one that moved most
 };
 
 // Parses a scenario file. Relative paths inside it are looked up in the current

@@ -1,0 +1,45 @@
+#pragma once
+// VideoObserver: renders a scenario at a fixed video rate of simulated time (25
+// frames per second by default) with the status overlay and the hands, and pipes
+// the frames into an MP4 (render/video_writer.h).
+
+#include <memory>
+#include <string>
+
+#include "render/offscreen_renderer.h"
+#include "render/video_writer.h"
+#include "scenario/closed_loop.h"
+#include "scenario/hand_view.h"
+#include "scenario/scenario_spec.h"
+
+namespace handjog::scenario {
+
+class VideoObserver final : public LoopObserver {
+ public:
+  // Frames k = 0, 1, ... at k / fps seconds while k / fps < end: the video lasts
+  // ceil(end * fps) / fps seconds. `hands` may be null. Throws InputError for an
+  // unknown camera, std::runtime_error when ffmpeg or GL fail.
+  VideoObserver(const ScenarioSpec& spec, const backend::SimBackend& twin, std::string path,
+                TimeNs end, const HandView* hands, int fps = 25);
+  void OnCycle(TimeNs now, const stack::StepResult& step, const backend::SimBackend& twin) override;
+  void OnPhysicsStep(const backend::SimBackend& twin) override;
+  // Finishes the file; returns its path.
+  std::string Finish();
+  int frames() const { return writer_->frames(); }
+
+ private:
+  void RenderDue(TimeNs now, const backend::SimBackend& twin);
+
+  const ScenarioSpec& spec_;
+  const HandView* hands_;
+  TimeNs end_;
+  TimeNs frame_period_;
+  long next_ = 0;
+  std::unique_ptr<render::OffscreenRenderer> renderer_;
+  std::unique_ptr<render::VideoWriter> writer_;
+  render::CameraSpec camera_;
+  render::Image image_;
+  stack::StepResult last_{};
+};
+
+}  // namespace handjog::scenario

@@ -1,0 +1,190 @@
+// The suite as a user sees it: every scenario run with frames, plots and (for
+// wall_stop) a video; index.html lists them all and renders in headless Chromium;
+// the MP4 plays (ffprobe) for the expected duration at 25 fps.
+
+#include "scenario/suite_report.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "render/image.h"
+#include "scenario/runner.h"
+#include "scenario/scenario_spec.h"
+
+namespace handjog::scenario {
+namespace {
+namespace fs = std::filesystem;
+
+// Runs a shell command, returns its stdout; sets *status to its exit status.
+std::string Capture(const std::string& cmd, int* status) {
+  std::string out;
+  std::FILE* p = popen(cmd.c_str(), "r");
+  if (p == nullptr) {
+    *status = -1;
+    return out;
+  }
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
+  *status = pclose(p);
+  return out;
+}
+
+bool OnPath(const char* tool) {
+  return std::system((std::string("command -v ") + tool + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+class SuiteTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new std::string((fs::temp_directory_path() /
+                            ("handjog-suite-" + std::to_string(getpid()))).string());
+    fs::remove_all(*dir_);
+    results_ = new std::vector<ScenarioResult>();
+    for (const auto& e : fs::directory_iterator(fs::path(HANDJOG_SOURCE_DIR) / "scenarios")) {
+      if (e.path().extension() != ".yaml") continue;
+      const ScenarioSpec spec = LoadScenario(e.path().string());
+      RunOptions o;
+      o.out_dir = *dir_;
+      o.video = spec.name == "wall_stop";
+      results_->push_back(RunScenario(spec, o));
+      names_.insert(spec.name);
+    }
+    index_ = new std::string(WriteSuiteReport(*results_, *dir_));
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*dir_);
+    delete dir_;
+    delete results_;
+    delete index_;
+  }
+  static const ScenarioResult* Find(const std::string& name) {
+    for (const auto& r : *results_)
+      if (r.name == name) return &r;
+    return nullptr;
+  }
+
+  static std::string* dir_;
+  static std::string* index_;
+  static std::vector<ScenarioResult>* results_;
+  static std::set<std::string> names_;
+};
+std::string* SuiteTest::dir_ = nullptr;
+std::string* SuiteTest::index_ = nullptr;
+std::vector<ScenarioResult>* SuiteTest::results_ = nullptr;
+std::set<std::string> SuiteTest::names_;
+
+TEST_F(SuiteTest, IndexListsEveryScenarioWithVerdictAndLinksThatExist) {
+  ASSERT_GE(names_.size(), 2u);
+  std::ifstream in(*index_);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string html = ss.str();
+  for (const auto& r : *results_) {
+    EXPECT_NE(html.find("<tr id=\"" + r.name + "\">"), std::string::npos) << r.name;
+    EXPECT_NE(html.find(r.name + "/response.png"), std::string::npos) << r.name;
+    EXPECT_NE(html.find(r.name + "/report.json"), std::string::npos) << r.name;
+  }
+  // no network: nothing fetched from elsewhere
+  EXPECT_EQ(html.find("http://"), std::string::npos);
+  EXPECT_EQ(html.find("https://"), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_EQ(html.find("<link"), std::string::npos);
+  // every relative link and image resolves to a file
+  int links = 0;
+  for (const std::string attr : {"href=\"", "src=\""}) {
+    for (std::size_t p = html.find(attr); p != std::string::npos; p = html.find(attr, p + 1)) {
+      const std::size_t b = p + attr.size(), e = html.find('"', b);
+      const std::string target = html.substr(b, e - b);
+      EXPECT_TRUE(fs::exists(fs::path(*dir_) / target)) << target;
+      ++links;
+    }
+  }
+  EXPECT_GT(links, 10);
+  // the wall_stop row links its video
+  EXPECT_NE(html.find("wall_stop/video.mp4"), std::string::npos);
+}
+
+TEST_F(SuiteTest, PlotsAreWrittenAndNotBlank) {
+  for (const auto& r : *results_) {
+    for (const std::string& p : {r.plots.response, r.plots.walls, r.plots.timeline}) {
+      const render::Image img = render::ReadPng(p);
+      ASSERT_EQ(img.width, 1000) << p;
+      // a plot has a pane, a grid, text and coloured lines: many distinct colours
+      std::set<int> colours;
+      for (std::size_t i = 0; i < img.rgb.size(); i += 3)
+        colours.insert(img.rgb[i] << 16 | img.rgb[i + 1] << 8 | img.rgb[i + 2]);
+      EXPECT_GT(colours.size(), 50u) << p;
+    }
+  }
+}
+
+TEST_F(SuiteTest, WallStopVideoPlaysAt25FpsForTheScenarioDuration) {
+  if (!OnPath("ffprobe")) GTEST_SKIP() << "ffprobe (Debian's ffmpeg) not installed: run scripts/install-deps.sh";
+  const ScenarioResult* r = Find("wall_stop");
+  ASSERT_NE(r, nullptr);
+  ASSERT_FALSE(r->video.empty());
+  int status = 0;
+  const std::string out = Capture(
+      "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+      "stream=codec_name,width,height,r_frame_rate,nb_read_frames:format=duration "
+      "-of default=noprint_wrappers=1 '" + r->video + "'", &status);
+  ASSERT_EQ(status, 0) << out;
+  const double sim_s = r->report["sim_time_s"].get<double>();
+  const long frames = static_cast<long>(std::ceil(sim_s * 25.0 - 1e-9));
+  EXPECT_NE(out.find("codec_name=h264"), std::string::npos) << out;
+  EXPECT_NE(out.find("r_frame_rate=25/1"), std::string::npos) << out;
+  EXPECT_NE(out.find("width=640"), std::string::npos) << out;
+  EXPECT_NE(out.find("nb_read_frames=" + std::to_string(frames) + "\n"), std::string::npos) << out;
+  const std::size_t d = out.find("duration=");
+  ASSERT_NE(d, std::string::npos) << out;
+  EXPECT_NEAR(std::stod(out.substr(d + 9)), frames / 25.0, 0.05) << out;
+}
+
+TEST_F(SuiteTest, IndexRendersInHeadlessChromium) {
+  const char* browser = OnPath("chromium") ? "chromium" : OnPath("chromium-browser") ? "chromium-browser" : nullptr;
+  if (browser == nullptr)
+    GTEST_SKIP() << "chromium not installed here; `make test` installs it (scripts/install-deps.sh --test)";
+  const fs::path profile = fs::path(*dir_) / "chromium-profile";
+  const fs::path shot = fs::path(*dir_) / "index-screenshot.png";
+  fs::create_directories(profile);
+  const std::string cmd = std::string("timeout 120 ") + browser +
+                          " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+                          " --disable-background-networking --disable-component-update"
+                          " --disable-sync --user-data-dir='" + profile.string() +
+                          "' --screenshot='" + shot.string() +
+                          "' --window-size=1200,800 'file://" + fs::absolute(*index_).string() +
+                          "' 2>&1";
+  int status = 0;
+  const std::string log = Capture(cmd, &status);
+  ASSERT_EQ(status, 0) << log;
+  const render::Image img = render::ReadPng(shot.string());
+  ASSERT_EQ(img.width, 1200);
+  ASSERT_EQ(img.height, 800);
+  // not blank: the table header's dark blue, the PASS badge's green and the
+  // thumbnails' many colours are on screen
+  long header = 0, pass = 0;
+  std::set<int> colours;
+  for (std::size_t i = 0; i < img.rgb.size(); i += 3) {
+    const int r = img.rgb[i], g = img.rgb[i + 1], b = img.rgb[i + 2];
+    colours.insert(r << 16 | g << 8 | b);
+    if (std::abs(r - 0x2d) < 8 && std::abs(g - 0x3e) < 8 && std::abs(b - 0x50) < 8) ++header;
+    if (std::abs(r - 0x2e) < 8 && std::abs(g - 0x7d) < 8 && std::abs(b - 0x32) < 8) ++pass;
+  }
+  EXPECT_GT(header, 1000) << "no table header in the screenshot";
+  EXPECT_GT(pass, 50) << "no PASS badge in the screenshot";
+  EXPECT_GT(colours.size(), 500u) << "too few colours: thumbnails missing?";
+}
+
+}  // namespace
+}  // namespace handjog::scenario
