@@ -7,7 +7,7 @@ ifeq ($(CI),true)
   CMAKE_FLAGS += -DHANDJOG_WERROR=ON
 endif
 
-.PHONY: all deps configure build test demo clean
+.PHONY: all deps test-deps configure build test demo clean
 
 all: build
 
@@ -20,7 +20,11 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j$(JOBS)
 
-test: build
+# the tests also need what only they use (headless Chromium)
+test-deps:
+	@bash scripts/install-deps.sh --test
+
+test: test-deps build
 	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
 
 demo: build

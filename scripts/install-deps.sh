@@ -8,8 +8,13 @@ packages=(
   build-essential cmake pkg-config
   libmujoco-dev libqhull-dev libeigen3-dev liburdfdom-dev libosmesa6-dev
   libyaml-cpp-dev nlohmann-json3-dev libboost-dev libcli11-dev libpng-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev libkdl-parser-dev
 )
+# video (ffmpeg as a process), the live window (GLFW) and its headless test (Xvfb)
+packages+=(ffmpeg libglfw3-dev xvfb xauth)
+# --test: what only the tests need: headless Chromium screenshots the suite report
+# (about 15 s to install)
+if [ "${1:-}" = "--test" ]; then packages+=(chromium); fi
 
 missing=()
 for p in "${packages[@]}"; do
