@@ -7,7 +7,7 @@ ifeq ($(CI),true)
   CMAKE_FLAGS += -DHANDJOG_WERROR=ON
 endif
 
-.PHONY: all deps test-deps configure build test demo clean
+.PHONY: all deps test-deps configure build test demo clean fuzz
 
 all: build
 
@@ -26,6 +26,16 @@ test-deps:
 
 test: test-deps build
 	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+	@$(MAKE) --no-print-directory fuzz
+
+# libFuzzer targets (tests/fuzz/*_fuzz.cc), clang + ASan/UBSan, own build dir, each
+# run for FUZZ_SECONDS; a finding fails
+FUZZ_SECONDS ?= 30
+fuzz: deps
+	@cmake -S tests/fuzz -B $(BUILD)/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ >/dev/null
+	@cmake --build $(BUILD)/fuzz -j$(JOBS)
+	@bash tests/fuzz/run.sh $(BUILD)/fuzz $(FUZZ_SECONDS)
 
 demo: build
 	@$(BUILD)/bin/handjog scenario scenarios/demo.yaml --out out/demo

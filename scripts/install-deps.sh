@@ -12,6 +12,8 @@ packages=(
 )
 # video (ffmpeg as a process), the live window (GLFW) and its headless test (Xvfb)
 packages+=(ffmpeg libglfw3-dev xvfb xauth)
+# the fuzz targets (`make fuzz`): clang with libFuzzer and the sanitizer runtimes
+packages+=(clang libclang-rt-14-dev)
 # --test: what only the tests need: headless Chromium screenshots the suite report
 # (about 15 s to install)
 if [ "${1:-}" = "--test" ]; then packages+=(chromium); fi
