@@ -1,6 +1,7 @@
 #pragma once
 // What the gesture recognisers read from the recent frames, for one control cycle.
 
+#include <array>
 #include <cstdint>
 
 #include "core/types.h"
@@ -20,6 +21,7 @@ struct Sphere {
 // Events are true for exactly one cycle; states hold while the gesture lasts.
 struct Gestures {
   bool frame_fresh = false;   // a new, sane frame arrived this cycle
+  TimeNs frame_timestamp = 0; // sensor timestamp of the last accepted frame (ns)
   bool tracking = false;      // both hands tracked in the latest sane frame
   bool clap = false;          // event
   bool left_fist = false;     // state
@@ -28,6 +30,9 @@ struct Gestures {
   bool left_thumb_shift = false;   // state
   bool right_thumb_shift = false;  // state
   Sphere sphere;
+  // each hand's angles about the sensor axes (rad, as Sphere::rotation), indexed by
+  // HandSide; zero for an absent hand
+  std::array<Vector3d, 2> hand_rotation{Vector3d::Zero(), Vector3d::Zero()};
 };
 
 }  // namespace handjog

@@ -42,8 +42,12 @@ const Gestures& GestureRecognizer::Update(const HandFrame* fresh_frame) noexcept
 
   // every recogniser sees the accepted frame; taps need this frame's fist states
   out_.frame_fresh = true;
+  out_.frame_timestamp = f.timestamp;
   out_.tracking = f.both_present();
   out_.sphere = ComputeSphere(f);
+  for (int side = 0; side < 2; ++side)
+    out_.hand_rotation[side] =
+        f.hands[side].present ? HandAngles(f.hands[side]) : Vector3d::Zero();
   out_.clap = clap_.Update(f);
   out_.left_fist = fist_[0].Update(f.left());
   out_.right_fist = fist_[1].Update(f.right());

@@ -1,54 +1,107 @@
 #pragma once
-// The jog modes of teleoperation (control guide, "Linear commandment",
-// "Joint-by-joint jogging", "Hands surveillance", "Gripper"): one cycle's Gestures in,
-// one MotionRequest out, before any safety limit.
+// Teleoperation (control guide, "Menu", "Linear commandment", "Joint-by-joint
+// jogging", "Specular imitation", "Advanced options", "Gripper", "Hands
+// surveillance"): one cycle's Gestures in, one MotionRequest out, before any safety
+// limit. The menu (teleop/menu.h) is driven by finger taps and chooses the mode.
 
 #include <cstdint>
 
 #include "core/gestures.h"
 #include "core/motion.h"
 #include "core/types.h"
+#include "teleop/menu.h"
 #include "teleop/teleop_config.h"
 
 namespace handjog::teleop {
 
-// Which motion mode is running. The menu state machine will choose it; room is left
-// for imitation and teaching.
-enum class TeleopMode : std::uint8_t { kLinear = 0, kJoint };
+// Which motion mode is running. kIdle: a menu without motion (main, teaching,
+// options); nothing moves and a clap only raises Notice::kEnterMotionMode.
+enum class TeleopMode : std::uint8_t { kLinear = 0, kJoint, kImitation, kIdle };
 
-// Jog-mode controller. Engagement: a clap toggles it; engaging needs tracking and a
-// valid sphere and captures the origin (sphere centre and rotation). While not
-// engaged, or engaged but not tracking, or engaged with the left hand a fist (the
-// gripper-stop rule; engagement is kept), the request is kHold. Tracking lost for
-// longer than disengage_after_loss_s disengages. "Tracking" is Gestures::tracking
-// and a fresh frame within stale_frame_timeout_s.
+// The motion mode a menu level runs (kIdle for the non-motion menus).
+TeleopMode ModeOfMenu(MenuId id) noexcept;
+
+// A message for the user's screen; it stays until something clears it.
+enum class Notice : std::uint8_t {
+  kNone = 0,
+  kEnterMotionMode,      // clapped outside a motion mode: enter one first (cleared on entering)
+  kDisengagedByLoss,     // tracking lost too long: clap again (cleared on engaging)
+  kNoGripperInJointMode, // left fist in joint mode: motion stops, the gripper cannot move
+                         // (cleared when the fist opens)
+};
+
+// Stable text of a notice for overlays ("" for kNone).
+const char* NoticeText(Notice n) noexcept;
+
+// Whether an item shows as "on" under these options: a toggle that is on, the chosen
+// speed or scaling, an enabled dimension, the selected joint. Real-time safe.
+bool ItemActive(const MenuItem& item, const TeleopConfig& config, int selected_joint) noexcept;
+
+// Teleoperation controller.
+//
+// Menu: a tap (Gestures::tap) goes to the Menu; options it sets (modulation, speed,
+// scaling, dimensions, single-dimension lock, plane control, thumb gestures) change
+// config() at once; entering or leaving a motion menu changes mode() and disengages,
+// so leaving a motion mode stops. Joint jog taps 0..5 select the joint.
+//
+// Engagement: in a motion mode a clap toggles it; engaging needs tracking and a valid
+// sphere and captures the origin (sphere centre and rotation, right hand pitch).
+// While not engaged, or engaged but not tracking, the request is kHold. Tracking lost
+// for longer than disengage_after_loss_s disengages (Notice::kDisengagedByLoss).
+// "Tracking" is Gestures::tracking and a fresh frame within stale_frame_timeout_s. One
+// hand missing means no tracking: nothing is guessed from one hand.
 //
 // Axis mapping sensor -> robot base frame (control guide): robot X <- sensor Z,
 // robot Y <- sensor X, robot Z <- sensor Y; robot rotX <- sphere roll (about sensor
 // Z), rotY <- pitch (about sensor X), rotZ <- minus yaw (about sensor Y).
 //
-// kLinear: each robot-frame component of the sphere's displacement (translation, m)
-// or rotation (rad, wrapped to (-pi, pi]) from the origin that is strictly beyond its
-// dead band half-width commands sign * base speed * option factor * modulation on
-// that axis, else 0; several axes may move at once; disabled dimensions are 0.
-// Request kTwist, legacy_data[0..5] = twist, legacy_jogbyjoint = 0.
+// kLinear: each robot-frame component of the sphere's displacement (m) or rotation
+// (rad, wrapped) from the origin strictly beyond its dead band half-width commands
+// sign * base speed * option factor * modulation on that axis, else 0. kTwist,
+// legacy_data[0..5] = twist, legacy_jogbyjoint = 0. The strength of an axis (for the
+// lock and plane options) is |offset| / half-band.
 //
 // kJoint: sphere pitch relative to the origin strictly beyond +-joint_tilt_threshold_rad
 // jogs the selected joint at +-base joint speed * joint factor * modulation; positive
-// pitch (fingers tilted up) gives positive joint velocity. Request kJointVelocity,
-// legacy_data[j] = that velocity, legacy_jogbyjoint = j + 1.
+// pitch (fingers up) gives positive joint velocity. kJointVelocity, legacy_data[j],
+// legacy_jogbyjoint = j + 1.
+//
+// kImitation: on each fresh frame the change of the mapped sphere pose since the
+// previous frame, divided by the frames' timestamp difference, is the raw velocity:
+// translation * scaling factor * modulation, rotation * scaling factor. It is held
+// between frames and passed every cycle through a first-order low-pass filter
+// (alpha = 1 - exp(-2 pi cutoff dt), dt = time since the last cycle). The right fist
+// is the clutch: zero twist while closed, and on opening the pose is re-referenced
+// (the first frame after gives zero raw velocity) and the filter restarts from zero.
+// kTwist, legacy_jogbyjoint = -1. Strength of a component: |v| / base speed.
+//
+// Options on a twist (linear, imitation), in this order: neglected dimensions are 0;
+// plane control (option on, thumb gestures on, left thumb shifted) zeroes the
+// rotations and the weakest translation; single-dimension lock (option on, thumb
+// gestures on, right thumb shifted) keeps only the strongest component. Ties go to
+// the lowest dimension index.
+//
+// Gripper (linear, imitation): while engaged and tracking with the left fist closed,
+// motion stops (kTwist with zero twist, so the safety layer brakes smoothly) and the
+// right hand's pitch relative to its pitch at the origin beyond
+// +gripper_tilt_threshold_rad grabs, beyond - releases (legacy_data[6] +1 / -1). In
+// kJoint the left fist only stops (kHold, Notice::kNoGripperInJointMode).
 //
 // Modulation = sphere size / modulation_reference_m when sphere_modulation, else 1.
-// A kHold request carries zero data and the mode's legacy_jogbyjoint (0 or j + 1).
+// A kHold request carries zero data and the mode's legacy_jogbyjoint (0, j + 1, -1).
 class Teleop {
  public:
   // Default config, kLinear, joint 0, disengaged.
   Teleop() = default;
 
-  // Sets options, mode and selected joint (0..5, used in kJoint), and disengages:
-  // entering or leaving a mode stops motion. Throws std::invalid_argument on a bad
-  // config (ValidateTeleopConfig) or a joint outside 0..5. Not real-time.
+  // Sets options, mode and selected joint (0..5, used in kJoint), puts the menu at the
+  // mode's level (kIdle: the main menu), disengages and clears notices. Throws
+  // std::invalid_argument on a bad config (ValidateTeleopConfig), a bad mode or a
+  // joint outside 0..5. Not real-time.
   void Configure(const TeleopConfig& config, TeleopMode mode, int joint);
+
+  // Plugs the teach module's recorded actions into the menu (nullptr: none). Not owned.
+  void SetActionCatalog(const ActionCatalog* catalog) noexcept { menu_.SetCatalog(catalog); }
 
   // One control cycle at time `now` (ns, the stack's clock, non-decreasing).
   // noexcept, allocation-free: real-time safe.
@@ -59,34 +112,65 @@ class Teleop {
 
   bool engaged() const { return engaged_; }
   TeleopMode mode() const { return mode_; }
-  // Option factor * modulation used by the last Update's motion; 0 if it held.
+  // Option factor * modulation used by the last Update's motion (imitation: scaling *
+  // modulation); 0 if it held or stopped.
   double speed_scale() const { return speed_scale_; }
   int selected_joint() const { return joint_; }
+  const Menu& menu() const { return menu_; }
+  // What the last Update's tap asked the teach module for (kNone if nothing).
+  const TeachRequest& teach_request() const { return teach_; }
+  Notice notice() const { return notice_; }
+  // Whether the imitation clutch (right fist) held the last Update.
+  bool clutched() const { return clutched_; }
   // Origin captured by the engaging clap: sphere centre (m, sensor frame) and
   // rotation (rad); meaningful while engaged().
   const Vector3d& origin_center() const { return origin_center_; }
   const Vector3d& origin_rotation() const { return origin_rotation_; }
+  // Current options (changed by the menu).
   const TeleopConfig& config() const { return config_; }
 
  private:
+  void ApplyTap(int finger) noexcept;
+  void Engage(const Gestures& g) noexcept;
+  void RestartImitation() noexcept;
   MotionRequest Hold() const noexcept;
+  MotionRequest Stop() const noexcept;
+  MotionRequest Gripper(const Gestures& g) noexcept;
   MotionRequest Linear(const Gestures& g) noexcept;
   MotionRequest Joint(const Gestures& g) noexcept;
+  MotionRequest Imitation(const Gestures& g, double dt_s) noexcept;
+  void ApplyTwistOptions(const Gestures& g, const Vector6d& strength,
+                         Vector6d* twist) const noexcept;
+  std::int32_t LegacyCode() const noexcept;
   double Modulation(const Gestures& g) const noexcept;
 
   TeleopConfig config_{};
   TimeNs loss_limit_ns_ = SecondsToNs(TeleopConfig{}.disengage_after_loss_s);
   TimeNs stale_ns_ = SecondsToNs(TeleopConfig{}.stale_frame_timeout_s);
   TeleopMode mode_ = TeleopMode::kLinear;
+  Menu menu_{MenuId::kLinear};
   int joint_ = 0;
   bool engaged_ = false;
   Vector3d origin_center_ = Vector3d::Zero();
   Vector3d origin_rotation_ = Vector3d::Zero();
+  double origin_right_pitch_ = 0.0;
   bool has_fresh_ = false;
   TimeNs last_fresh_ = 0;
+  bool has_last_now_ = false;
+  TimeNs last_now_ = 0;
   bool losing_ = false;
   TimeNs lost_since_ = 0;
   double speed_scale_ = 0.0;
+  Notice notice_ = Notice::kNone;
+  TeachRequest teach_{};
+  // imitation state
+  bool has_prev_ = false;
+  Vector3d prev_center_ = Vector3d::Zero();
+  Vector3d prev_rotation_ = Vector3d::Zero();
+  TimeNs prev_frame_ = 0;
+  Vector6d v_raw_ = Vector6d::Zero();
+  Vector6d v_filtered_ = Vector6d::Zero();
+  bool clutched_ = false;
 };
 
 }  // namespace handjog::teleop

@@ -40,6 +40,13 @@ void ValidateTeleopConfig(const TeleopConfig& c) {
                        "cartesian_speed_factors[" + std::to_string(i) + "]");
     RequireNonNegative(c.joint_speed_factors[i], "joint_speed_factors[" + std::to_string(i) + "]");
   }
+  Require(static_cast<int>(c.scaling) >= 0 && static_cast<int>(c.scaling) <= 2, "scaling",
+          "kPrecise, kNormal or kBig", static_cast<int>(c.scaling));
+  for (int i = 0; i < 3; ++i)
+    RequireNonNegative(c.imitation_scaling_factors[i],
+                       "imitation_scaling_factors[" + std::to_string(i) + "]");
+  RequirePositive(c.imitation_cutoff_hz, "imitation_cutoff_hz");
+  RequireNonNegative(c.gripper_tilt_threshold_rad, "gripper_tilt_threshold_rad");
   RequirePositive(c.modulation_reference_m, "modulation_reference_m");
   RequireNonNegative(c.disengage_after_loss_s, "disengage_after_loss_s");
   RequirePositive(c.stale_frame_timeout_s, "stale_frame_timeout_s");
@@ -51,6 +58,10 @@ double CartesianSpeedFactor(const TeleopConfig& config) noexcept {
 
 double JointSpeedFactor(const TeleopConfig& config) noexcept {
   return config.joint_speed_factors[Index(config.speed)];
+}
+
+double ImitationScalingFactor(const TeleopConfig& config) noexcept {
+  return config.imitation_scaling_factors[static_cast<int>(config.scaling)];
 }
 
 }  // namespace handjog::teleop

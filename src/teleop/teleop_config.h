@@ -10,6 +10,9 @@ namespace handjog::teleop {
 // Base speed option ("Advanced options"): a factor on every jog speed.
 enum class SpeedOption : std::uint8_t { kSlow = 0, kMedium, kFast };
 
+// Scaling of specular imitation ("Advanced options"): a factor on the mirrored motion.
+enum class ImitationScaling : std::uint8_t { kPrecise = 0, kNormal, kBig };
+
 // Robot-frame dimensions, in twist order [vx vy vz wx wy wz].
 enum class Dimension : std::uint8_t { kTransX = 0, kTransY, kTransZ, kRotX, kRotY, kRotZ };
 
@@ -38,11 +41,25 @@ struct TeleopConfig {
   double stale_frame_timeout_s = 0.25;
   // dimension neglect, indexed by Dimension; false = permanently 0
   std::array<bool, 6> dimension_enabled{true, true, true, true, true, true};
+  // specular imitation: scaling option and its factors (Precise, Normal, Big), and the
+  // cutoff of the first-order low-pass filter on the mirrored velocity (Hz)
+  ImitationScaling scaling = ImitationScaling::kNormal;
+  std::array<double, 3> imitation_scaling_factors{0.5, 1.0, 1.3};
+  double imitation_cutoff_hz = 2.0;
+  // while the right thumb is shifted only the strongest commanded dimension survives
+  bool single_dimension_lock = false;
+  // while the left thumb is shifted rotations and the weakest translation are dropped
+  bool plane_control = false;
+  // thumb gestures can misfire in some lighting: false ignores both thumbs
+  bool thumb_gestures = true;
+  // gripper: with the left fist closed, the right hand's pitch relative to the origin
+  // beyond +this grabs, beyond -this releases (rad)
+  double gripper_tilt_threshold_rad = 0.5;
 };
 
 // Throws std::invalid_argument naming the field: every number must be finite and
 // non-negative; modulation_reference_m and stale_frame_timeout_s must be positive;
-// speed must be one of the three options.
+// speed and scaling must be one of the three options; imitation_cutoff_hz positive.
 void ValidateTeleopConfig(const TeleopConfig& config);
 
 // The Cartesian factor of config.speed. Real-time safe.
@@ -50,5 +67,8 @@ double CartesianSpeedFactor(const TeleopConfig& config) noexcept;
 
 // The joint factor of config.speed. Real-time safe.
 double JointSpeedFactor(const TeleopConfig& config) noexcept;
+
+// The imitation factor of config.scaling. Real-time safe.
+double ImitationScalingFactor(const TeleopConfig& config) noexcept;
 
 }  // namespace handjog::teleop

@@ -162,3 +162,35 @@ TEST(GestureRecognizerTest, ConfigureResetsAndValidates) {
 
 }  // namespace
 }  // namespace handjog::gesture
+
+namespace handjog::gesture {
+namespace {
+
+TEST(GestureRecognizerTest, FrameTimestampAndPerHandAngles) {
+  GestureRecognizer g;
+  g.Configure(GestureConfig{});
+  HandFrame f = testing::TwoHands(7 * testing::kFramePeriodNs, 0.1);
+  // right hand tilted up 30 deg: direction (0, sin, -cos)
+  const double a = testing::DegToRad(30.0);
+  f.right().direction = Vector3d(0.0, std::sin(a), -std::cos(a));
+  f.right().palm_normal = Vector3d(0.0, -std::cos(a), -std::sin(a));
+  const Gestures& out = g.Update(&f);
+  EXPECT_EQ(out.frame_timestamp, 35'000'000);
+  EXPECT_EQ(out.hand_rotation[0], Vector3d::Zero());
+  EXPECT_DOUBLE_EQ(out.hand_rotation[1].x(), a);
+  EXPECT_DOUBLE_EQ(out.sphere.rotation.x(), a / 2.0);
+  // one hand missing: no sphere, no tracking, that hand's angles are zero
+  HandFrame one = testing::TwoHands(8 * testing::kFramePeriodNs, 0.1);
+  one.left() = Hand{};
+  one.right().direction = f.right().direction;
+  one.right().palm_normal = f.right().palm_normal;
+  const Gestures& o2 = g.Update(&one);
+  EXPECT_FALSE(o2.tracking);
+  EXPECT_FALSE(o2.sphere.valid);
+  EXPECT_EQ(o2.sphere.size, 0.0);
+  EXPECT_EQ(o2.hand_rotation[0], Vector3d::Zero());
+  EXPECT_DOUBLE_EQ(o2.hand_rotation[1].x(), a);
+}
+
+}  // namespace
+}  // namespace handjog::gesture

@@ -316,11 +316,16 @@ TEST_F(TeleopTest, HoldInJointModeKeepsTheJointInLegacy) {
   EXPECT_EQ(r.legacy_jogbyjoint, 5);
 }
 
-TEST_F(TeleopTest, LeftFistHoldsButKeepsEngagement) {
+TEST_F(TeleopTest, LeftFistStopsButKeepsEngagement) {
   Engage();
   Gestures g = Hands(kOrigin + Vector3d(0.0, 0.0, 0.2));
   g.left_fist = true;
-  ExpectHold(Step(g));
+  // a zero twist (the safety layer brakes smoothly), no gripper command while level
+  const MotionRequest stop = Step(g);
+  EXPECT_EQ(stop.kind, MotionKind::kTwist);
+  EXPECT_EQ(stop.twist, Vector6d::Zero());
+  EXPECT_EQ(stop.gripper, GripperCommand::kNone);
+  for (double d : stop.legacy_data) EXPECT_EQ(d, 0.0);
   EXPECT_TRUE(teleop_.engaged());
   EXPECT_EQ(teleop_.speed_scale(), 0.0);
   g.left_fist = false;
