@@ -24,7 +24,6 @@ find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
-find_package(glfw3 3.3 REQUIRED)  # the live window (render/window_viewer.h)
 
 # the source tree's root, so tools and tests find models/ scenarios/ traces/
 set(HANDJOG_SOURCE_DIR ${CMAKE_SOURCE_DIR})
@@ -69,13 +68,16 @@ handjog_module(hand       src/hand       handjog::core handjog::config nlohmann_
 handjog_module(gesture    src/gesture    handjog::core)
 handjog_module(teleop     src/teleop     handjog::core handjog::kinematics)
 handjog_module(safety     src/safety     handjog::core handjog::kinematics handjog::config)
+handjog_module(teach      src/teach      handjog::core handjog::kinematics handjog::safety
+                                         nlohmann_json::nlohmann_json)
 handjog_module(stack      src/stack      handjog::core handjog::kinematics handjog::gesture
+                                         handjog::teach
                                          handjog::teleop handjog::safety yaml-cpp)
 handjog_module(labcomm    src/labcomm    handjog::core)
 handjog_module(backend    "src/backend/sim;src/backend/labcomm"
                                          handjog::core handjog::labcomm mujoco::mujoco
                                          Boost::headers Threads::Threads)
-handjog_module(render     render         handjog::core mujoco::mujoco ${OSMESA_LIBRARY} PNG::PNG glfw)
+handjog_module(render     render         handjog::core mujoco::mujoco ${OSMESA_LIBRARY} PNG::PNG)
 get_target_property(_rtype handjog_render TYPE)
 if(_rtype STREQUAL "INTERFACE_LIBRARY")
   target_include_directories(handjog_render INTERFACE ${OSMESA_INCLUDE_DIR})
@@ -116,6 +118,7 @@ if(HANDJOG_BUILD_TESTS)
   handjog_tests(teleop      handjog::teleop)
   handjog_tests(safety      handjog::safety)
   handjog_tests(stack       handjog::stack handjog::hand)
+  handjog_tests(teach       handjog::teach)
   handjog_tests(labcomm     handjog::labcomm)
   handjog_tests(backend     handjog::backend)
   handjog_tests(render      handjog::render)

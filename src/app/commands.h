@@ -24,6 +24,5 @@ using Commands = std::vector<Command>;
 
 void AddScenarioCommand(CLI::App& app, Commands* out);
 void AddTraceCommand(CLI::App& app, Commands* out);
-void AddViewCommand(CLI::App& app, Commands* out);
 
 }  // namespace handjog::app

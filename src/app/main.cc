@@ -15,7 +15,6 @@ int main(int argc, char** argv) {
   Commands commands;
   AddScenarioCommand(app, &commands);
   AddTraceCommand(app, &commands);
-  AddViewCommand(app, &commands);
 
   try {
     app.parse(argc, argv);
