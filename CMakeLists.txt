@@ -94,6 +94,20 @@ if(_app_srcs)
   target_link_libraries(handjog PRIVATE handjog::scenario CLI11::CLI11)
 endif()
 
+# the benchmark suite (Google Benchmark, and Orocos KDL for the side-by-side), a
+# separate binary so the main one never links KDL; `handjog bench` runs it
+find_package(benchmark REQUIRED)
+find_library(KDL_LIBRARY orocos-kdl REQUIRED)
+find_library(KDL_PARSER_LIBRARY kdl_parser REQUIRED)
+file(GLOB _bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/bench/*.cc)
+add_executable(handjog-bench ${_bench_srcs})
+target_compile_options(handjog-bench PRIVATE ${HANDJOG_WARNINGS})
+target_link_libraries(handjog-bench PRIVATE handjog::scenario benchmark::benchmark
+                      ${KDL_PARSER_LIBRARY} ${KDL_LIBRARY})
+if(TARGET handjog)
+  add_dependencies(handjog handjog-bench)
+endif()
+
 if(HANDJOG_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -116,7 +130,7 @@ if(HANDJOG_BUILD_TESTS)
   handjog_tests(hand        handjog::hand)
   handjog_tests(gesture     handjog::gesture)
   handjog_tests(teleop      handjog::teleop)
-  handjog_tests(safety      handjog::safety)
+  handjog_tests(safety      handjog::safety mujoco::mujoco)
   handjog_tests(stack       handjog::stack handjog::hand)
   handjog_tests(teach       handjog::teach)
   handjog_tests(labcomm     handjog::labcomm)
@@ -139,4 +153,9 @@ if(HANDJOG_BUILD_TESTS)
              WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
     set_tests_properties(scenario.${_n} PROPERTIES LABELS scenario)
   endforeach()
+  # the safety layer's randomized property test: ~200 seeded random traces closed loop
+  add_test(NAME fuzz.safety
+           COMMAND handjog fuzz --traces 200 --seed 2 --out ${CMAKE_BINARY_DIR}/fuzz-out
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(fuzz.safety PROPERTIES LABELS fuzz TIMEOUT 900)
 endif()

@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
   Commands commands;
   AddScenarioCommand(app, &commands);
   AddTraceCommand(app, &commands);
+  AddViewCommand(app, &commands);
+  AddBenchCommand(app, &commands);
+  AddFuzzCommand(app, &commands);
 
   try {
     app.parse(argc, argv);

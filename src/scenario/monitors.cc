@@ -7,6 +7,7 @@
 
 #include "config/yaml_reader.h"
 #include "core/errors.h"
+#include "scenario/monitors_safety.h"
 
 namespace handjog::scenario {
 namespace {
@@ -419,6 +420,11 @@ const Kind kKinds[] = {
     {"joint_limit_stop", Validate<JointLimitStop>, Make<JointLimitStop>},
     {"tcp_speed_max", Validate<TcpSpeedMax>, Make<TcpSpeedMax>},
     {"moved", Validate<Moved>, Make<Moved>},
+    {"zone_clearance", ValidateZoneClearance, MakeZoneClearance},
+    {"no_self_contact", ValidateNoSelfContact, MakeNoSelfContact},
+    {"singularity_crossing", ValidateSingularityCrossing, MakeSingularityCrossing},
+    {"joint_speed_max", ValidateJointSpeedMax, MakeJointSpeedMax},
+    {"standstill", ValidateStandstill, MakeStandstill},
 };
 
 const Kind& FindKind(const ExpectationSpec& e, const std::string& file) {

@@ -17,6 +17,7 @@
 #include "scenario/closed_loop.h"
 #include "scenario/frame_writer.h"
 #include "scenario/hand_view.h"
+#include "scenario/live_view.h"
 #include "scenario/recorder.h"
 #include "scenario/scenario_plots.h"
 #include "scenario/video_observer.h"
@@ -111,7 +112,7 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   observers.push_back(&recorder);
   const bool rendering = options.render && options.write;
   HandView hands(stack);
-  if (rendering) observers.push_back(&hands);
+  if (rendering || options.view) observers.push_back(&hands);
   if (frames) {
     frames->set_hand_view(&hands);
     observers.push_back(frames.get());
@@ -121,12 +122,24 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
     video = std::make_unique<VideoObserver>(spec, *sim, (dir / "video.mp4").string(), end, &hands);
     observers.push_back(video.get());
   }
+  std::unique_ptr<LiveView> view;
+  if (options.view) {
+    LiveViewOptions v = options.view_options;
+    v.capture = !options.view_snapshot.empty();
+    view = std::make_unique<LiveView>(*sim, &hands, v);
+    observers.push_back(view.get());
+  }
   const LoopStats stats = RunClosedLoop(stack, source, *sim, LoopLink{}, end,
                                         SecondsToNs(spec.control_period_s), observers);
   ScenarioResult result;
   result.name = spec.name;
   if (frames) result.frames = frames->frames();
   if (video) result.video = video->Finish();
+  if (view) {
+    result.view_frames = view->frames_shown();
+    if (!options.view_snapshot.empty() && !view->last_frame().rgb.empty())
+      render::WritePng(options.view_snapshot, view->last_frame());
+  }
   result.recording = recorder.recording();
   if (options.write) WriteRecordingCsv(result.recording, (dir / "series.csv").string());
   if (rendering) {

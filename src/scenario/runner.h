@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scenario/monitors.h"
+#include "scenario/live_view.h"
 #include "scenario/recorder.h"
 #include "scenario/scenario_plots.h"
 #include "scenario/scenario_spec.h"
@@ -21,6 +22,9 @@ struct RunOptions {
   bool render = true;            // render the frames the scenario asks for
   bool write = true;             // write report.json and frames
   bool video = false;            // also write out_dir/<name>/video.mp4 (needs render)
+  bool view = false;             // show the run in a window (live_view.h), paced
+  LiveViewOptions view_options;
+  std::string view_snapshot;     // with view: write the last frame shown here (PNG)
 };
 
 struct ScenarioResult {
@@ -33,6 +37,7 @@ struct ScenarioResult {
   Recording recording;           // one sample per control cycle (recorder.h)
   PlotFiles plots;               // empty paths when not rendered
   std::string video;             // video.mp4 path, empty when not asked for
+  long view_frames = 0;          // frames shown in the window
 };
 
 // Runs one scenario. Throws InputError for bad input (files, names, values) before

@@ -1,0 +1,465 @@
+// handjog-bench: every performance figure of the project in one run, printed as a
+// table and written as JSON (--json FILE). `handjog bench` runs this binary.
+//
+//   control cycle    ControlStack::Step over 1e6 cycles: p50 / p99 / max, heap
+//                    allocations per cycle
+//   kinematics       FK + Jacobian, DLS step, analytic IK (8 solutions), side by side
+//                    with Orocos KDL loaded from the same URDF (Google Benchmark)
+//   throughput       real-time factor of a closed-loop scenario without and with
+//                    rendering at 25 fps, and raw MuJoCo stepping of the same model
+//   render           ms per 640x480 frame
+// Timings are measured here and never asserted in tests.
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <new>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainiksolverpos_lma.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <kdl_parser/kdl_parser.hpp>
+#include <nlohmann/json.hpp>
+
+#include "backend/sim/sim_backend.h"
+#include "hand/trace.h"
+#include "hand/trace_source.h"
+#include "kinematics/kinematics.h"
+#include "render/offscreen_renderer.h"
+#include "safety/safety_config.h"
+#include "scenario/closed_loop.h"
+#include "scenario/frame_writer.h"
+#include "scenario/monitors.h"
+#include "scenario/runner.h"
+#include "scenario/scenario_spec.h"
+#include "stack/control_stack.h"
+
+namespace {
+
+std::atomic<long> g_allocations{0};
+
+void* CountedAlloc(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+
+}  // namespace
+
+void* operator new(std::size_t n) { return CountedAlloc(n); }
+void* operator new[](std::size_t n) { return CountedAlloc(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace handjog::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+const std::string kRoot = HANDJOG_SOURCE_DIR;
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+double Percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(p * (v.size() - 1) + 0.5));
+  return v[i];
+}
+
+struct Figures {
+  nlohmann::json values;   // name -> number
+  nlohmann::json targets;  // name -> "<= x" / ">= x"
+  nlohmann::json met;      // name -> bool
+  void Set(const std::string& k, double v) { values[k] = v; }
+  void Target(const std::string& k, const char* op, double bound) {
+    const double v = values[k].get<double>();
+    char b[32];
+    std::snprintf(b, sizeof(b), "%g", bound);
+    targets[k] = std::string(op) + " " + b;
+    met[k] = std::string(op) == "<=" ? v <= bound : v >= bound;
+  }
+};
+
+// ---- control cycle --------------------------------------------------------------
+
+void BenchControlCycle(long cycles, Figures* f) {
+  const scenario::ScenarioSpec spec = scenario::LoadScenario(kRoot + "/scenarios/wall_stop.yaml");
+  stack::StackConfig config;
+  config.robot = kinematics::RobotModel::FromUrdfFile(spec.robot);
+  config.safety = safety::LoadSafetyConfig(spec.safety);
+  config.teleop.speed = teleop::SpeedOption::kFast;
+  const hand::Trace trace = hand::LoadTraceFile(spec.trace);
+  stack::ControlStack stack;
+  stack.Configure(config);
+
+  // the wall_stop trace over and over (clap, jog into the wall, clap), the robot
+  // following the command ideally; frames keep increasing timestamps
+  std::vector<double> us(static_cast<std::size_t>(cycles));
+  RobotState state;
+  state.position = spec.start_q;
+  state.valid = true;
+  stack.Start(state, 0);
+  const TimeNs period = SecondsToNs(0.004);
+  const TimeNs episode = SecondsToNs(trace.duration_s) + period;
+  std::size_t next = 0;
+  TimeNs episode_start = 0;
+  HandFrame frame;
+  const long allocations_before = g_allocations.load();
+  for (long c = 0; c < cycles; ++c) {
+    const TimeNs now = c * period;
+    if (now - episode_start >= episode) {
+      episode_start = now;
+      next = 0;
+      state.position = spec.start_q;
+      state.velocity.setZero();
+      stack.Start(state, now);
+    }
+    const HandFrame* fresh = nullptr;
+    while (next < trace.frames.size() && trace.frames[next].timestamp + episode_start <= now) {
+      frame = trace.frames[next++];
+      frame.timestamp += episode_start;
+      fresh = &frame;
+    }
+    const auto t0 = Clock::now();
+    const stack::StepResult& r = stack.Step(now, fresh, state);
+    const auto t1 = Clock::now();
+    us[static_cast<std::size_t>(c)] = Seconds(t1 - t0) * 1e6;
+    state.position = r.command.position + r.command.velocity * 0.004;
+    state.velocity = r.command.velocity;
+  }
+  const long allocations = g_allocations.load() - allocations_before;
+  f->Set("cycle_p50_us", Percentile(us, 0.50));
+  f->Set("cycle_p99_us", Percentile(us, 0.99));
+  f->Set("cycle_max_us", *std::max_element(us.begin(), us.end()));
+  f->Set("cycle_allocs", static_cast<double>(allocations) / static_cast<double>(cycles));
+  f->Set("cycle_count", static_cast<double>(cycles));
+  f->Target("cycle_p99_us", "<=", 10.0);
+  f->Target("cycle_allocs", "<=", 0.0);
+}
+
+// ---- kinematics, ours and KDL's ---------------------------------------------------
+
+struct KinematicsFixture {
+  kinematics::RobotModel model = kinematics::RobotModel::FromUrdfFile(kRoot + "/models/irb140.urdf");
+  KDL::Chain chain;
+  std::vector<Vector6d> poses;
+  KinematicsFixture() {
+    KDL::Tree tree;
+    if (!kdl_parser::treeFromFile(kRoot + "/models/irb140.urdf", tree) ||
+        !tree.getChain("base_link", "tcp", chain))
+      throw std::runtime_error("KDL cannot load models/irb140.urdf");
+    std::mt19937 rng(7);
+    for (int i = 0; i < 1024; ++i) {
+      Vector6d q;
+      for (int j = 0; j < kNumJoints; ++j) {
+        std::uniform_real_distribution<double> u(model.lower()[j] * 0.9, model.upper()[j] * 0.9);
+        q[j] = u(rng);
+      }
+      poses.push_back(q);
+    }
+  }
+};
+
+KinematicsFixture& Kin() {
+  static KinematicsFixture k;
+  return k;
+}
+
+void BM_FkJacobian(benchmark::State& s) {
+  auto& k = Kin();
+  kinematics::ChainFrames frames;
+  std::size_t i = 0;
+  for (auto _ : s) {
+    kinematics::ComputeFrames(k.model, k.poses[i++ & 1023], &frames);
+    Matrix6d j = kinematics::JacobianFromFrames(k.model, frames);
+    benchmark::DoNotOptimize(j);
+    benchmark::DoNotOptimize(frames);
+  }
+}
+
+void BM_KdlFkJacobian(benchmark::State& s) {
+  auto& k = Kin();
+  KDL::ChainFkSolverPos_recursive fk(k.chain);
+  KDL::ChainJntToJacSolver jac(k.chain);
+  KDL::JntArray q(6);
+  KDL::Frame frame;
+  KDL::Jacobian j(6);
+  std::size_t i = 0;
+  for (auto _ : s) {
+    const Vector6d& p = k.poses[i++ & 1023];
+    for (int n = 0; n < 6; ++n) q(n) = p[n];
+    fk.JntToCart(q, frame);
+    jac.JntToJac(q, j);
+    benchmark::DoNotOptimize(frame);
+    benchmark::DoNotOptimize(j);
+  }
+}
+
+void BM_DlsStep(benchmark::State& s) {
+  auto& k = Kin();
+  Vector6d twist;
+  twist << 0.1, -0.05, 0.02, 0.1, 0.0, -0.1;
+  std::size_t i = 0;
+  for (auto _ : s) {
+    const Matrix6d j = kinematics::TcpJacobian(k.model, k.poses[i++ & 1023]);
+    const double sigma = kinematics::MinSingularValue(j);
+    Vector6d qd = kinematics::DampedLeastSquares(j, twist, sigma < 0.04 ? 0.05 : 0.0);
+    benchmark::DoNotOptimize(qd);
+  }
+}
+
+void BM_AnalyticIk(benchmark::State& s) {
+  auto& k = Kin();
+  std::vector<Isometry3d> targets;
+  for (const auto& q : k.poses) targets.push_back(kinematics::TcpPose(k.model, q));
+  std::array<Vector6d, 8> solutions;
+  std::size_t i = 0;
+  for (auto _ : s) {
+    int n = kinematics::AnalyticIk(k.model, targets[i++ & 1023], &solutions);
+    benchmark::DoNotOptimize(n);
+    benchmark::DoNotOptimize(solutions);
+  }
+}
+
+void BM_KdlIk(benchmark::State& s) {
+  auto& k = Kin();
+  KDL::ChainFkSolverPos_recursive fk(k.chain);
+  KDL::ChainIkSolverPos_LMA ik(k.chain);
+  std::vector<KDL::Frame> targets;
+  for (const auto& q : k.poses) {
+    KDL::JntArray jq(6);
+    for (int n = 0; n < 6; ++n) jq(n) = q[n];
+    KDL::Frame f;
+    fk.JntToCart(jq, f);
+    targets.push_back(f);
+  }
+  KDL::JntArray seed(6), out(6);
+  std::size_t i = 0;
+  for (auto _ : s) {
+    // a seed a little off the answer, as a jogging IK would have
+    const Vector6d& q = k.poses[i & 1023];
+    for (int n = 0; n < 6; ++n) seed(n) = q[n] + 0.1;
+    int r = ik.CartToJnt(seed, targets[i++ & 1023], out);
+    benchmark::DoNotOptimize(r);
+    benchmark::DoNotOptimize(out);
+  }
+}
+
+// largest |FK(IK(pose)) - pose| over the fixture, position and rotation
+double AnalyticIkError() {
+  auto& k = Kin();
+  double worst = 0.0;
+  std::array<Vector6d, 8> solutions;
+  for (const auto& q : k.poses) {
+    const Isometry3d target = kinematics::TcpPose(k.model, q);
+    const int n = kinematics::AnalyticIk(k.model, target, &solutions);
+    for (int i = 0; i < n; ++i) {
+      const Isometry3d back = kinematics::TcpPose(k.model, solutions[i]);
+      worst = std::max(worst, (back.translation() - target.translation()).norm());
+      worst = std::max(worst, kinematics::RotationError(back.linear(), target.linear()).norm());
+    }
+  }
+  return worst;
+}
+
+class Collect : public benchmark::BenchmarkReporter {
+ public:
+  bool ReportContext(const Context&) override { return true; }
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs) ns[r.benchmark_name()] = r.GetAdjustedRealTime();
+  }
+  std::map<std::string, double> ns;
+};
+
+void BenchKinematics(Figures* f) {
+  benchmark::RegisterBenchmark("fk_jac", BM_FkJacobian);
+  benchmark::RegisterBenchmark("kdl_fk_jac", BM_KdlFkJacobian);
+  benchmark::RegisterBenchmark("dls_step", BM_DlsStep);
+  benchmark::RegisterBenchmark("ik_analytic", BM_AnalyticIk);
+  benchmark::RegisterBenchmark("kdl_ik", BM_KdlIk);
+  Collect c;
+  benchmark::RunSpecifiedBenchmarks(&c);
+  f->Set("fk_jac_ns", c.ns["fk_jac"]);
+  f->Set("kdl_fk_jac_ns", c.ns["kdl_fk_jac"]);
+  f->Set("dls_step_ns", c.ns["dls_step"]);
+  f->Set("ik_analytic_ns", c.ns["ik_analytic"]);
+  f->Set("kdl_ik_ns", c.ns["kdl_ik"]);
+  f->Set("fk_jac_speedup_vs_kdl", c.ns["kdl_fk_jac"] / c.ns["fk_jac"]);
+  f->Set("ik_analytic_max_error", AnalyticIkError());
+  f->Target("fk_jac_speedup_vs_kdl", ">=", 3.0);
+  f->Target("ik_analytic_max_error", "<=", 1e-10);
+}
+
+// ---- closed-loop throughput and rendering ----------------------------------------
+
+// renders every 40 ms of sim time into memory (no PNG), as a 25 fps video would
+class Render25 final : public scenario::LoopObserver {
+ public:
+  explicit Render25(const backend::SimBackend& twin) : r_(twin.model(), 640, 480) {
+    cam_.fixed_camera = "overview";
+  }
+  void OnPhysicsStep(const backend::SimBackend& twin) override {
+    if (twin.time() < next_) return;
+    next_ += SecondsToNs(0.04);
+    auto& sim = const_cast<backend::SimBackend&>(twin);
+    const auto t0 = Clock::now();
+    r_.Render(sim.model(), sim.mutable_data(), cam_, scenario::StatusOverlay("bench", twin.time(), step_), &image_);
+    render_s += Seconds(Clock::now() - t0);
+    ++frames;
+  }
+  void OnCycle(TimeNs, const stack::StepResult& s, const backend::SimBackend&) override { step_ = s; }
+  double render_s = 0.0;
+  long frames = 0;
+
+ private:
+  render::OffscreenRenderer r_;
+  render::CameraSpec cam_;
+  render::Image image_;
+  stack::StepResult step_{};
+  TimeNs next_ = 0;
+};
+
+struct LoopRun {
+  double wall_s = 0.0;
+  double sim_s = 0.0;
+  long steps = 0;
+  double render_ms = 0.0;
+};
+
+LoopRun RunWallStop(bool render, int repeats) {
+  const scenario::ScenarioSpec spec = scenario::LoadScenario(kRoot + "/scenarios/wall_stop.yaml");
+  stack::StackConfig config;
+  config.robot = kinematics::RobotModel::FromUrdfFile(spec.robot);
+  config.safety = safety::LoadSafetyConfig(spec.safety);
+  config.teleop.speed = teleop::SpeedOption::kFast;
+  const hand::Trace trace = hand::LoadTraceFile(spec.trace);
+  LoopRun out;
+  for (int k = 0; k < repeats; ++k) {
+    auto twin = backend::SimBackend::Load(spec.cell);
+    twin->Reset(spec.start_q);
+    stack::ControlStack stack;
+    stack.Configure(config);
+    hand::TraceSource source(trace);
+    std::unique_ptr<Render25> r;
+    std::vector<scenario::LoopObserver*> observers;
+    if (render) {
+      r = std::make_unique<Render25>(*twin);
+      observers.push_back(r.get());
+    }
+    const TimeNs end = SecondsToNs(trace.duration_s);
+    const auto t0 = Clock::now();
+    scenario::RunClosedLoop(stack, source, *twin, scenario::LoopLink{}, end, SecondsToNs(0.004), observers);
+    out.wall_s += Seconds(Clock::now() - t0);
+    out.sim_s += trace.duration_s;
+    out.steps += end / twin->timestep();
+    if (r) out.render_ms += r->render_s * 1e3 / static_cast<double>(std::max(1L, r->frames)) / repeats;
+  }
+  return out;
+}
+
+// the twin alone: the same model and axis drives holding the start pose, the same
+// number of physics steps, no control stack and no monitors
+double RawMujocoSeconds(long steps) {
+  auto twin = backend::SimBackend::Load(kRoot + "/models/lab_cell.xml");
+  Vector6d q;
+  q << 0, 0, 0, 0, M_PI / 2, 0;
+  twin->Reset(q);
+  const auto t0 = Clock::now();
+  for (long i = 0; i < steps; ++i) twin->Step();
+  return Seconds(Clock::now() - t0);
+}
+
+void BenchThroughput(Figures* f) {
+  const LoopRun closed = RunWallStop(false, 5);
+  const double raw = RawMujocoSeconds(closed.steps);
+  const LoopRun rendered = RunWallStop(true, 1);
+  f->Set("rtf_no_render", closed.sim_s / closed.wall_s);
+  f->Set("rtf_render", rendered.sim_s / rendered.wall_s);
+  f->Set("rtf_raw_mujoco", closed.sim_s / raw);
+  f->Set("stack_overhead_ratio", closed.wall_s / raw);
+  f->Set("render_ms_per_frame", rendered.render_ms);
+  f->Target("rtf_no_render", ">=", 50.0);
+  f->Target("rtf_render", ">=", 5.0);
+  f->Target("stack_overhead_ratio", "<=", 1.1);
+  f->Target("render_ms_per_frame", "<=", 20.0);
+}
+
+}  // namespace
+}  // namespace handjog::bench
+
+int main(int argc, char** argv) {
+  using namespace handjog::bench;
+  std::string json_path;
+  long cycles = 1000000;
+  std::vector<char*> bench_args = {argv[0]};
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--json" && i + 1 < argc) {
+      json_path = argv[++i];
+    } else if (a == "--cycles" && i + 1 < argc) {
+      cycles = std::atol(argv[++i]);
+      if (cycles <= 0) {
+        std::fprintf(stderr, "handjog bench: --cycles must be a positive number\n");
+        return 2;
+      }
+    } else if (a == "--quick") {
+      cycles = 20000;
+      static char min_time[] = "--benchmark_min_time=0.05";
+      bench_args.push_back(min_time);
+    } else if (a == "-h" || a == "--help") {
+      std::printf("usage: handjog bench [--json FILE] [--cycles N] [--quick]\n");
+      return 0;
+    } else {
+      std::fprintf(stderr, "handjog bench: unknown argument '%s' (see handjog bench --help)\n", a.c_str());
+      return 2;
+    }
+  }
+  int bargc = static_cast<int>(bench_args.size());
+  benchmark::Initialize(&bargc, bench_args.data());
+
+  Figures f;
+  try {
+    std::printf("control cycle: %ld cycles...\n", cycles);
+    BenchControlCycle(cycles, &f);
+    std::printf("kinematics (Google Benchmark, ours vs Orocos KDL)...\n");
+    BenchKinematics(&f);
+    std::printf("closed-loop throughput and rendering...\n");
+    BenchThroughput(&f);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "handjog bench: %s\n", e.what());
+    return 2;
+  }
+
+  std::printf("\n%-26s %14s   %-10s %s\n", "figure", "value", "target", "");
+  for (auto it = f.values.begin(); it != f.values.end(); ++it) {
+    const std::string k = it.key();
+    const std::string target = f.targets.contains(k) ? f.targets[k].get<std::string>() : "";
+    const char* verdict = !f.met.contains(k) ? "" : f.met[k].get<bool>() ? "met" : "NOT MET";
+    std::printf("%-26s %14.4g   %-10s %s\n", k.c_str(), it.value().get<double>(), target.c_str(),
+                verdict);
+  }
+  if (!json_path.empty()) {
+    nlohmann::json j = f.values;
+    j["targets"] = f.targets;
+    j["met"] = f.met;
+    std::ofstream out(json_path);
+    out << j.dump(2) << "\n";
+    if (!out) {
+      std::fprintf(stderr, "handjog bench: cannot write %s\n", json_path.c_str());
+      return 3;
+    }
+    std::printf("\nwrote %s\n", json_path.c_str());
+  }
+  return 0;
+}
