@@ -1,0 +1,15 @@
+# joint jog of joint 5 into its lower limit: only releasing motion there
+version: 1
+description: "joint jog of joint 5 into its lower limit: only releasing motion there"
+trace: traces/safety_jog_neg.yaml
+start_pose_deg: [0, 0, 0, 0, -80, 0]
+mode: joint
+joint: 5
+options: {speed: fast, sphere_modulation: true}
+expect:
+  - joint_limit_stop: {joint: 5, side: lower}
+  - zone_clearance: {max_penetration_mm: 0}
+  - no_contact: {}
+  - no_self_contact: {}
+  - joint_range: {}
+  - joint_speed_max: {factor: 1.01}
