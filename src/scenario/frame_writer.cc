@@ -8,18 +8,77 @@
 
 namespace handjog::scenario {
 
+namespace {
+
+const char* const kFingerNames[teleop::kMenuFingers] = {
+    "L index", "L middle", "L ring", "L pinky", "R index", "R middle", "R ring", "R pinky"};
+
+const char* SpeedName(teleop::SpeedOption s) {
+  switch (s) {
+    case teleop::SpeedOption::kSlow: return "slow";
+    case teleop::SpeedOption::kMedium: return "medium";
+    case teleop::SpeedOption::kFast: return "fast";
+  }
+  return "?";
+}
+
+const char* ScalingName(teleop::ImitationScaling s) {
+  switch (s) {
+    case teleop::ImitationScaling::kPrecise: return "precise";
+    case teleop::ImitationScaling::kNormal: return "normal";
+    case teleop::ImitationScaling::kBig: return "big";
+  }
+  return "?";
+}
+
+}  // namespace
+
 render::OverlayText StatusOverlay(const std::string& title, TimeNs now,
                                   const stack::StepResult& step) {
   char t[64];
   std::snprintf(t, sizeof(t), "%.3f s", NsToSeconds(now));
   char scale[64];
-  std::snprintf(scale, sizeof(scale), "%.2f", step.speed_scale);
+  std::snprintf(scale, sizeof(scale), "%.2f (softener %.2f)", step.speed_scale, step.softener);
+  std::string state = step.engaged ? "ENGAGED" : "disengaged (clap to start)";
+  if (step.mode == teleop::TeleopMode::kIdle) state = "menu (no motion)";
+  if (step.clutched) state += ", clutch";
+  if (step.mode == teleop::TeleopMode::kJoint)
+    state += ", joint " + std::to_string(step.joint + 1);
   render::OverlayText o;
   o.top_left = {"scenario\ntime\nmode\nstate\nspeed factor",
-                title + "\n" + t + "\n" + stack::ModeName(step.mode) + "\n" +
-                    (step.engaged ? "ENGAGED" : "disengaged (clap to start)") + "\n" + scale};
-  o.top_right = {"safety", std::string(SafetyCodeName(step.status.worst))};
-  o.bottom_left = {"hands", step.gestures.tracking ? "tracked" : "not tracked"};
+                title + "\n" + t + "\n" + stack::ModeName(step.mode) + "\n" + state + "\n" +
+                    scale};
+  // where the user is and which finger triggers which item, like the original screen
+  std::string keys = teleop::MenuTitle(step.menu.id);
+  std::string items;
+  if (step.menu.id == teleop::MenuId::kActionList)
+    items = "page " + std::to_string(step.menu.page + 1) + "/" +
+            std::to_string(step.menu.page_count);
+  for (int f = 0; f < teleop::kMenuFingers; ++f) {
+    const teleop::MenuItem& it = step.menu.items[f];
+    if (it.action == teleop::ItemAction::kNone) continue;
+    keys += std::string("\n") + kFingerNames[f];
+    items += std::string(items.empty() ? "" : "\n") + it.label +
+             (step.menu.active[f] ? " [on]" : "");
+  }
+  if (step.menu.id != teleop::MenuId::kActionList) items = "\n" + items;
+  o.bottom_left = {keys, items};
+  // options and what the safety layer does
+  const teleop::TeleopConfig& c = step.options;
+  static const char* const kDims[] = {"X", "Y", "Z", "rX", "rY", "rZ"};
+  std::string dims;
+  for (int i = 0; i < 6; ++i)
+    if (c.dimension_enabled[i]) dims += std::string(dims.empty() ? "" : " ") + kDims[i];
+  const auto on = [](bool b) { return b ? "on" : "off"; };
+  o.top_right = {"safety\nhands\nspeed\nscaling\nmodulation\ndimensions\nlock / plane\nthumbs",
+                 std::string(SafetyCodeName(step.status.worst)) + "\n" +
+                     (step.gestures.tracking ? "tracked" : "not tracked") + "\n" +
+                     SpeedName(c.speed) + "\n" + ScalingName(c.scaling) + "\n" +
+                     on(c.sphere_modulation) + "\n" + (dims.empty() ? "none" : dims) + "\n" +
+                     on(c.single_dimension_lock) + " / " + on(c.plane_control) + "\n" +
+                     on(c.thumb_gestures)};
+  const char* notice = teleop::NoticeText(step.notice);
+  if (notice[0] != '\0') o.bottom_right = {"notice", notice};
   return o;
 }
 

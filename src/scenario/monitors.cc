@@ -7,6 +7,7 @@
 
 #include "config/yaml_reader.h"
 #include "core/errors.h"
+#include "scenario/monitors_motion.h"
 #include "scenario/monitors_safety.h"
 
 namespace handjog::scenario {
@@ -420,6 +421,14 @@ const Kind kKinds[] = {
     {"joint_limit_stop", Validate<JointLimitStop>, Make<JointLimitStop>},
     {"tcp_speed_max", Validate<TcpSpeedMax>, Make<TcpSpeedMax>},
     {"moved", Validate<Moved>, Make<Moved>},
+    {"tcp_twist", ValidateTcpTwist, MakeTcpTwist},
+    {"tcp_still", ValidateTcpStill, MakeTcpStill},
+    {"tcp_circle", ValidateTcpCircle, MakeTcpCircle},
+    {"joint_jog", ValidateJointJog, MakeJointJog},
+    {"pick_and_place", ValidatePickAndPlace, MakePickAndPlace},
+    {"softener_no_peak", ValidateSoftenerNoPeak, MakeSoftenerNoPeak},
+    {"engaged", ValidateEngaged, MakeEngaged},
+    {"menu_sequence", ValidateMenuSequence, MakeMenuSequence},
     {"zone_clearance", ValidateZoneClearance, MakeZoneClearance},
     {"no_self_contact", ValidateNoSelfContact, MakeNoSelfContact},
     {"singularity_crossing", ValidateSingularityCrossing, MakeSingularityCrossing},

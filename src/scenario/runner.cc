@@ -33,7 +33,21 @@ stack::StackConfig MakeStackConfig(const ScenarioSpec& spec) {
   c.robot = kinematics::RobotModel::FromUrdfFile(spec.robot);
   c.safety = safety::LoadSafetyConfig(spec.safety);
   c.period_s = spec.control_period_s;
-  c.mode = spec.mode == "joint" ? teleop::TeleopMode::kJoint : teleop::TeleopMode::kLinear;
+  c.mode = spec.mode == "joint"       ? teleop::TeleopMode::kJoint
+           : spec.mode == "imitation" ? teleop::TeleopMode::kImitation
+           : spec.mode == "menu"      ? teleop::TeleopMode::kIdle
+                                      : teleop::TeleopMode::kLinear;
+  c.teleop.scaling = spec.scaling == "precise" ? teleop::ImitationScaling::kPrecise
+                     : spec.scaling == "big"   ? teleop::ImitationScaling::kBig
+                                               : teleop::ImitationScaling::kNormal;
+  static const char* const kDims[] = {"trans_x", "trans_y", "trans_z", "rot_x", "rot_y", "rot_z"};
+  for (const std::string& d : spec.neglect)
+    for (int i = 0; i < 6; ++i)
+      if (d == kDims[i]) c.teleop.dimension_enabled[i] = false;
+  c.teleop.single_dimension_lock = spec.single_dimension_lock;
+  c.teleop.plane_control = spec.plane_control;
+  c.teleop.thumb_gestures = spec.thumb_gestures;
+  c.teleop.imitation_cutoff_hz = spec.imitation_cutoff_hz;
   c.joint = spec.joint - 1;
   c.teleop.sphere_modulation = spec.sphere_modulation;
   c.teleop.speed = spec.speed == "slow"   ? teleop::SpeedOption::kSlow

@@ -62,13 +62,29 @@ ScenarioSpec LoadScenario(const std::string& path) {
     for (int i = 0; i < kNumJoints; ++i) s.start_q[i] = q[i] * kDegToRad;
   }
   if ((n = top.Find("start_gripper"))) s.start_gripper = r.InRange(*n, "start_gripper", 0, 1);
-  if ((n = top.Find("mode"))) s.mode = r.OneOf(*n, "mode", {"linear", "joint"});
+  if ((n = top.Find("mode"))) s.mode = r.OneOf(*n, "mode", {"linear", "joint", "imitation", "menu"});
   if ((n = top.Find("joint"))) s.joint = r.Integer(*n, "joint", 1, 6);
   if ((n = top.Find("options"))) {
-    const YamlFields o(r, *n, "options", {"speed", "sphere_modulation"});
+    const YamlFields o(r, *n, "options",
+                       {"speed", "sphere_modulation", "scaling", "neglect", "single_dimension_lock",
+                        "plane_control", "thumb_gestures", "imitation_cutoff_hz"});
     if (const YAML::Node* v = o.Find("speed")) s.speed = r.OneOf(*v, "speed", {"slow", "medium", "fast"});
     if (const YAML::Node* v = o.Find("sphere_modulation"))
       s.sphere_modulation = r.Bool(*v, "sphere_modulation");
+    if (const YAML::Node* v = o.Find("scaling"))
+      s.scaling = r.OneOf(*v, "scaling", {"precise", "normal", "big"});
+    if (const YAML::Node* v = o.Find("neglect")) {
+      if (!v->IsSequence()) r.Fail(*v, "neglect must be a list of dimensions");
+      for (const auto& d : *v)
+        s.neglect.push_back(
+            r.OneOf(d, "dimension", {"trans_x", "trans_y", "trans_z", "rot_x", "rot_y", "rot_z"}));
+    }
+    if (const YAML::Node* v = o.Find("single_dimension_lock"))
+      s.single_dimension_lock = r.Bool(*v, "single_dimension_lock");
+    if (const YAML::Node* v = o.Find("plane_control")) s.plane_control = r.Bool(*v, "plane_control");
+    if (const YAML::Node* v = o.Find("thumb_gestures")) s.thumb_gestures = r.Bool(*v, "thumb_gestures");
+    if (const YAML::Node* v = o.Find("imitation_cutoff_hz"))
+      s.imitation_cutoff_hz = r.InRange(*v, "imitation_cutoff_hz", 0.01, 1000);
   }
   if ((n = top.Find("control_period_s")))
     s.control_period_s = r.InRange(*n, "control_period_s", 1e-4, 0.1);

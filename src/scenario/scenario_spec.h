@@ -36,10 +36,17 @@ struct ScenarioSpec {
   std::string trace;                 // trace path (resolved)
   Vector6d start_q = Vector6d::Zero();  // rad
   double start_gripper = 0.0;        // 0 open .. 1 closed
-  std::string mode = "linear";       // linear | joint
+  // linear | joint | imitation | menu (menu: start at the main menu, taps navigate)
+  std::string mode = "linear";
   int joint = 1;                     // joint mode: 1..6
   std::string speed = "medium";      // slow | medium | fast
   bool sphere_modulation = true;
+  std::string scaling = "normal";    // imitation: precise | normal | big
+  std::vector<std::string> neglect;  // dimensions switched off: trans_x .. rot_z
+  bool single_dimension_lock = false;
+  bool plane_control = false;
+  bool thumb_gestures = true;
+  double imitation_cutoff_hz = 2.0;
   double control_period_s = 0.004;
   double physics_dt_s = 0.0;         // 0 = the MJCF's timestep
   double duration_s = 0.0;           // 0 = the trace's duration

@@ -67,6 +67,20 @@ const StepResult& ControlStack::Step(TimeNs now, const HandFrame* fresh_frame,
   r.engaged = teleop_.engaged();
   r.mode = teleop_.mode();
   r.speed_scale = teleop_.speed_scale();
+  r.joint = teleop_.selected_joint();
+  r.clutched = teleop_.clutched();
+  r.notice = teleop_.notice();
+  r.teach = teleop_.teach_request();
+  r.options = teleop_.config();
+  // the menu as the screen shows it
+  const teleop::Menu& menu = teleop_.menu();
+  r.menu.id = menu.current();
+  for (int f = 0; f < teleop::kMenuFingers; ++f) {
+    r.menu.items[f] = menu.item(f);
+    r.menu.active[f] = teleop::ItemActive(r.menu.items[f], r.options, r.joint);
+  }
+  r.menu.page = menu.page();
+  r.menu.page_count = menu.page_count();
   return r;
 }
 
@@ -74,6 +88,8 @@ const char* ModeName(teleop::TeleopMode mode) noexcept {
   switch (mode) {
     case teleop::TeleopMode::kLinear: return "linear";
     case teleop::TeleopMode::kJoint: return "joint";
+    case teleop::TeleopMode::kImitation: return "imitation";
+    case teleop::TeleopMode::kIdle: return "menu";
   }
   return "unknown";
 }

@@ -4,6 +4,8 @@
 // the clock, the hand source and the robot backend differ. Configure may allocate
 // and throw; Step is noexcept and allocation-free.
 
+#include <array>
+
 #include "core/gestures.h"
 #include "core/hand_frame.h"
 #include "core/motion.h"
@@ -22,11 +24,21 @@ struct StackConfig {
   safety::SafetyConfig safety;
   gesture::GestureConfig gestures;
   teleop::TeleopConfig teleop;
+  // starting mode; kIdle starts at the main menu (taps navigate from there)
   teleop::TeleopMode mode = teleop::TeleopMode::kLinear;
   int joint = 0;                    // 0..5, for the joint mode
   double period_s = 0.004;          // control period (250 Hz, the ABB cycle class)
   double stale_input_s = 0.100;     // no fresh frame for this long -> hold
   double softener_s = 2.0;          // ramp from 0 to full after tracking comes back
+};
+
+// The menu as the screen shows it: where the user is and which finger triggers what.
+struct MenuView {
+  teleop::MenuId id = teleop::MenuId::kMain;
+  std::array<teleop::MenuItem, teleop::kMenuFingers> items{};  // by finger 0..7
+  std::array<bool, teleop::kMenuFingers> active{};             // item shows as "on"
+  int page = 0;                     // action list page, 0-based
+  int page_count = 1;
 };
 
 // Everything one cycle produced, for the backend, reports and overlays.
@@ -39,6 +51,12 @@ struct StepResult {
   bool engaged = false;
   teleop::TeleopMode mode = teleop::TeleopMode::kLinear;
   double speed_scale = 0.0;         // teleop's option factor * modulation
+  int joint = 0;                    // selected joint 0..5 (joint mode)
+  bool clutched = false;            // imitation clutch (right fist) held
+  teleop::Notice notice = teleop::Notice::kNone;
+  teleop::TeachRequest teach;       // this cycle's request to the teach module
+  MenuView menu;
+  teleop::TeleopConfig options;     // the options in force (the menu changes them)
 };
 
 class ControlStack {
@@ -56,6 +74,10 @@ class ControlStack {
   const StackConfig& config() const { return config_; }
   const safety::SafetyFilter& safety() const { return safety_; }
   const teleop::Teleop& teleop() const { return teleop_; }
+  // Plugs the teach module's recorded actions into the menu (not owned; nullptr: none).
+  void SetActionCatalog(const teleop::ActionCatalog* catalog) noexcept {
+    teleop_.SetActionCatalog(catalog);
+  }
 
  private:
   double Softener(TimeNs now, bool tracking) noexcept;
