@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <Eigen/LU>
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
 namespace handjog::kinematics {
@@ -11,11 +12,25 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// rotation of joint i by angle q about its (unit) axis, as a rigid transform
-Isometry3d JointRotation(const Vector3d& axis, double q) {
-  Isometry3d t = Isometry3d::Identity();
-  t.linear() = Eigen::AngleAxisd(q, axis).toRotationMatrix();
-  return t;
+// r <- r * Rot(axis, q). The IRB 140's axes are the frame's own x, y or z, where
+// the product only mixes two columns of r; any other axis takes the general path.
+void RotateAboutAxis(const Vector3d& axis, double q, Matrix3d* r) {
+  const double c = std::cos(q), s = std::sin(q);
+  int a = -1, b = -1;  // the two columns mixed, (a, b) = (y, z), (z, x) or (x, y)
+  if (axis == Vector3d::UnitX()) {
+    a = 1, b = 2;
+  } else if (axis == Vector3d::UnitY()) {
+    a = 2, b = 0;
+  } else if (axis == Vector3d::UnitZ()) {
+    a = 0, b = 1;
+  }
+  if (a < 0) {
+    *r = *r * Eigen::AngleAxisd(q, axis).toRotationMatrix();
+    return;
+  }
+  const Vector3d ca = r->col(a), cb = r->col(b);
+  r->col(a) = c * ca + s * cb;
+  r->col(b) = c * cb - s * ca;
 }
 
 // the value q + 2 pi k inside [lower, upper] closest to 0; false if none
@@ -40,14 +55,21 @@ bool Near(const Vector3d& a, const Vector3d& b, double tol) { return (a - b).nor
 }  // namespace
 
 void ComputeFrames(const RobotModel& model, const Vector6d& q, ChainFrames* out) noexcept {
-  // chain the joint origins and rotations from the base outwards
-  Isometry3d t = model.base_offset();
+  // chain the joint origins and rotations from the base outwards, rotation and
+  // translation kept apart (no 4x4 products)
+  Matrix3d r = model.base_offset().linear();
+  Vector3d p = model.base_offset().translation();
   for (int i = 0; i < kNumJoints; ++i) {
     const JointInfo& joint = model.joints()[i];
-    t = t * joint.origin * JointRotation(joint.axis, q[i]);
-    out->joint[i] = t;
+    p += r * joint.origin.translation();
+    if (!joint.origin.linear().isIdentity(0.0)) r = r * joint.origin.linear();
+    RotateAboutAxis(joint.axis, q[i], &r);
+    out->joint[i].linear() = r;
+    out->joint[i].translation() = p;
+    out->joint[i].makeAffine();
   }
   // fixed frames after the last joint
+  const Isometry3d& t = out->joint[kNumJoints - 1];
   out->tool0 = t * model.tool0_offset();
   out->tcp = t * model.tcp_offset();
 }
@@ -100,6 +122,13 @@ double MinSingularValue(const Matrix6d& jacobian) noexcept {
   // fixed-size square SVD without U, V: no heap use
   Eigen::JacobiSVD<Matrix6d> svd(jacobian);
   return svd.singularValues()[kNumJoints - 1];
+}
+
+double MinSingularValueFast(const Matrix6d& jacobian) noexcept {
+  // sigma_min^2 is the smallest eigenvalue of the symmetric J^T J
+  const Matrix6d jtj = jacobian.transpose() * jacobian;
+  Eigen::SelfAdjointEigenSolver<Matrix6d> eig(jtj, Eigen::EigenvaluesOnly);
+  return std::sqrt(std::max(0.0, eig.eigenvalues()[0]));
 }
 
 Vector3d RotationError(const Matrix3d& from, const Matrix3d& to) noexcept {

@@ -42,6 +42,11 @@ Vector6d DampedLeastSquares(const Matrix6d& jacobian, const Vector6d& twist,
 // Smallest singular value of the Jacobian (0 at a singularity).
 double MinSingularValue(const Matrix6d& jacobian) noexcept;
 
+// The same from the eigenvalues of J^T J: several times faster than the SVD, for
+// the control cycle. Absolute error about sqrt(machine epsilon) * |J| (~1e-8 here)
+// near a singularity, where the SVD is exact to ~1e-16; the same to ~1e-12 elsewhere.
+double MinSingularValueFast(const Matrix6d& jacobian) noexcept;
+
 // Orientation error as a rotation vector (rad): the rotation taking `from` to `to`,
 // expressed in the base frame.
 Vector3d RotationError(const Matrix3d& from, const Matrix3d& to) noexcept;

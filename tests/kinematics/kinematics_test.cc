@@ -282,3 +282,28 @@ TEST(KinematicsTest, AnalyticIkOutOfReach) {
 
 }  // namespace
 }  // namespace handjog::kinematics
+
+namespace handjog::kinematics {
+namespace {
+
+// the control cycle's fast smallest singular value agrees with the SVD's
+TEST(MinSingularValueFast, AgreesWithTheSvd) {
+  const RobotModel m = RobotModel::FromUrdfFile(std::string(HANDJOG_SOURCE_DIR) + "/models/irb140.urdf");
+  std::mt19937 rng(11);
+  double worst = 0.0;
+  for (int k = 0; k < 1000; ++k) {
+    Vector6d q;
+    for (int j = 0; j < kNumJoints; ++j)
+      q[j] = std::uniform_real_distribution<double>(m.lower()[j], m.upper()[j])(rng);
+    const Matrix6d jac = TcpJacobian(m, q);
+    worst = std::max(worst, std::abs(MinSingularValueFast(jac) - MinSingularValue(jac)));
+  }
+  EXPECT_LT(worst, 1e-6);
+  // at the wrist singularity both are (near) zero
+  Vector6d wrist;
+  wrist << 0.2, 0.3, -0.4, 0.5, 0.0, 0.1;
+  EXPECT_LT(MinSingularValueFast(TcpJacobian(m, wrist)), 1e-7);
+}
+
+}  // namespace
+}  // namespace handjog::kinematics
