@@ -15,9 +15,7 @@ int main(int argc, char** argv) {
   Commands commands;
   AddScenarioCommand(app, &commands);
   AddTraceCommand(app, &commands);
-  AddViewCommand(app, &commands);
-  AddBenchCommand(app, &commands);
-  AddFuzzCommand(app, &commands);
+  AddActionsCommand(app, &commands);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,316 @@
+// handjog actions [--library DIR] list | show NAME | rename OLD NEW | delete NAME |
+//                 build NEW SPEC | segment NAME | play NAME [--scale S] [--out DIR]
+// The teaching mode's action library from the command line. build and segment
+// validate against the cell (robot limits, safety config) before saving; play runs
+// the action on the MuJoCo twin headless through the cell's safety filter and
+// reports the TCP path error against the recording.
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <ctime>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "backend/sim/sim_backend.h"
+#include "core/errors.h"
+#include "kinematics/kinematics.h"
+#include "kinematics/robot_model.h"
+#include "safety/safety_config.h"
+#include "safety/safety_filter.h"
+#include "teach/action_library.h"
+#include "teach/player.h"
+#include "teach/trajectory.h"
+
+namespace handjog::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ActionsArgs {
+  std::string library;   // empty: actions/lab_cell
+  std::string robot = "models/irb140.urdf";
+  std::string safety = "models/cell_safety.yaml";
+  std::string cell = "models/lab_cell.xml";
+  std::string name, name2, spec, out;
+  double scale = 1.0;
+  double period_s = 0.004;
+  double pause_speed = 0.02;
+  double min_pause_s = 0.3;
+  std::vector<double> from_deg{0, 0, 0, 0, 90, 0};
+};
+
+// A model file: as given, else in the source tree.
+std::string Model(const std::string& p) {
+  if (fs::exists(p)) return p;
+  const fs::path in_src = fs::path(HANDJOG_SOURCE_DIR) / p;
+  if (fs::exists(in_src)) return in_src.string();
+  throw InputError(p, 0, "no such file (looked here and in " + std::string(HANDJOG_SOURCE_DIR) + ")");
+}
+
+std::string CellName(const ActionsArgs& a) { return fs::path(a.cell).stem().string(); }
+
+teach::ActionLibrary Library(const ActionsArgs& a) {
+  return teach::ActionLibrary(a.library.empty() ? teach::DefaultLibraryDir(CellName(a)) : a.library);
+}
+
+struct Cell {
+  kinematics::RobotModel robot;
+  safety::SafetyConfig safety;
+};
+
+Cell LoadCell(const ActionsArgs& a) {
+  return {kinematics::RobotModel::FromUrdfFile(Model(a.robot)),
+          safety::LoadSafetyConfig(Model(a.safety))};
+}
+
+std::string Join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const std::string& x : v) s += (s.empty() ? "" : "; ") + x;
+  return s;
+}
+
+int List(const ActionsArgs& a) {
+  const teach::ActionLibrary lib = Library(a);
+  const std::vector<teach::LibraryEntry> l = lib.List();
+  std::printf("%zu action(s) in %s\n", l.size(), lib.dir().c_str());
+  for (const teach::LibraryEntry& e : l) {
+    if (e.ok)
+      std::printf("  %-40s %8.3f s %7zu samples\n", e.name.c_str(), e.duration_s, e.samples);
+    else
+      std::printf("  %-40s CORRUPT: %s\n", e.name.c_str(), e.problem.c_str());
+  }
+  return kExitOk;
+}
+
+int Show(const ActionsArgs& a) {
+  const teach::Action act = Library(a).Load(a.name);
+  const Cell cell = LoadCell(a);
+  double path = 0.0, vmax = 0.0;
+  int grips = 0;
+  Vector3d prev = kinematics::TcpPose(cell.robot, act.samples.front().q).translation();
+  for (std::size_t k = 1; k < act.samples.size(); ++k) {
+    const Vector3d p = kinematics::TcpPose(cell.robot, act.samples[k].q).translation();
+    path += (p - prev).norm();
+    vmax = std::max(vmax, (p - prev).norm() / act.period_s);
+    prev = p;
+    grips += (act.samples[k].gripper >= 0.5) != (act.samples[k - 1].gripper >= 0.5);
+  }
+  std::printf("name       %s\ncreated    %s\nsource     %s\ncell       %s\n", act.name.c_str(),
+              act.created.c_str(), act.source.c_str(), act.cell.c_str());
+  std::printf("robot      %s%s\n", teach::HashToHex(act.robot_hash).c_str(),
+              act.robot_hash == cell.robot.hash() ? " (this robot model)" : " (NOT this robot model)");
+  std::printf("samples    %zu at %.1f Hz, %.3f s\n", act.samples.size(), 1.0 / act.period_s,
+              act.duration_s());
+  std::printf("tcp path   %.1f mm, peak %.1f mm/s, %d gripper change(s)\n", path * 1e3, vmax * 1e3,
+              grips);
+  const std::vector<std::string> problems = teach::ValidateAction(act, cell.robot, cell.safety);
+  std::printf("validation %s\n", problems.empty() ? "ok" : Join(problems).c_str());
+  return kExitOk;
+}
+
+int Rename(const ActionsArgs& a) {
+  const teach::ActionLibrary lib = Library(a);
+  lib.Rename(a.name, a.name2);
+  std::printf("renamed %s -> %s\n", a.name.c_str(), a.name2.c_str());
+  return kExitOk;
+}
+
+int Delete(const ActionsArgs& a) {
+  Library(a).Delete(a.name);
+  std::printf("deleted %s\n", a.name.c_str());
+  return kExitOk;
+}
+
+int Build(const ActionsArgs& a) {
+  teach::CheckName(a.name);
+  const std::vector<teach::BuildItem> items = teach::ParseBuildSpec(a.spec);
+  const teach::ActionLibrary lib = Library(a);
+  if (lib.Exists(a.name))
+    throw InputError("an action named \"" + a.name + "\" already exists in " + lib.dir());
+  const Cell cell = LoadCell(a);
+  double period = 0.0;
+  for (const teach::BuildItem& it : items)
+    if (!it.name.empty()) {
+      period = lib.Load(it.name).period_s;
+      break;
+    }
+  teach::Action built = teach::Compose(
+      items, [&lib](const std::string& n) { return lib.Load(n); }, cell.robot,
+      teach::PlanningLimits(cell.robot, cell.safety), period > 0.0 ? period : a.period_s);
+  const std::vector<std::string> problems = teach::ValidateAction(built, cell.robot, cell.safety);
+  if (!problems.empty())
+    throw InputError("build " + a.name + " refused, the result breaks the cell's limits: " +
+                     Join(problems));
+  built.name = a.name;
+  built.created = teach::IsoFromTime(static_cast<std::int64_t>(std::time(nullptr)));
+  built.source = "build: " + a.spec;
+  built.robot_hash = cell.robot.hash();
+  built.cell = CellName(a);
+  lib.Save(built);
+  std::printf("built %s from %s: %.3f s, %zu samples, validated\n", a.name.c_str(), a.spec.c_str(),
+              built.duration_s(), built.samples.size());
+  return kExitOk;
+}
+
+int SegmentCmd(const ActionsArgs& a) {
+  const teach::ActionLibrary lib = Library(a);
+  const teach::Action act = lib.Load(a.name);
+  teach::SegmentParams p;
+  p.pause_speed = a.pause_speed;
+  p.min_pause_s = a.min_pause_s;
+  if (!(p.pause_speed > 0.0) || !(p.min_pause_s > 0.0))
+    throw InputError("--pause-speed and --min-pause must be positive");
+  const teach::Segmentation s = teach::Segment(act, p);
+  std::vector<teach::Action> pieces;
+  for (std::size_t i = 0; i < s.pieces.size(); ++i) {
+    pieces.push_back(teach::PieceOf(act, s.pieces[i], static_cast<int>(i + 1)));
+    if (lib.Exists(pieces.back().name))
+      throw InputError("an action named \"" + pieces.back().name + "\" already exists in " + lib.dir());
+  }
+  std::printf("%s: %zu segment(s), boundaries at", a.name.c_str(), s.pieces.size());
+  for (double b : s.boundaries_s) std::printf(" %.3f", b);
+  std::printf(" s\n");
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    lib.Save(pieces[i]);
+    const auto& pc = s.pieces[i];
+    std::printf("  %-40s %8.3f .. %8.3f s (ends at: %s)\n", pieces[i].name.c_str(),
+                act.samples[pc.begin].t, act.samples[pc.end].t, pc.reason.c_str());
+  }
+  return kExitOk;
+}
+
+int PlayCmd(const ActionsArgs& a) {
+  const teach::ActionLibrary lib = Library(a);
+  const teach::Action recorded = lib.Load(a.name);
+  const Cell cell = LoadCell(a);
+  if (recorded.robot_hash != cell.robot.hash())
+    throw InputError("action \"" + a.name + "\" was taught on robot model " +
+                     teach::HashToHex(recorded.robot_hash) + ", this one is " +
+                     teach::HashToHex(cell.robot.hash()));
+  if (a.from_deg.size() != kNumJoints) throw InputError("--from-deg needs 6 angles");
+  const teach::Action act = teach::TimeScaled(recorded, a.scale);
+  Vector6d q0;
+  for (int j = 0; j < kNumJoints; ++j) q0[j] = a.from_deg[j] * std::numbers::pi / 180.0;
+  std::unique_ptr<backend::SimBackend> twin = backend::SimBackend::Load(Model(a.cell));
+  twin->Reset(q0, 0.0);
+  safety::SafetyFilter filter;
+  filter.Configure(cell.robot, cell.safety, act.period_s);
+  teach::Player player;
+  player.Configure(cell.robot, cell.safety, act.period_s);
+  player.Start(act, q0, 0.0);
+  filter.Reset(twin->ReadState());
+  // lockstep: a control cycle every period, physics steps in between
+  const TimeNs period = SecondsToNs(act.period_s);
+  const TimeNs dt = twin->timestep();
+  std::vector<Vector3d> measured;   // the twin's TCP at each action sample
+  long unsafe = 0;
+  TimeNs now = 0;
+  std::size_t cycle = 0;
+  while (player.active()) {
+    if (cycle >= player.approach_samples()) {
+      const double* x = twin->data()->site_xpos + 3 * twin->tcp_site();
+      measured.emplace_back(x[0], x[1], x[2]);
+    }
+    const MotionRequest r = player.Next(filter.reference());
+    JointCommand c;
+    StepStatus status;
+    filter.Filter(r, 1.0, now, &c, &status);
+    // the filter held the action back at a wall, zone, joint limit or link
+    for (SafetyCode code : {SafetyCode::kScaledForJointLimit, SafetyCode::kScaledForWall,
+                            SafetyCode::kScaledForCollision, SafetyCode::kHaltJointLimit,
+                            SafetyCode::kHaltWall, SafetyCode::kHaltCollision})
+      if (status.Has(code)) {
+        ++unsafe;
+        break;
+      }
+    twin->WriteCommand(c);
+    const TimeNs next = now + period;
+    while (twin->time() + dt <= next) twin->Step();
+    now = next;
+    ++cycle;
+  }
+  // time-aligned TCP error against the recording (FK of the recorded reference)
+  double sum = 0.0, worst = 0.0;
+  const std::size_t n = std::min(measured.size(), act.samples.size());
+  std::vector<double> err(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    err[k] = (kinematics::TcpPose(cell.robot, act.samples[k].q).translation() - measured[k]).norm();
+    sum += err[k] * err[k];
+    worst = std::max(worst, err[k]);
+  }
+  const double rms = n ? std::sqrt(sum / static_cast<double>(n)) : 0.0;
+  const double approach_s = static_cast<double>(player.approach_samples()) * act.period_s;
+  std::printf("played %s at scale %.2f on the twin: approach %.3f s, action %.3f s\n",
+              a.name.c_str(), a.scale, approach_s, act.duration_s());
+  std::printf("tcp path error vs the recording: rms %.3f mm, max %.3f mm over %zu samples\n",
+              rms * 1e3, worst * 1e3, n);
+  std::printf("cycles held back at a wall, zone or limit: %ld of %zu\n", unsafe, cycle);
+  if (!a.out.empty()) {
+    fs::create_directories(a.out);
+    nlohmann::json j = {{"action", a.name}, {"scale", a.scale}, {"approach_s", approach_s},
+                        {"duration_s", act.duration_s()}, {"tcp_rms_mm", rms * 1e3},
+                        {"tcp_max_mm", worst * 1e3}, {"limited_cycles", unsafe},
+                        {"cycles", cycle}};
+    std::ofstream(fs::path(a.out) / "play.json") << j.dump(2) << "\n";
+    std::ofstream csv(fs::path(a.out) / "play_tcp.csv");
+    csv << "t_s,rec_x,rec_y,rec_z,twin_x,twin_y,twin_z,err_mm\n";
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vector3d p = kinematics::TcpPose(cell.robot, act.samples[k].q).translation();
+      csv << act.samples[k].t << "," << p.x() << "," << p.y() << "," << p.z() << ","
+          << measured[k].x() << "," << measured[k].y() << "," << measured[k].z() << ","
+          << err[k] * 1e3 << "\n";
+    }
+    std::printf("wrote %s/play.json and play_tcp.csv\n", a.out.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddActionsCommand(CLI::App& app, Commands* out) {
+  auto a = std::make_shared<ActionsArgs>();
+  CLI::App* actions = app.add_subcommand("actions", "the teaching mode's action library");
+  actions->require_subcommand(1);
+  actions->fallthrough();
+  actions->add_option("--library", a->library, "library directory (default: actions/<cell>/)");
+  actions->add_option("--robot", a->robot, "robot URDF");
+  actions->add_option("--safety", a->safety, "cell safety config");
+  actions->add_option("--cell", a->cell, "cell MJCF (names the default library; the twin for play)");
+
+  CLI::App* list = actions->add_subcommand("list", "list every action, corrupt ones with their reason");
+  out->push_back({list, [a] { return List(*a); }});
+  CLI::App* show = actions->add_subcommand("show", "metadata, summary and validation of one action");
+  show->add_option("name", a->name)->required();
+  out->push_back({show, [a] { return Show(*a); }});
+  CLI::App* ren = actions->add_subcommand("rename", "rename an action (atomic)");
+  ren->add_option("old", a->name)->required();
+  ren->add_option("new", a->name2)->required();
+  out->push_back({ren, [a] { return Rename(*a); }});
+  CLI::App* del = actions->add_subcommand("delete", "delete an action");
+  del->add_option("name", a->name)->required();
+  out->push_back({del, [a] { return Delete(*a); }});
+  CLI::App* build = actions->add_subcommand("build", "compose actions, e.g. pick,wave*3,rest:1.5,place");
+  build->add_option("new", a->name)->required();
+  build->add_option("spec", a->spec)->required();
+  out->push_back({build, [a] { return Build(*a); }});
+  CLI::App* seg = actions->add_subcommand("segment", "split at pauses and gripper events into NAME_segK");
+  seg->add_option("name", a->name)->required();
+  seg->add_option("--pause-speed", a->pause_speed, "rad/s below which every joint is still (0.02)");
+  seg->add_option("--min-pause", a->min_pause_s, "s of stillness that make a pause (0.3)");
+  out->push_back({seg, [a] { return SegmentCmd(*a); }});
+  CLI::App* play = actions->add_subcommand("play", "play on the twin headless through the safety filter");
+  play->add_option("name", a->name)->required();
+  play->add_option("--scale", a->scale, "speed factor (0, 4], 1 = as recorded");
+  play->add_option("--out", a->out, "directory for play.json and play_tcp.csv");
+  play->add_option("--from-deg", a->from_deg, "start pose of the twin (6 angles, deg)")->expected(6);
+  out->push_back({play, [a] { return PlayCmd(*a); }});
+}
+
+}  // namespace handjog::app
