@@ -16,6 +16,9 @@ int main(int argc, char** argv) {
   AddScenarioCommand(app, &commands);
   AddTraceCommand(app, &commands);
   AddActionsCommand(app, &commands);
+  AddViewCommand(app, &commands);
+  AddBenchCommand(app, &commands);
+  AddFuzzCommand(app, &commands);
 
   try {
     app.parse(argc, argv);
