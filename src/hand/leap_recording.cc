@@ -71,6 +71,45 @@ Recording ParseRecording(const std::string& text, const std::string& origin) {
   return rec;
 }
 
+RecordingSummary SummarizeRecording(const Recording& recording) {
+  RecordingSummary sum;
+  const std::vector<HandFrame>& f = recording.trace.frames;
+  sum.frames = static_cast<long>(f.size());
+  sum.duration_s = recording.trace.duration_s;
+  sum.rate_hz = recording.trace.rate_hz;
+  if (f.empty()) return sum;
+
+  // the median frame interval
+  std::vector<TimeNs> dt;
+  for (std::size_t i = 1; i < f.size(); ++i) dt.push_back(f[i].timestamp - f[i - 1].timestamp);
+  std::vector<TimeNs> sorted = dt;
+  std::sort(sorted.begin(), sorted.end());
+  const TimeNs median = sorted.empty() ? 0 : sorted[sorted.size() / 2];
+  sum.median_interval_s = NsToSeconds(median);
+
+  // visibility, each frame weighted by its interval; gaps
+  double total = 0.0;
+  std::array<double, 2> seen{};
+  double both = 0.0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const TimeNs w_ns = i + 1 < f.size() ? dt[i] : median;
+    const double w = NsToSeconds(w_ns);
+    total += w;
+    for (int s = 0; s < 2; ++s)
+      if (f[i].hands[s].present) seen[s] += w;
+    if (f[i].both_present()) both += w;
+    if (i + 1 < f.size() && median > 0 && dt[i] * 2 > median * 5) {
+      sum.gaps.push_back({NsToSeconds(f[i].timestamp), NsToSeconds(dt[i])});
+      sum.longest_gap_s = std::max(sum.longest_gap_s, NsToSeconds(dt[i]));
+    }
+  }
+  if (total > 0.0) {
+    for (int s = 0; s < 2; ++s) sum.visible_share[s] = seen[s] / total;
+    sum.both_visible_share = both / total;
+  }
+  return sum;
+}
+
 Recording LoadRecordingFile(const std::string& path) {
   return ParseRecording(config::ReadFile(path, "recording"), path);
 }

@@ -44,6 +44,28 @@ Recording ParseRecording(const std::string& text, const std::string& origin);
 // read or holds no frame.
 Recording LoadRecordingFile(const std::string& path);
 
+// A gap: consecutive accepted frames farther apart than 2.5 median frame intervals.
+struct FrameGap {
+  double start_s = 0.0;     // the frame before the gap (recording time, from 0)
+  double length_s = 0.0;
+};
+
+// What `handjog trace show` prints.
+struct RecordingSummary {
+  long frames = 0;
+  double duration_s = 0.0;
+  double rate_hz = 0.0;                   // from the timestamps
+  double median_interval_s = 0.0;
+  std::array<double, 2> visible_share{};  // per HandSide: share of the time it is seen
+  double both_visible_share = 0.0;
+  std::vector<FrameGap> gaps;             // in time order
+  double longest_gap_s = 0.0;
+};
+
+// Time-weighted: a frame counts for the interval to the next one (the last one for
+// the median interval). Pure.
+RecordingSummary SummarizeRecording(const Recording& recording);
+
 // Whether `path` names a recording (ends in .jsonl) rather than a scripted trace.
 bool IsRecordingPath(const std::string& path);
 

@@ -1,0 +1,97 @@
+#pragma once
+// LeapWebSocketSource: the live hand input. A thread of its own connects to a Leap
+// Motion / Ultraleap WebSocket service (ws://HOST:PORT/v6.json), reads the version
+// message, asks for frames in the background ({"background": true}, {"focused":
+// true}, {"enableGestures": false}), parses every frame (LeapFrameParser: bad frames
+// are dropped and counted by reason) and publishes the newest through a lock-free
+// latest-value mailbox. When the connection fails or ends it reconnects with an
+// exponential backoff. The control cycle only calls Poll, which never waits, locks
+// or allocates. Sockets live here in hand/; nothing of the control stack includes
+// this header.
+//
+// Clock: frames are stamped on the caller's clock, nanoseconds since `origin` (a
+// steady_clock instant): at the first frame of each connection the sensor clock is
+// pinned to the receive time, later frames keep the sensor's own spacing, and
+// timestamps stay strictly increasing across reconnections.
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "hand/hand_source.h"
+#include "hand/leap_frame_parser.h"
+
+namespace handjog::hand {
+
+struct LeapEndpoint {
+  std::string host = "127.0.0.1";
+  std::uint16_t port = 6437;
+  std::string path = "/v6.json";
+};
+
+// Parses "ws://HOST:PORT/PATH" (PORT and PATH optional, defaults above) or
+// "HOST[:PORT]". Throws InputError naming the text when it is not one.
+LeapEndpoint ParseLeapEndpoint(const std::string& text);
+
+struct LeapSourceOptions {
+  LeapEndpoint endpoint;
+  std::chrono::steady_clock::time_point origin = std::chrono::steady_clock::now();
+  TimeNs stale_after_ns = 100'000'000;        // no frame for this long: stale
+  double backoff_initial_s = 0.05;            // first retry delay, doubling ...
+  double backoff_max_s = 1.0;                 // ... up to this
+  double connect_timeout_s = 2.0;             // connect + handshake
+  double idle_timeout_s = 1.0;                // a silent connection is dropped
+  // Called on the reader thread with every message as received (recorders). May
+  // allocate; must not block for long.
+  std::function<void(std::string_view message)> on_message;
+};
+
+// Counters, read from any thread.
+struct LeapSourceStats {
+  long frames = 0;            // accepted frames
+  long messages = 0;          // every message received
+  long connects = 0;          // successful connections (the first one included)
+  long failed_attempts = 0;   // connection attempts that failed
+  bool connected = false;
+  int version = 0;            // the service's protocol version (0: not seen)
+  std::array<long, kNumLeapDrops> drops{};  // by reason
+};
+
+class LeapWebSocketSource final : public HandSource {
+ public:
+  // Starts the reader thread; never throws for an unreachable service (it keeps
+  // retrying). Not real-time.
+  explicit LeapWebSocketSource(LeapSourceOptions options);
+  // Stops the thread and closes the connection. Not real-time.
+  ~LeapWebSocketSource() override;
+  LeapWebSocketSource(const LeapWebSocketSource&) = delete;
+  LeapWebSocketSource& operator=(const LeapWebSocketSource&) = delete;
+
+  // The newest frame received since the last Poll that returned one. `now` is not
+  // needed (frames are stamped at or before their arrival). Real-time safe.
+  bool Poll(TimeNs now, HandFrame* out) noexcept override;
+
+  // Whether no frame arrived for stale_after_ns, as of `now` (ns since origin), or
+  // none arrived yet. Real-time safe.
+  bool StaleAt(TimeNs now) const noexcept;
+  // Same, as of the steady clock's present.
+  bool stale() const noexcept;
+  // Receive time (ns since origin) of the newest frame, -1 before the first.
+  TimeNs last_frame_at() const noexcept { return last_frame_ns_.load(std::memory_order_acquire); }
+
+  LeapSourceStats stats() const;
+  const LeapSourceOptions& options() const { return options_; }
+
+ private:
+  struct Impl;
+  LeapSourceOptions options_;
+  std::atomic<TimeNs> last_frame_ns_{-1};
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace handjog::hand
