@@ -1,0 +1,213 @@
+// handjog run --input trace:FILE|leap[:HOST:PORT] --backend sim [--duration S] [--out DIR]
+// Live teleoperation of the MuJoCo twin in real time from a trace or a Leap tracker.
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "app/stop_signal.h"
+#include "backend/sim/sim_backend.h"
+#include "core/errors.h"
+#include "hand/leap_websocket_source.h"
+#include "hand/trace.h"
+#include "hand/trace_source.h"
+#include "kinematics/robot_model.h"
+#include "safety/safety_config.h"
+#include "scenario/live_loop.h"
+#include "stack/control_stack.h"
+
+namespace handjog::app {
+namespace {
+
+struct RunArgs {
+  std::string input;
+  std::string backend = "sim";
+  double duration_s = 0.0;
+  std::string out;
+  std::string cell = std::string(HANDJOG_SOURCE_DIR) + "/models/lab_cell.xml";
+  std::string robot = std::string(HANDJOG_SOURCE_DIR) + "/models/irb140.urdf";
+  std::string safety = std::string(HANDJOG_SOURCE_DIR) + "/models/cell_safety.yaml";
+  std::string mode = "linear";
+  std::string speed = "medium";
+};
+
+// What --input names.
+struct InputSpec {
+  bool leap = false;
+  std::string file;             // trace:FILE
+  hand::LeapEndpoint endpoint;  // leap[:HOST:PORT]
+};
+
+InputSpec ParseInput(const std::string& text) {
+  InputSpec in;
+  if (text.rfind("trace:", 0) == 0 && text.size() > 6) {
+    in.file = text.substr(6);
+    return in;
+  }
+  if (text == "leap") {
+    in.leap = true;
+    return in;
+  }
+  if (text.rfind("leap:", 0) == 0 && text.size() > 5) {
+    in.leap = true;
+    in.endpoint = hand::ParseLeapEndpoint(text.substr(5));
+    return in;
+  }
+  throw InputError("", 0, "--input '" + text + "': expected trace:FILE, leap or leap:HOST:PORT");
+}
+
+// The backend hook: `sim` drives the twin in process. A LabComm link backend
+// (labcomm:...) plugs in here when it exists.
+void CheckBackend(const std::string& backend) {
+  if (backend == "sim") return;
+  if (backend.rfind("labcomm", 0) == 0)
+    throw InputError("", 0, "--backend '" + backend +
+                                "': the LabComm link backend is not available in `run` yet "
+                                "(use --backend sim)");
+  throw InputError("", 0, "--backend '" + backend + "': unknown backend (expected sim)");
+}
+
+void PrintStatus(const scenario::LiveStatus& s, void* user) {
+  const auto* source = static_cast<const hand::LeapWebSocketSource*>(user);
+  std::string codes;
+  for (int c = 0; c < kNumSafetyCodes; ++c) {
+    const auto code = static_cast<SafetyCode>(c);
+    if (s.status.Has(code)) codes += (codes.empty() ? "" : ",") + std::string(SafetyCodeName(code));
+  }
+  std::printf("t %7.1f s | cycles %ld (%ld overruns, worst late %.2f ms) | frames %ld",
+              NsToSeconds(s.now), s.cycles, s.overruns, s.max_lateness * 1e-6, s.fresh_frames);
+  if (source != nullptr) {
+    const hand::LeapSourceStats ls = source->stats();
+    long dropped = 0;
+    for (const long d : ls.drops) dropped += d;
+    std::printf(" | leap %s%s, %ld dropped", ls.connected ? "connected" : "disconnected",
+                source->stale() ? " STALE" : "", dropped);
+  }
+  std::printf(" | %s | tcp [%.0f %.0f %.0f] mm | %s\n", s.engaged ? "engaged" : "idle",
+              s.tcp.x() * 1e3, s.tcp.y() * 1e3, s.tcp.z() * 1e3, codes.empty() ? "ok" : codes.c_str());
+  std::fflush(stdout);
+}
+
+int Run(const RunArgs& a) {
+  // configure everything before anything moves: bad input stops here
+  CheckBackend(a.backend);
+  const InputSpec input = ParseInput(a.input);
+  if (a.duration_s < 0.0 || !std::isfinite(a.duration_s))
+    throw InputError("", 0, "--duration must be >= 0 seconds (0: until Ctrl-C)");
+  if (a.mode != "linear" && a.mode != "joint")
+    throw InputError("", 0, "--mode '" + a.mode + "': expected linear or joint");
+  if (a.speed != "slow" && a.speed != "medium" && a.speed != "fast")
+    throw InputError("", 0, "--speed '" + a.speed + "': expected slow, medium or fast");
+  stack::StackConfig config;
+  config.robot = kinematics::RobotModel::FromUrdfFile(a.robot);
+  config.safety = safety::LoadSafetyConfig(a.safety);
+  config.mode = a.mode == "joint" ? teleop::TeleopMode::kJoint : teleop::TeleopMode::kLinear;
+  config.teleop.speed = a.speed == "slow"   ? teleop::SpeedOption::kSlow
+                        : a.speed == "fast" ? teleop::SpeedOption::kFast
+                                            : teleop::SpeedOption::kMedium;
+  stack::ControlStack stack;
+  try {
+    stack.Configure(config);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("", 0, e.what());
+  }
+  std::unique_ptr<backend::SimBackend> twin = backend::SimBackend::Load(a.cell);
+  Vector6d q0;
+  q0 << 0.0, 0.0, 0.0, 0.0, 90.0 * M_PI / 180.0, 0.0;  // the scenarios' start pose
+  twin->Reset(q0, 0.0);
+
+  // the hand source, on the loop's clock
+  scenario::LiveOptions options;
+  options.origin = std::chrono::steady_clock::now();
+  options.period = SecondsToNs(config.period_s);
+  options.duration = SecondsToNs(a.duration_s);
+  options.stop = &StopRequested;
+  options.on_status = &PrintStatus;
+  hand::Trace trace;
+  std::unique_ptr<hand::HandSource> source;
+  const hand::LeapWebSocketSource* leap = nullptr;
+  if (input.leap) {
+    hand::LeapSourceOptions lo;
+    lo.endpoint = input.endpoint;
+    lo.origin = options.origin;
+    auto s = std::make_unique<hand::LeapWebSocketSource>(lo);
+    leap = s.get();
+    source = std::move(s);
+    std::printf("input: ws://%s:%u%s\n", lo.endpoint.host.c_str(), lo.endpoint.port,
+                lo.endpoint.path.c_str());
+  } else {
+    trace = hand::LoadTraceFile(input.file);
+    if (options.duration == 0) options.duration = SecondsToNs(trace.duration_s);
+    source = std::make_unique<hand::TraceSource>(trace, 0);
+    std::printf("input: %s (%zu frames, %.3f s)\n", input.file.c_str(), trace.frames.size(),
+                trace.duration_s);
+  }
+  options.user = const_cast<hand::LeapWebSocketSource*>(leap);
+  std::printf("backend: sim (%s), control every %.1f ms; Ctrl-C stops\n", a.cell.c_str(),
+              config.period_s * 1e3);
+  std::fflush(stdout);
+
+  InstallStopSignal();
+  const scenario::LiveStats stats = scenario::RunLiveLoop(stack, *source, *twin, options, {});
+  std::printf("stopped after %.1f s: %ld cycles, %ld overruns, %ld physics steps%s\n",
+              NsToSeconds(stats.last.now), stats.last.cycles, stats.last.overruns,
+              stats.physics_steps, StopRequested() ? " (Ctrl-C)" : "");
+
+  if (!a.out.empty()) {
+    nlohmann::json j;
+    j["input"] = a.input;
+    j["backend"] = a.backend;
+    j["wall_time_s"] = NsToSeconds(stats.last.now);
+    j["control_cycles"] = stats.last.cycles;
+    j["fresh_frames"] = stats.last.fresh_frames;
+    j["overruns"] = stats.last.overruns;
+    j["max_lateness_ms"] = stats.last.max_lateness * 1e-6;
+    j["physics_steps"] = stats.physics_steps;
+    for (int c = 0; c < kNumSafetyCodes; ++c)
+      j["status_cycles"][std::string(SafetyCodeName(static_cast<SafetyCode>(c)))] =
+          stats.code_cycles[c];
+    if (leap != nullptr) {
+      const hand::LeapSourceStats ls = leap->stats();
+      j["leap"]["frames"] = ls.frames;
+      j["leap"]["connects"] = ls.connects;
+      for (int r = 0; r < hand::kNumLeapDrops; ++r)
+        j["leap"]["drops"][hand::LeapDropName(static_cast<hand::LeapDrop>(r))] = ls.drops[r];
+    }
+    std::filesystem::create_directories(a.out);
+    const std::string path = a.out + "/run.json";
+    std::ofstream o(path + ".tmp");
+    o << j.dump(2) << "\n";
+    if (!o) throw std::runtime_error("cannot write " + path);
+    o.close();
+    std::filesystem::rename(path + ".tmp", path);
+    std::printf("report: %s\n", path.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app, Commands* out) {
+  CLI::App* cmd = app.add_subcommand("run", "live teleoperation of the twin in real time");
+  auto args = std::make_shared<RunArgs>();
+  cmd->add_option("--input", args->input, "trace:FILE, leap or leap:HOST:PORT")->required();
+  cmd->add_option("--backend", args->backend, "sim (labcomm:... later)")->capture_default_str();
+  cmd->add_option("--duration", args->duration_s,
+                  "seconds (0: the trace's length, or until Ctrl-C for leap)");
+  cmd->add_option("--out", args->out, "write DIR/run.json at the end");
+  cmd->add_option("--cell", args->cell, "MJCF of the cell")->capture_default_str();
+  cmd->add_option("--robot", args->robot, "URDF of the arm")->capture_default_str();
+  cmd->add_option("--safety", args->safety, "safety config")->capture_default_str();
+  cmd->add_option("--mode", args->mode, "linear or joint")->capture_default_str();
+  cmd->add_option("--speed", args->speed, "slow, medium or fast")->capture_default_str();
+  out->push_back({cmd, [args] { return Run(*args); }});
+}
+
+}  // namespace handjog::app
