@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   Commands commands;
   AddScenarioCommand(app, &commands);
   AddTraceCommand(app, &commands);
+  AddLabcommCommand(app, &commands);
+  AddExtctrlCommand(app, &commands);
   AddLeapServeCommand(app, &commands);
   AddRunCommand(app, &commands);
   AddActionsCommand(app, &commands);

@@ -16,6 +16,7 @@
 #include "kinematics/robot_model.h"
 #include "scenario/closed_loop.h"
 #include "scenario/frame_writer.h"
+#include "scenario/labcomm_loop.h"
 #include "scenario/hand_view.h"
 #include "scenario/live_view.h"
 #include "scenario/recorder.h"
@@ -143,8 +144,16 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
     view = std::make_unique<LiveView>(*sim, &hands, v);
     observers.push_back(view.get());
   }
-  const LoopStats stats = RunClosedLoop(stack, source, *sim, LoopLink{}, end,
+  // backend labcomm: the same stack, over a loopback LabComm link to the twin
+  std::unique_ptr<LabcommLoop> wire;
+  if (spec.backend == "labcomm")
+    wire = std::make_unique<LabcommLoop>(
+        *sim, config.robot, backend::ParseLabcommVersion(spec.labcomm_version, spec.file),
+        backend::ParseWireContract(spec.wire, spec.file), spec.control_period_s);
+  const LoopStats stats = RunClosedLoop(stack, source, *sim, wire ? wire->link() : LoopLink{}, end,
                                         SecondsToNs(spec.control_period_s), observers);
+  if (wire && !wire->error().empty())
+    throw std::runtime_error(spec.name + ": LabComm link: " + wire->error());
   ScenarioResult result;
   result.name = spec.name;
   if (frames) result.frames = frames->frames();
@@ -181,6 +190,11 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   j["engaged_cycles"] = stats.engaged_cycles;
   j["physics_dt_s"] = NsToSeconds(sim->timestep());
   j["control_period_s"] = spec.control_period_s;
+  j["backend"] = spec.backend;
+  if (wire) {
+    j["wire"] = spec.wire;
+    j["labcomm_version"] = spec.labcomm_version;
+  }
   j["expectations"] = nlohmann::json::array();
   for (const auto& e : result.expectations) j["expectations"].push_back(ExpectationJson(e));
   for (int c = 0; c < kNumSafetyCodes; ++c)

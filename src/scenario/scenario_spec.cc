@@ -39,7 +39,8 @@ ScenarioSpec LoadScenario(const std::string& path) {
   const YamlFields top(r, root, "the scenario",
                        {"version", "name", "description", "cell", "robot", "safety", "trace",
                         "start_pose_deg", "start_gripper", "mode", "joint", "options",
-                        "control_period_s", "physics_dt_s", "duration_s", "expect", "render", "plots"});
+                        "control_period_s", "physics_dt_s", "duration_s", "expect", "render", "plots",
+                        "backend", "wire", "labcomm_version"});
   r.Integer(top.Require("version"), "version", 1, 1);
 
   ScenarioSpec s;
@@ -90,6 +91,10 @@ ScenarioSpec LoadScenario(const std::string& path) {
     s.control_period_s = r.InRange(*n, "control_period_s", 1e-4, 0.1);
   if ((n = top.Find("physics_dt_s"))) s.physics_dt_s = r.InRange(*n, "physics_dt_s", 1e-5, 0.01);
   if ((n = top.Find("duration_s"))) s.duration_s = r.InRange(*n, "duration_s", 0.01, 3600);
+  if ((n = top.Find("backend"))) s.backend = r.OneOf(*n, "backend", {"sim", "labcomm"});
+  if ((n = top.Find("wire"))) s.wire = r.OneOf(*n, "wire", {"legacy", "joint"});
+  if ((n = top.Find("labcomm_version")))
+    s.labcomm_version = r.OneOf(*n, "labcomm_version", {"2014", "2014-pre", "2013", "2006"});
 
   const YAML::Node& ex = top.Require("expect");
   if (!ex.IsSequence() || ex.size() == 0)

@@ -50,6 +50,11 @@ struct ScenarioSpec {
   double control_period_s = 0.004;
   double physics_dt_s = 0.0;         // 0 = the MJCF's timestep
   double duration_s = 0.0;           // 0 = the trace's duration
+  // where the controller's commands go: "sim" (the twin in-process) or "labcomm"
+  // (the whole stack over a loopback LabComm link to the twin's robot side)
+  std::string backend = "sim";
+  std::string wire = "joint";        // labcomm: legacy | joint
+  std::string labcomm_version = "2014";  // labcomm: 2014 | 2014-pre | 2013 | 2006
   std::vector<ExpectationSpec> expect;
   RenderSpec render;
   std::vector<int> plot_joints;      // joints (1..6) of the response plot; empty: the one that moved most

@@ -23,6 +23,7 @@ void ControlStack::Start(const RobotState& state, TimeNs now) noexcept {
   was_tracking_ = false;
   tracked_before_ = false;
   ramping_ = false;
+  link_lost_ = !state.valid;
 }
 
 double ControlStack::Softener(TimeNs now, bool tracking) noexcept {
@@ -44,9 +45,11 @@ double ControlStack::Softener(TimeNs now, bool tracking) noexcept {
 
 const StepResult& ControlStack::Step(TimeNs now, const HandFrame* fresh_frame,
                                      const RobotState& state) noexcept {
-  (void)state;
   StepResult& r = result_;
   r.status = StepStatus{};
+  // the robot link came back: resynchronise the reference with where the robot is
+  if (state.valid && link_lost_) safety_.Reset(state);
+  link_lost_ = !state.valid;
   const Gestures& g = gestures_.Update(fresh_frame);
   r.gestures = g;
   if (g.frame_fresh) {
@@ -63,6 +66,12 @@ const StepResult& ControlStack::Step(TimeNs now, const HandFrame* fresh_frame,
     request.kind = MotionKind::kHold;
   }
   if (stale) r.status.Raise(SafetyCode::kHaltStaleInput);
+  // no robot state: hold and disengage, so motion resumes only after a fresh clap
+  if (link_lost_) {
+    teleop_.Disengage();
+    request.kind = MotionKind::kHold;
+    r.status.Raise(SafetyCode::kHaltLinkLost);
+  }
   safety_.Filter(request, r.softener, now, &r.command, &r.status);
   r.engaged = teleop_.engaged();
   r.mode = teleop_.mode();

@@ -93,6 +93,7 @@ class ControlStack {
   bool tracked_before_ = false;
   bool ramping_ = false;
   TimeNs ramp_start_ = 0;
+  bool link_lost_ = false;           // the last state was invalid (robot link down)
 };
 
 // Names for reports and overlays.

@@ -123,7 +123,7 @@ void ExtctrlTwin::Apply(const labcomm::Value& v) noexcept {
   c.stamp = sim_.time();
   sim_.WriteCommand(c);
   last_command_ = c;
-  ++commands_;
+  commands_.fetch_add(1, std::memory_order_relaxed);
 }
 
 int ExtctrlTwin::Poll() noexcept {

@@ -57,7 +57,8 @@ class ExtctrlTwin {
   LinkState state() const { return peer_.state(); }
   std::uint16_t port() const { return peer_.port(); }
   LabcommPeer& peer() { return peer_; }
-  std::int64_t commands() const { return commands_; }
+  // Commands applied so far (readable from another thread).
+  std::int64_t commands() const { return commands_.load(std::memory_order_relaxed); }
   // Last joint_reference sequence applied (joint contract).
   std::int64_t last_sequence() const { return last_sequence_; }
   // The last command handed to the drives.
@@ -78,7 +79,7 @@ class ExtctrlTwin {
   int connection_ = 0;
   Vector6d q_ref_ = Vector6d::Zero();    // legacy: the integrated reference
   double gripper_ref_ = 0.0;
-  std::int64_t commands_ = 0;
+  std::atomic<std::int64_t> commands_{0};
   std::int64_t last_sequence_ = 0;
   labcomm::LegacySample legacy_{};
   labcomm::JointSample joint_{};

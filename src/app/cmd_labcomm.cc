@@ -1,0 +1,217 @@
+// handjog labcomm dump FILE | --listen [HOST:]PORT
+// handjog labcomm bench [--samples N]
+//
+// dump decodes any LabComm stream (2006, 2013, 2014, detected from the first
+// bytes) into one readable line per packet. bench prints the codec's encode+decode
+// time per sample and the loopback round-trip latency of the link (p50/p99).
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include <boost/asio.hpp>
+
+#include "app/commands.h"
+#include "backend/labcomm/labcomm_peer.h"
+#include "core/errors.h"
+#include "labcomm/codec.h"
+#include "labcomm/samples.h"
+
+namespace handjog::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// prints every event the decoder has; false on a decoding error
+bool DumpEvents(labcomm::StreamDecoder* d, const std::string& source) {
+  labcomm::DecodeEvent ev;
+  labcomm::DecodeStatus st;
+  while ((st = d->Next(&ev)) == labcomm::DecodeStatus::kEvent) {
+    switch (ev.kind) {
+      case labcomm::DecodeEvent::Kind::kVersion:
+        std::printf("%8zu  version %s%s%s\n", ev.offset, labcomm::VersionName(*d->version()),
+                    *labcomm::VersionString(*d->version()) ? " " : "",
+                    labcomm::VersionString(*d->version()));
+        break;
+      case labcomm::DecodeEvent::Kind::kDeclaration:
+        std::printf("%8zu  declare 0x%02x %s\n", ev.offset, ev.index, labcomm::DeclToLc(*ev.decl).c_str());
+        break;
+      case labcomm::DecodeEvent::Kind::kSample:
+        std::printf("%8zu  0x%02x %s %s\n", ev.offset, ev.index, ev.decl->name.c_str(),
+                    labcomm::FormatValue(ev.decl->type, *ev.value).c_str());
+        break;
+      case labcomm::DecodeEvent::Kind::kSkipped:
+        std::printf("%8zu  skip tag 0x%02x (%zu bytes)\n", ev.offset, ev.tag, ev.size);
+        break;
+    }
+  }
+  std::fflush(stdout);
+  if (st == labcomm::DecodeStatus::kError) {
+    std::fprintf(stderr, "handjog: %s: %s\n", source.c_str(), d->error().c_str());
+    return false;
+  }
+  return true;
+}
+
+int DumpFile(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file, 0, "cannot open the file");
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                        std::istreambuf_iterator<char>());
+  labcomm::DecoderLimits lim;
+  lim.max_buffered_bytes = std::max<std::size_t>(lim.max_buffered_bytes, bytes.size());
+  labcomm::StreamDecoder d(std::nullopt, lim);
+  d.Feed(bytes.data(), bytes.size());
+  if (!DumpEvents(&d, file)) return kExitBadInput;
+  if (d.bytes_consumed() != bytes.size()) {
+    std::fprintf(stderr, "handjog: %s: byte %zu: the stream ends inside a packet (%zu bytes left)\n",
+                 file.c_str(), d.bytes_consumed(), bytes.size() - d.bytes_consumed());
+    return kExitBadInput;
+  }
+  return kExitOk;
+}
+
+int DumpListen(const std::string& where) {
+  namespace asio = boost::asio;
+  const backend::LinkEndpoint e = backend::ParseLinkEndpoint("listen:" + where, "--listen");
+  asio::io_context io;
+  boost::system::error_code ec;
+  asio::ip::tcp::acceptor acceptor(io);
+  const asio::ip::tcp::endpoint ep(asio::ip::make_address(e.host, ec), e.port);
+  if (ec) throw InputError("--listen: '" + e.host + "' is not an IP address");
+  acceptor.open(ep.protocol(), ec);
+  if (!ec) acceptor.set_option(asio::ip::tcp::acceptor::reuse_address(true), ec);
+  if (!ec) acceptor.bind(ep, ec);
+  if (!ec) acceptor.listen(1, ec);
+  if (ec) throw InputError("--listen " + where + ": cannot listen: " + ec.message());
+  std::printf("listening on %s:%u\n", e.host.c_str(), acceptor.local_endpoint().port());
+  std::fflush(stdout);
+  asio::ip::tcp::socket s(io);
+  acceptor.accept(s, ec);
+  if (ec) throw std::runtime_error("accept failed: " + ec.message());
+  const std::string peer = s.remote_endpoint(ec).address().to_string();
+  std::printf("connection from %s\n", peer.c_str());
+  labcomm::StreamDecoder d;
+  std::uint8_t buf[4096];
+  for (;;) {
+    const std::size_t n = s.read_some(asio::buffer(buf), ec);
+    if (ec == asio::error::eof) break;
+    if (ec) throw std::runtime_error("receive failed: " + ec.message());
+    if (!d.Feed(buf, n) || !DumpEvents(&d, peer)) {
+      std::fprintf(stderr, "handjog: %s: %s\n", peer.c_str(), d.error().c_str());
+      return kExitBadInput;
+    }
+  }
+  std::printf("connection closed after %zu bytes\n", d.bytes_consumed());
+  return kExitOk;
+}
+
+double Percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
+}
+
+int Bench(int samples) {
+  if (samples < 10) throw InputError("--samples: at least 10");
+  const labcomm::ProjectSamples& s = labcomm::Samples();
+  std::printf("codec: encode + decode of one sample (mean over %d)\n", samples);
+  for (labcomm::Version v : {labcomm::Version::k2014, labcomm::Version::k2013, labcomm::Version::k2006}) {
+    for (const labcomm::SampleDecl* decl : {&s.leap2extctrl, &s.joint_reference}) {
+      const labcomm::Encoder e(v);
+      std::vector<std::uint8_t> stream;
+      e.Header(&stream);
+      e.Declare(0x40, *decl, &stream);
+      labcomm::StreamDecoder d(v);
+      d.Feed(stream.data(), stream.size());
+      labcomm::DecodeEvent ev;
+      while (d.Next(&ev) == labcomm::DecodeStatus::kEvent) {
+      }
+      labcomm::Value value = labcomm::MakeValue(decl->type);
+      std::vector<std::uint8_t> bytes;
+      bytes.reserve(1024);
+      double checksum = 0.0;
+      const Clock::time_point t0 = Clock::now();
+      for (int i = 0; i < samples; ++i) {
+        bytes.clear();
+        value.items[0].items[0].real = i;
+        e.Sample(0x40, decl->type, value, &bytes);
+        d.Feed(bytes.data(), bytes.size());
+        if (d.Next(&ev) == labcomm::DecodeStatus::kEvent && ev.value)
+          checksum += ev.value->items[0].items[0].real;
+      }
+      const double ns = std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / samples;
+      std::printf("  %-8s %-16s %3zu bytes  %7.0f ns%s\n", labcomm::VersionName(v), decl->name.c_str(),
+                  bytes.size(), ns, checksum >= 0 ? "" : "?");
+    }
+  }
+
+  // loopback round trip: joint_reference out, joint_state back from a thread
+  backend::PeerConfig a;
+  a.endpoint = backend::LinkEndpoint{true, "127.0.0.1", 0};
+  a.send = s.joint_reference;
+  a.receive = s.joint_state;
+  a.timeout_s = 0;
+  backend::LabcommPeer controller(a);
+  backend::PeerConfig b = a;
+  b.endpoint = backend::LinkEndpoint{false, "127.0.0.1", controller.port()};
+  std::swap(b.send, b.receive);
+  std::thread echo([b, samples] {
+    backend::LabcommPeer robot(b);
+    if (!robot.WaitConnected(2.0)) return;
+    for (int i = 0; i < samples; ++i) {
+      if (!robot.WaitNext(2.0)) return;
+      robot.Send(robot.outgoing());
+    }
+  });
+  std::vector<double> rtt_us;
+  if (controller.WaitConnected(2.0)) {
+    for (int i = 0; i < samples; ++i) {
+      const Clock::time_point t0 = Clock::now();
+      if (!controller.Send(controller.outgoing()) || !controller.WaitNext(2.0)) break;
+      rtt_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    }
+  }
+  echo.join();
+  if (rtt_us.size() < 10) throw std::runtime_error("the loopback link broke during the benchmark");
+  std::printf("loopback round trip (LabComm 2014, joint_reference -> joint_state, %zu samples): "
+              "p50 %.1f us, p99 %.1f us, max %.1f us\n",
+              rtt_us.size(), Percentile(rtt_us, 0.5), Percentile(rtt_us, 0.99),
+              *std::max_element(rtt_us.begin(), rtt_us.end()));
+  return kExitOk;
+}
+
+struct LabcommArgs {
+  std::string file;
+  std::string listen;
+  int samples = 20000;
+};
+
+}  // namespace
+
+void AddLabcommCommand(CLI::App& app, Commands* out) {
+  CLI::App* lc = app.add_subcommand("labcomm", "LabComm debugging aids");
+  lc->require_subcommand(1);
+  auto args = std::make_shared<LabcommArgs>();
+  CLI::App* dump = lc->add_subcommand("dump", "decode a LabComm stream into readable lines");
+  CLI::Option* file = dump->add_option("file", args->file, "a file holding a LabComm stream");
+  CLI::Option* listen =
+      dump->add_option("--listen", args->listen, "[HOST:]PORT: accept one TCP connection and decode it");
+  file->excludes(listen);
+  out->push_back({dump, [args] {
+                    if (args->file.empty() == args->listen.empty())
+                      throw InputError("labcomm dump: give either FILE or --listen PORT");
+                    return args->file.empty() ? DumpListen(args->listen) : DumpFile(args->file);
+                  }});
+  CLI::App* bench = lc->add_subcommand("bench", "codec time per sample and loopback round-trip latency");
+  bench->add_option("--samples", args->samples, "samples per measurement (default 20000)");
+  out->push_back({bench, [args] { return Bench(args->samples); }});
+}
+
+}  // namespace handjog::app
