@@ -9,6 +9,7 @@
 #include "core/errors.h"
 #include "scenario/monitors_motion.h"
 #include "scenario/monitors_safety.h"
+#include "scenario/monitors_teach.h"
 
 namespace handjog::scenario {
 namespace {
@@ -429,6 +430,8 @@ const Kind kKinds[] = {
     {"softener_no_peak", ValidateSoftenerNoPeak, MakeSoftenerNoPeak},
     {"engaged", ValidateEngaged, MakeEngaged},
     {"menu_sequence", ValidateMenuSequence, MakeMenuSequence},
+    {"teach_replay", ValidateTeachReplay, MakeTeachReplay},
+    {"teach_play_complete", ValidateTeachPlayComplete, MakeTeachPlayComplete},
     {"zone_clearance", ValidateZoneClearance, MakeZoneClearance},
     {"no_self_contact", ValidateNoSelfContact, MakeNoSelfContact},
     {"singularity_crossing", ValidateSingularityCrossing, MakeSingularityCrossing},

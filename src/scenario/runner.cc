@@ -1,5 +1,7 @@
 #include "scenario/runner.h"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +19,7 @@
 #include "scenario/closed_loop.h"
 #include "scenario/frame_writer.h"
 #include "scenario/labcomm_loop.h"
+#include "scenario/monitors_teach.h"
 #include "scenario/hand_view.h"
 #include "scenario/live_view.h"
 #include "scenario/recorder.h"
@@ -119,6 +122,22 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   hand::TraceSource source(trace);
   std::vector<LoopObserver*> observers;
   for (auto& m : monitors) observers.push_back(m.get());
+  // teaching mode: a fresh action library for the run (seeded from `actions:`, so a
+  // run never changes its inputs), driven by the menu's gestures
+  const fs::path lib_dir = options.write ? dir / "actions"
+                                         : fs::temp_directory_path() /
+                                               ("handjog_actions_" + spec.name + "_" +
+                                                std::to_string(::getpid()));
+  fs::remove_all(lib_dir);
+  fs::create_directories(lib_dir);
+  if (!spec.actions.empty())
+    for (const auto& e : fs::directory_iterator(spec.actions)) {
+      const std::string f = e.path().filename().string();
+      if (e.path().extension() == ".json" && f[0] != '.') fs::copy_file(e.path(), lib_dir / f);
+    }
+  teach::ActionLibrary library(lib_dir.string());
+  TeachObserver teach(&stack, &library, fs::path(spec.cell).stem().string(), spec.clock_utc_s);
+  observers.push_back(&teach);
   // the recorder always runs (plots, series.csv, tests); the hands and the video
   // only when rendering
   const RecorderLimits limits{config.robot.lower(), config.robot.upper(),
@@ -137,6 +156,12 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
     video = std::make_unique<VideoObserver>(spec, *sim, (dir / "video.mp4").string(), end, &hands);
     observers.push_back(video.get());
   }
+  // backend labcomm: the same stack, over a loopback LabComm link to the twin
+  std::unique_ptr<LabcommLoop> wire;
+  if (spec.backend == "labcomm")
+    wire = std::make_unique<LabcommLoop>(
+        *sim, config.robot, backend::ParseLabcommVersion(spec.labcomm_version, spec.file),
+        backend::ParseWireContract(spec.wire, spec.file), spec.control_period_s);
   std::unique_ptr<LiveView> view;
   if (options.view) {
     LiveViewOptions v = options.view_options;
@@ -144,12 +169,6 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
     view = std::make_unique<LiveView>(*sim, &hands, v);
     observers.push_back(view.get());
   }
-  // backend labcomm: the same stack, over a loopback LabComm link to the twin
-  std::unique_ptr<LabcommLoop> wire;
-  if (spec.backend == "labcomm")
-    wire = std::make_unique<LabcommLoop>(
-        *sim, config.robot, backend::ParseLabcommVersion(spec.labcomm_version, spec.file),
-        backend::ParseWireContract(spec.wire, spec.file), spec.control_period_s);
   const LoopStats stats = RunClosedLoop(stack, source, *sim, wire ? wire->link() : LoopLink{}, end,
                                         SecondsToNs(spec.control_period_s), observers);
   if (wire && !wire->error().empty())
@@ -185,6 +204,11 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   j["description"] = spec.description;
   j["passed"] = result.passed;
   j["sim_time_s"] = NsToSeconds(end);
+  j["teach"] = teach.host().log();
+  if (!options.write) {
+    std::error_code ec;
+    fs::remove_all(lib_dir, ec);
+  }
   j["wall_time_s"] = wall_s;
   j["control_cycles"] = stats.cycles;
   j["engaged_cycles"] = stats.engaged_cycles;

@@ -1,6 +1,9 @@
 #include "scenario/scenario_spec.h"
 
 #include <cmath>
+#include <ctime>
+#include <iomanip>
+#include <sstream>
 #include <filesystem>
 
 #include "config/yaml_reader.h"
@@ -40,7 +43,7 @@ ScenarioSpec LoadScenario(const std::string& path) {
                        {"version", "name", "description", "cell", "robot", "safety", "trace",
                         "start_pose_deg", "start_gripper", "mode", "joint", "options",
                         "control_period_s", "physics_dt_s", "duration_s", "expect", "render", "plots",
-                        "backend", "wire", "labcomm_version"});
+                        "backend", "wire", "labcomm_version", "actions", "clock_utc"});
   r.Integer(top.Require("version"), "version", 1, 1);
 
   ScenarioSpec s;
@@ -93,6 +96,16 @@ ScenarioSpec LoadScenario(const std::string& path) {
   if ((n = top.Find("duration_s"))) s.duration_s = r.InRange(*n, "duration_s", 0.01, 3600);
   if ((n = top.Find("backend"))) s.backend = r.OneOf(*n, "backend", {"sim", "labcomm"});
   if ((n = top.Find("wire"))) s.wire = r.OneOf(*n, "wire", {"legacy", "joint"});
+  if ((n = top.Find("actions"))) s.actions = resolve("actions", "");
+  if ((n = top.Find("clock_utc"))) {
+    // "YYYY-MM-DDTHH:MM:SS", UTC
+    std::tm tm{};
+    std::istringstream in(r.Name(*n, "clock_utc"));
+    in >> std::get_time(&tm, "%Y-%m-%dT%H:%M:%S");
+    if (in.fail() || in.peek() != std::char_traits<char>::eof())
+      r.Fail(*n, "clock_utc must be \"YYYY-MM-DDTHH:MM:SS\" (UTC)");
+    s.clock_utc_s = static_cast<std::int64_t>(timegm(&tm));
+  }
   if ((n = top.Find("labcomm_version")))
     s.labcomm_version = r.OneOf(*n, "labcomm_version", {"2014", "2014-pre", "2013", "2006"});
 

@@ -58,6 +58,10 @@ struct ScenarioSpec {
   std::vector<ExpectationSpec> expect;
   RenderSpec render;
   std::vector<int> plot_joints;      // joints (1..6) of the response plot; empty: the one that moved most
+  // teaching mode: actions to start the run's library with (a directory, copied into
+  // a fresh library under the output, so a run never changes its inputs); empty: none
+  std::string actions;
+  std::int64_t clock_utc_s = 1767225600;  // wall time of t = 0 for action names (2026-01-01T00:00:00)
 };
 
 // Parses a scenario file. Relative paths inside it are looked up in the current

@@ -13,6 +13,7 @@ void ControlStack::Configure(const StackConfig& config) {
   gestures_.Configure(config.gestures);
   teleop_.Configure(config.teleop, config.mode, config.joint);
   safety_.Configure(config.robot, config.safety, config.period_s);
+  teach_.Configure(config.robot, config.safety, config.period_s, config.max_record_s);
   result_ = StepResult{};
 }
 
@@ -62,10 +63,16 @@ const StepResult& ControlStack::Step(TimeNs now, const HandFrame* fresh_frame,
   r.request = teleop_.Update(g, now);
   r.softener = Softener(now, g.tracking && !stale);
   MotionRequest request = r.request;
-  if (stale && request.kind != MotionKind::kHold) {
+  // teaching mode: claps start/stop a recording; a playback supplies the request
+  // (it runs without the hands, so neither stale input nor the softener holds it)
+  const bool playing =
+      teach_.BeforeFilter(teleop_.teach_request().action == teleop::TeachAction::kRecord, g.clap,
+                          link_lost_, safety_.reference(), &request);
+  if (playing) r.softener = 1.0;
+  if (stale && !playing && request.kind != MotionKind::kHold) {
     request.kind = MotionKind::kHold;
   }
-  if (stale) r.status.Raise(SafetyCode::kHaltStaleInput);
+  if (stale && !playing) r.status.Raise(SafetyCode::kHaltStaleInput);
   // no robot state: hold and disengage, so motion resumes only after a fresh clap
   if (link_lost_) {
     teleop_.Disengage();
@@ -73,6 +80,8 @@ const StepResult& ControlStack::Step(TimeNs now, const HandFrame* fresh_frame,
     r.status.Raise(SafetyCode::kHaltLinkLost);
   }
   safety_.Filter(request, r.softener, now, &r.command, &r.status);
+  teach_.AfterFilter(r.command);
+  r.teach_status = teach_.status();
   r.engaged = teleop_.engaged();
   r.mode = teleop_.mode();
   r.speed_scale = teleop_.speed_scale();

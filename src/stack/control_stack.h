@@ -14,6 +14,7 @@
 #include "kinematics/robot_model.h"
 #include "safety/safety_config.h"
 #include "safety/safety_filter.h"
+#include "teach/teach_runtime.h"
 #include "teleop/teleop.h"
 #include "teleop/teleop_config.h"
 
@@ -30,6 +31,7 @@ struct StackConfig {
   double period_s = 0.004;          // control period (250 Hz, the ABB cycle class)
   double stale_input_s = 0.100;     // no fresh frame for this long -> hold
   double softener_s = 2.0;          // ramp from 0 to full after tracking comes back
+  double max_record_s = 300.0;      // longest teaching-mode recording (buffer sized once)
 };
 
 // The menu as the screen shows it: where the user is and which finger triggers what.
@@ -55,6 +57,7 @@ struct StepResult {
   bool clutched = false;            // imitation clutch (right fist) held
   teleop::Notice notice = teleop::Notice::kNone;
   teleop::TeachRequest teach;       // this cycle's request to the teach module
+  teach::TeachStatus teach_status;  // recording / playback (teach/teach_runtime.h)
   MenuView menu;
   teleop::TeleopConfig options;     // the options in force (the menu changes them)
 };
@@ -78,6 +81,13 @@ class ControlStack {
   void SetActionCatalog(const teleop::ActionCatalog* catalog) noexcept {
     teleop_.SetActionCatalog(catalog);
   }
+  // Teaching mode: plays `action` from the current reference through the safety
+  // filter (plans; not real-time, call between Steps). Throws InputError.
+  void StartPlayback(const teach::Action& action) {
+    teach_.StartPlayback(action, safety_.reference(), result_.command.gripper);
+  }
+  // The last recording's samples (metadata left to the caller). Not real-time.
+  teach::Action TakeRecording() const { return teach_.recorder().TakeAction(); }
 
  private:
   double Softener(TimeNs now, bool tracking) noexcept;
@@ -86,6 +96,7 @@ class ControlStack {
   gesture::GestureRecognizer gestures_;
   teleop::Teleop teleop_;
   safety::SafetyFilter safety_;
+  teach::TeachRuntime teach_;
   StepResult result_;
   TimeNs last_fresh_ = 0;
   bool ever_fresh_ = false;
