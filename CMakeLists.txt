@@ -24,6 +24,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+find_package(glfw3 3.3 REQUIRED)  # the live window (render/window_viewer.h)
 
 # the source tree's root, so tools and tests find models/ scenarios/ traces/
 set(HANDJOG_SOURCE_DIR ${CMAKE_SOURCE_DIR})
@@ -77,7 +78,7 @@ handjog_module(labcomm    src/labcomm    handjog::core)
 handjog_module(backend    "src/backend/sim;src/backend/labcomm"
                                          handjog::core handjog::labcomm mujoco::mujoco
                                          Boost::headers Threads::Threads)
-handjog_module(render     render         handjog::core mujoco::mujoco ${OSMESA_LIBRARY} PNG::PNG)
+handjog_module(render     render         handjog::core mujoco::mujoco ${OSMESA_LIBRARY} PNG::PNG glfw)
 get_target_property(_rtype handjog_render TYPE)
 if(_rtype STREQUAL "INTERFACE_LIBRARY")
   target_include_directories(handjog_render INTERFACE ${OSMESA_INCLUDE_DIR})
