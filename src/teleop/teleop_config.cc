@@ -40,7 +40,8 @@ void ValidateTeleopConfig(const TeleopConfig& c) {
                        "cartesian_speed_factors[" + std::to_string(i) + "]");
     RequireNonNegative(c.joint_speed_factors[i], "joint_speed_factors[" + std::to_string(i) + "]");
   }
-  Require(static_cast<int>(c.scaling) >= 0 && static_cast<int>(c.scaling) <= 2, "scaling",
+  // the enum is unsigned: only the upper bound can be broken (by a cast)
+  Require(static_cast<int>(c.scaling) <= 2, "scaling",
           "kPrecise, kNormal or kBig", static_cast<int>(c.scaling));
   for (int i = 0; i < 3; ++i)
     RequireNonNegative(c.imitation_scaling_factors[i],

@@ -22,6 +22,12 @@
 namespace handjog::backend {
 namespace {
 
+// the two ways a SIGKILLed peer's socket ends: FIN (closed) or RST (reset)
+bool PeerGone(const std::string& reason) {
+  return reason == "the peer closed the connection" ||
+         reason == "receive failed: Connection reset by peer";
+}
+
 using Clock = std::chrono::steady_clock;
 const std::string kCell = std::string(HANDJOG_SOURCE_DIR) + "/models/lab_cell.xml";
 constexpr double kPeriod = 0.004;
@@ -99,7 +105,8 @@ TEST(LabcommKill, KillingTheControllerStopsTheTwin) {
 
   ASSERT_GE(commands_before, 100) << "the controller never drove the twin";
   EXPECT_EQ(twin.state(), LinkState::kLost);
-  EXPECT_STREQ(twin.peer().reason(), "the peer closed the connection");
+  // a killed peer shows up as an orderly close or as a reset, whichever its kernel sent
+  EXPECT_TRUE(PeerGone(twin.peer().reason())) << twin.peer().reason();
   std::printf("[ figures ] controller killed -> twin reports link loss after %.1f ms\n",
               std::chrono::duration<double, std::milli>(twin.peer().lost_time() - killed).count());
   // it was moving, and now stands still where the watchdog stopped it
@@ -150,7 +157,7 @@ TEST(LabcommKill, KillingTheTwinIsReportedByTheController) {
   ASSERT_NE(killed, Clock::time_point{}) << "the twin never answered";
   ASSERT_NE(reported, Clock::time_point{}) << "the loss was never reported";
   EXPECT_EQ(link.state(), LinkState::kLost);
-  EXPECT_STREQ(link.reason(), "the peer closed the connection");
+  EXPECT_TRUE(PeerGone(link.reason())) << link.reason();
   EXPECT_FALSE(link.ReadState().valid);
   std::printf("[ figures ] twin killed -> controller reports link loss after %.1f ms\n",
               std::chrono::duration<double, std::milli>(reported - killed).count());

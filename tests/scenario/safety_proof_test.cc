@@ -22,7 +22,7 @@ const ExpectationResult* Find(const ScenarioResult& r, const std::string& name) 
   return nullptr;
 }
 
-ScenarioResult Run(const std::string& scenario, const std::string& safety) {
+ScenarioResult RunWith(const std::string& scenario, const std::string& safety) {
   ScenarioSpec spec = LoadScenario(kSrc + "/scenarios/" + scenario);
   if (!safety.empty()) spec.safety = kSrc + "/" + safety;
   RunOptions o;
@@ -32,9 +32,9 @@ ScenarioResult Run(const std::string& scenario, const std::string& safety) {
 }
 
 TEST(SafetyProof, ZonesOffLetTheWallStopScenarioFail) {
-  const ScenarioResult ok = Run("safety_wall_table.yaml", "");
+  const ScenarioResult ok = RunWith("safety_wall_table.yaml", "");
   EXPECT_TRUE(ok.passed);
-  const ScenarioResult bad = Run("safety_wall_table.yaml", "tests/fixtures/safety_zones_off.yaml");
+  const ScenarioResult bad = RunWith("safety_wall_table.yaml", "tests/fixtures/safety_zones_off.yaml");
   EXPECT_FALSE(bad.passed);
   const ExpectationResult* z = Find(bad, "zone_clearance");
   ASSERT_NE(z, nullptr);
@@ -43,10 +43,10 @@ TEST(SafetyProof, ZonesOffLetTheWallStopScenarioFail) {
 }
 
 TEST(SafetyProof, SelfCollisionOffLetsTheFoldTouch) {
-  const ScenarioResult ok = Run("safety_fold_gripper.yaml", "");
+  const ScenarioResult ok = RunWith("safety_fold_gripper.yaml", "");
   EXPECT_TRUE(ok.passed);
   const ScenarioResult bad =
-      Run("safety_fold_gripper.yaml", "tests/fixtures/safety_self_collision_off.yaml");
+      RunWith("safety_fold_gripper.yaml", "tests/fixtures/safety_self_collision_off.yaml");
   const ExpectationResult* s = Find(bad, "no_self_contact");
   ASSERT_NE(s, nullptr);
   EXPECT_FALSE(s->passed) << s->detail;

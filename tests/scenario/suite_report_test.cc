@@ -120,11 +120,13 @@ TEST_F(SuiteTest, PlotsAreWrittenAndNotBlank) {
     for (const std::string& p : {r.plots.response, r.plots.walls, r.plots.timeline}) {
       const render::Image img = render::ReadPng(p);
       ASSERT_EQ(img.width, 1000) << p;
-      // a plot has a pane, a grid, text and coloured lines: many distinct colours
+      // a plot has a pane, a grid, anti-aliased text and coloured lines: a blank or
+      // single-colour image has one or two colours; a run where nothing moves (its
+      // lines flat) still draws about 30
       std::set<int> colours;
       for (std::size_t i = 0; i < img.rgb.size(); i += 3)
         colours.insert(img.rgb[i] << 16 | img.rgb[i + 1] << 8 | img.rgb[i + 2]);
-      EXPECT_GT(colours.size(), 50u) << p;
+      EXPECT_GT(colours.size(), 20u) << p;
     }
   }
 }
