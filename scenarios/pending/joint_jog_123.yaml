@@ -1,0 +1,19 @@
+# joint-by-joint jog of joints 1, 2, 3 both ways: tilt up = positive joint motion (ground truth qpos), 0.2 rad/s within 2%
+# The tap selects the joint; tilting both hands beyond 0.5 rad jogs it at 0.2 rad/s
+# (11.459 deg/s) x medium 1 x modulation 1; the sign must match (the thesis' robot had
+# a sign mismatch). Other joints stay put.
+version: 1
+description: "joint-by-joint jog of joints 1, 2, 3 both ways: tilt up = positive joint motion (ground truth qpos), 0.2 rad/s within 2%"
+trace: traces/joint_jog_123.yaml
+start_pose_deg: [0, 0, 0, 0, 90, 0]
+mode: joint
+expect:
+  - joint_jog: {joint: 1, from_s: 1.7, to_s: 2.3, direction: positive, min_deg: 5, expect_deg_s: 11.459, tolerance_pct: 2, others_max_deg: 0.1}
+  - joint_jog: {joint: 1, from_s: 3, to_s: 3.6, direction: negative, min_deg: 5, expect_deg_s: -11.459, tolerance_pct: 2, others_max_deg: 0.1}
+  - joint_jog: {joint: 2, from_s: 4.7, to_s: 5.3, direction: positive, min_deg: 5, expect_deg_s: 11.459, tolerance_pct: 2, others_max_deg: 0.1}
+  - joint_jog: {joint: 2, from_s: 6, to_s: 6.6, direction: negative, min_deg: 5, expect_deg_s: -11.459, tolerance_pct: 2, others_max_deg: 0.1}
+  - joint_jog: {joint: 3, from_s: 7.7, to_s: 8.3, direction: positive, min_deg: 5, expect_deg_s: 11.459, tolerance_pct: 2, others_max_deg: 0.1}
+  - joint_jog: {joint: 3, from_s: 9, to_s: 9.6, direction: negative, min_deg: 5, expect_deg_s: -11.459, tolerance_pct: 2, others_max_deg: 0.1}
+  - joint_range: {}
+render:
+  times_s: [2]
