@@ -423,6 +423,24 @@ bool ShapeOk(const Type& t) {
   return true;
 }
 
+// how many Value nodes MakeValue builds for this type (fixed arrays fully, variable
+// ones empty), saturating: a declaration of empty structs in huge fixed arrays costs
+// no wire bytes but would allocate without bound
+std::uint64_t ValueNodes(const Type& t) {
+  constexpr std::uint64_t kSaturate = 1ull << 40;
+  std::uint64_t n = 1;
+  if (t.code == TypeCode::kStruct) {
+    for (const Field& f : t.fields) n = std::min(kSaturate, n + ValueNodes(f.type));
+  } else if (t.code == TypeCode::kArray) {
+    std::uint64_t count = 1;
+    for (std::uint32_t d : t.dims) count = d != 0 && count > kSaturate / d ? kSaturate : count * d;
+    // MakeValue builds one prototype element even for an empty array, then copies it
+    const std::uint64_t each = ValueNodes(t.element[0]);
+    n = count != 0 && each > kSaturate / count ? kSaturate : std::min(kSaturate, 1 + each + count * each);
+  }
+  return n;
+}
+
 // the fewest bytes a value of this type takes (to cap fixed arrays of a declaration)
 std::uint64_t MinBytes(Version ver, const Type& t) {
   switch (t.code) {
@@ -623,6 +641,8 @@ DecodeStatus StreamDecoder::Next(DecodeEvent* ev) {
       return Fail(at, "declaration of '" + d.decl.name + "' has trailing or missing bytes");
     if (d.index < kFirstUserIndex) return Fail(at, "declaration under reserved index " + Hex(d.index));
     if (!ShapeOk(d.decl.type)) return Fail(at, "declaration of '" + d.decl.name + "' is malformed");
+    if (ValueNodes(d.decl.type) > (1u << 20))
+      return Fail(at, "sample '" + d.decl.name + "' declares more than 1048576 values");
     d.min_bytes = MinBytes(ver, d.decl.type);
     if (d.min_bytes > limits_.max_packet_bytes)
       return Fail(at, "sample '" + d.decl.name + "' would exceed the packet cap");
