@@ -71,8 +71,12 @@ int RunExtctrl(const ExtctrlArgs& a) {
   std::signal(SIGINT, OnExtctrlStop);
   std::signal(SIGTERM, OnExtctrlStop);
   const int connections = twin.Run(g_stop, stdout);
-  std::printf("extctrl-sim: stopped after %d connection(s), %lld commands\n", connections,
-              static_cast<long long>(twin.commands()));
+  // where the twin ended, from MuJoCo: what a test of the controller side checks
+  const mjData* d = sim->data();
+  const int tcp = sim->tcp_site();
+  std::printf("extctrl-sim: stopped after %d connection(s), %lld commands; tcp [%.2f %.2f %.2f] mm\n",
+              connections, static_cast<long long>(twin.commands()), d->site_xpos[3 * tcp] * 1e3,
+              d->site_xpos[3 * tcp + 1] * 1e3, d->site_xpos[3 * tcp + 2] * 1e3);
   return kExitOk;
 }
 

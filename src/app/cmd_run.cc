@@ -1,5 +1,10 @@
-// handjog run --input trace:FILE|leap[:HOST:PORT] --backend sim [--duration S] [--out DIR]
-// Live teleoperation of the MuJoCo twin in real time from a trace or a Leap tracker.
+// handjog run --input trace:FILE|leap[:HOST:PORT]
+//     [--backend sim | labcomm[:listen:[HOST:]PORT | :connect:HOST:PORT]]
+//     [--labcomm-version 2014|2014-pre|2013|2006] [--wire joint|legacy]
+//     [--duration S] [--out DIR] [--view]
+// Live teleoperation in real time from a trace or a Leap tracker: of the MuJoCo twin
+// in process (sim), or of a robot over the LabComm link (the lab's ExtCtrl, or
+// `handjog extctrl-sim`), with the same control stack. --view opens a window.
 
 #include <chrono>
 #include <cstdio>
@@ -13,6 +18,7 @@
 
 #include "app/commands.h"
 #include "app/stop_signal.h"
+#include "backend/labcomm/link_backend.h"
 #include "backend/sim/sim_backend.h"
 #include "core/errors.h"
 #include "hand/leap_websocket_source.h"
@@ -20,7 +26,10 @@
 #include "hand/trace_source.h"
 #include "kinematics/robot_model.h"
 #include "safety/safety_config.h"
+#include "scenario/hand_view.h"
+#include "scenario/labcomm_loop.h"
 #include "scenario/live_loop.h"
+#include "scenario/live_view.h"
 #include "stack/control_stack.h"
 
 namespace handjog::app {
@@ -36,6 +45,9 @@ struct RunArgs {
   std::string safety = std::string(HANDJOG_SOURCE_DIR) + "/models/cell_safety.yaml";
   std::string mode = "linear";
   std::string speed = "medium";
+  std::string labcomm_version = "2014";
+  std::string wire = "joint";
+  bool view = false;
 };
 
 // What --input names.
@@ -63,15 +75,29 @@ InputSpec ParseInput(const std::string& text) {
   throw InputError("", 0, "--input '" + text + "': expected trace:FILE, leap or leap:HOST:PORT");
 }
 
-// The backend hook: `sim` drives the twin in process. A LabComm link backend
-// (labcomm:...) plugs in here when it exists.
-void CheckBackend(const std::string& backend) {
-  if (backend == "sim") return;
-  if (backend.rfind("labcomm", 0) == 0)
-    throw InputError("", 0, "--backend '" + backend +
-                                "': the LabComm link backend is not available in `run` yet "
-                                "(use --backend sim)");
-  throw InputError("", 0, "--backend '" + backend + "': unknown backend (expected sim)");
+bool IsLinkBackend(const std::string& backend) {
+  if (backend == "sim") return false;
+  if (backend == "labcomm" || backend.rfind("labcomm:", 0) == 0) return true;
+  throw InputError("", 0, "--backend '" + backend +
+                              "': unknown backend (expected sim, labcomm, labcomm:listen:PORT "
+                              "or labcomm:connect:HOST:PORT)");
+}
+
+// Waits for the robot side to connect and send its first state; false when the
+// user stopped (Ctrl-C) or `limit_s` (> 0) passed first.
+bool WaitForRobot(backend::LinkBackend& link, double limit_s) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto elapsed = [&t0] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  while (!StopRequested() && (limit_s <= 0.0 || elapsed() < limit_s)) {
+    if (link.state() != backend::LinkState::kConnected) {
+      link.WaitConnected(0.05);
+      continue;
+    }
+    if (link.WaitState(0.05)) return true;
+  }
+  return false;
 }
 
 void PrintStatus(const scenario::LiveStatus& s, void* user) {
@@ -97,7 +123,7 @@ void PrintStatus(const scenario::LiveStatus& s, void* user) {
 
 int Run(const RunArgs& a) {
   // configure everything before anything moves: bad input stops here
-  CheckBackend(a.backend);
+  const bool over_link = IsLinkBackend(a.backend);
   const InputSpec input = ParseInput(a.input);
   if (a.duration_s < 0.0 || !std::isfinite(a.duration_s))
     throw InputError("", 0, "--duration must be >= 0 seconds (0: until Ctrl-C)");
@@ -105,6 +131,10 @@ int Run(const RunArgs& a) {
     throw InputError("", 0, "--mode '" + a.mode + "': expected linear or joint");
   if (a.speed != "slow" && a.speed != "medium" && a.speed != "fast")
     throw InputError("", 0, "--speed '" + a.speed + "': expected slow, medium or fast");
+  backend::LinkOptions link_options;
+  link_options.version = backend::ParseLabcommVersion(a.labcomm_version, "--labcomm-version");
+  link_options.wire = backend::ParseWireContract(a.wire, "--wire");
+  link_options.type_bindings = link_options.version == labcomm::Version::k2014Pre;
   stack::StackConfig config;
   config.robot = kinematics::RobotModel::FromUrdfFile(a.robot);
   config.safety = safety::LoadSafetyConfig(a.safety);
@@ -118,19 +148,43 @@ int Run(const RunArgs& a) {
   } catch (const std::invalid_argument& e) {
     throw InputError("", 0, e.what());
   }
+  hand::Trace trace;
+  if (!input.leap) trace = hand::LoadTraceFile(input.file);
+  // in process: the twin; over the link: the mirror the window and status show
   std::unique_ptr<backend::SimBackend> twin = backend::SimBackend::Load(a.cell);
   Vector6d q0;
   q0 << 0.0, 0.0, 0.0, 0.0, 90.0 * M_PI / 180.0, 0.0;  // the scenarios' start pose
   twin->Reset(q0, 0.0);
 
-  // the hand source, on the loop's clock
+  InstallStopSignal();
+  scenario::KinematicsTwistMap twist(config.robot);
+  std::unique_ptr<backend::LinkBackend> link;
+  if (over_link) {
+    link_options.twist = &twist;
+    link = backend::MakeLinkBackend(a.backend, link_options);
+    const backend::LinkEndpoint& e = link->peer().config().endpoint;
+    std::printf("backend: LabComm %s, %s contract, %s %s:%u; waiting for the robot side\n",
+                labcomm::VersionName(link_options.version), backend::WireContractName(link_options.wire),
+                e.listen ? "listening on" : "connecting to", e.host.c_str(), link->port());
+    std::fflush(stdout);
+    if (!WaitForRobot(*link, 0.0)) {
+      std::printf("stopped before the robot side connected\n");
+      return kExitOk;
+    }
+    const RobotState s = link->ReadState();
+    twin->Reset(s.position, s.gripper);
+    std::printf("robot side connected: joints [%.1f %.1f %.1f %.1f %.1f %.1f] deg\n",
+                s.position[0] * 180 / M_PI, s.position[1] * 180 / M_PI, s.position[2] * 180 / M_PI,
+                s.position[3] * 180 / M_PI, s.position[4] * 180 / M_PI, s.position[5] * 180 / M_PI);
+  }
+
+  // the hand source, on the loop's clock, which starts now
   scenario::LiveOptions options;
   options.origin = std::chrono::steady_clock::now();
   options.period = SecondsToNs(config.period_s);
   options.duration = SecondsToNs(a.duration_s);
   options.stop = &StopRequested;
   options.on_status = &PrintStatus;
-  hand::Trace trace;
   std::unique_ptr<hand::HandSource> source;
   const hand::LeapWebSocketSource* leap = nullptr;
   if (input.leap) {
@@ -143,22 +197,44 @@ int Run(const RunArgs& a) {
     std::printf("input: ws://%s:%u%s\n", lo.endpoint.host.c_str(), lo.endpoint.port,
                 lo.endpoint.path.c_str());
   } else {
-    trace = hand::LoadTraceFile(input.file);
     if (options.duration == 0) options.duration = SecondsToNs(trace.duration_s);
     source = std::make_unique<hand::TraceSource>(trace, 0);
     std::printf("input: %s (%zu frames, %.3f s)\n", input.file.c_str(), trace.frames.size(),
                 trace.duration_s);
   }
   options.user = const_cast<hand::LeapWebSocketSource*>(leap);
-  std::printf("backend: sim (%s), control every %.1f ms; Ctrl-C stops\n", a.cell.c_str(),
-              config.period_s * 1e3);
+  if (!over_link)
+    std::printf("backend: sim (%s), control every %.1f ms; Ctrl-C stops\n", a.cell.c_str(),
+                config.period_s * 1e3);
+  else
+    std::printf("control every %.1f ms over the link; Ctrl-C stops\n", config.period_s * 1e3);
   std::fflush(stdout);
 
-  InstallStopSignal();
-  const scenario::LiveStats stats = scenario::RunLiveLoop(stack, *source, *twin, options, {});
+  // the window: the same rendering and overlay as `handjog view`; the live loop
+  // keeps its own wall-clock deadlines, so the view does not pace
+  std::vector<scenario::LoopObserver*> observers;
+  scenario::HandView hands(stack);
+  std::unique_ptr<scenario::LiveView> view;
+  if (a.view) {
+    scenario::LiveViewOptions v;
+    v.title = "handjog run: " + a.input;
+    v.pace = false;
+    try {
+      view = std::make_unique<scenario::LiveView>(*twin, &hands, v);
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(std::string("--view: ") + e.what());
+    }
+    observers = {&hands, view.get()};
+  }
+
+  const scenario::LiveStats stats =
+      scenario::RunLiveLoop(stack, *source, *twin, options, observers, link.get());
   std::printf("stopped after %.1f s: %ld cycles, %ld overruns, %ld physics steps%s\n",
               NsToSeconds(stats.last.now), stats.last.cycles, stats.last.overruns,
               stats.physics_steps, StopRequested() ? " (Ctrl-C)" : "");
+  if (view) std::printf("view: %ld frames shown%s\n", view->frames_shown(), view->closed() ? " (window closed)" : "");
+  if (link) std::printf("link: %s%s%s\n", backend::LinkStateName(link->state()),
+                        *link->reason() ? ", " : "", link->reason());
 
   if (!a.out.empty()) {
     nlohmann::json j;
@@ -170,6 +246,15 @@ int Run(const RunArgs& a) {
     j["overruns"] = stats.last.overruns;
     j["max_lateness_ms"] = stats.last.max_lateness * 1e-6;
     j["physics_steps"] = stats.physics_steps;
+    j["tcp_mm"] = {stats.last.tcp.x() * 1e3, stats.last.tcp.y() * 1e3, stats.last.tcp.z() * 1e3};
+    if (view) j["view_frames"] = view->frames_shown();
+    if (link) {
+      j["link"]["state"] = backend::LinkStateName(link->state());
+      j["link"]["reason"] = link->reason();
+      j["link"]["connections"] = link->peer().connections();
+      j["link"]["version"] = labcomm::VersionName(link_options.version);
+      j["link"]["wire"] = backend::WireContractName(link_options.wire);
+    }
     for (int c = 0; c < kNumSafetyCodes; ++c)
       j["status_cycles"][std::string(SafetyCodeName(static_cast<SafetyCode>(c)))] =
           stats.code_cycles[c];
@@ -198,7 +283,15 @@ void AddRunCommand(CLI::App& app, Commands* out) {
   CLI::App* cmd = app.add_subcommand("run", "live teleoperation of the twin in real time");
   auto args = std::make_shared<RunArgs>();
   cmd->add_option("--input", args->input, "trace:FILE, leap or leap:HOST:PORT")->required();
-  cmd->add_option("--backend", args->backend, "sim (labcomm:... later)")->capture_default_str();
+  cmd->add_option("--backend", args->backend,
+                  "sim, labcomm (listen on 9513), labcomm:listen:[HOST:]PORT or "
+                  "labcomm:connect:HOST:PORT")
+      ->capture_default_str();
+  cmd->add_option("--labcomm-version", args->labcomm_version, "2014 | 2014-pre | 2013 | 2006")
+      ->capture_default_str();
+  cmd->add_option("--wire", args->wire, "joint | legacy (leap2extctrl as the original)")
+      ->capture_default_str();
+  cmd->add_flag("--view", args->view, "show the twin in a window (GLFW) with the overlay");
   cmd->add_option("--duration", args->duration_s,
                   "seconds (0: the trace's length, or until Ctrl-C for leap)");
   cmd->add_option("--out", args->out, "write DIR/run.json at the end");

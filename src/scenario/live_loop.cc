@@ -7,7 +7,8 @@ namespace handjog::scenario {
 
 LiveStats RunLiveLoop(stack::ControlStack& stack, hand::HandSource& source,
                       backend::SimBackend& twin, const LiveOptions& options,
-                      const std::vector<LoopObserver*>& observers) {
+                      const std::vector<LoopObserver*>& observers,
+                      backend::RobotBackend* link) {
   using Clock = std::chrono::steady_clock;
   const auto wall = [&options]() -> TimeNs {
     return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - options.origin)
@@ -20,7 +21,8 @@ LiveStats RunLiveLoop(stack::ControlStack& stack, hand::HandSource& source,
   // the twin's clock runs from the first deadline on
   const TimeNs start = std::max<TimeNs>(wall(), 0);
   const TimeNs twin_offset = start - twin.time();
-  stack.Start(twin.ReadState(), start);
+  backend::RobotBackend& robot = link != nullptr ? *link : twin;
+  stack.Start(robot.ReadState(), start);
   const TimeNs dt = twin.timestep();
   const int tcp = twin.tcp_site();
   TimeNs deadline = start;
@@ -31,7 +33,7 @@ LiveStats RunLiveLoop(stack::ControlStack& stack, hand::HandSource& source,
     std::this_thread::sleep_until(options.origin + std::chrono::nanoseconds(deadline));
     const TimeNs late = wall() - deadline;
     st.max_lateness = std::max(st.max_lateness, late);
-    while (twin.time() + twin_offset + dt <= deadline) {
+    while (link == nullptr && twin.time() + twin_offset + dt <= deadline) {
       twin.Step();
       ++stats.physics_steps;
       for (LoopObserver* o : observers) o->OnPhysicsStep(twin);
@@ -39,8 +41,10 @@ LiveStats RunLiveLoop(stack::ControlStack& stack, hand::HandSource& source,
 
     // one control cycle at the deadline
     const bool fresh = source.Poll(deadline, &frame);
-    const stack::StepResult& r = stack.Step(deadline, fresh ? &frame : nullptr, twin.ReadState());
-    twin.WriteCommand(r.command);
+    const RobotState state = robot.ReadState();
+    if (link != nullptr && state.valid) twin.Reset(state.position, state.gripper);  // the mirror
+    const stack::StepResult& r = stack.Step(deadline, fresh ? &frame : nullptr, state);
+    robot.WriteCommand(r.command);
     ++st.cycles;
     if (fresh) ++st.fresh_frames;
     for (int c = 0; c < kNumSafetyCodes; ++c)

@@ -7,6 +7,12 @@
 // deadlines it missed (counted as overruns) instead of bunching up. Observers see
 // every cycle and physics step exactly as in RunClosedLoop (closed_loop.h), so a
 // viewer or recorder works in both.
+//
+// With a link (a LabComm LinkBackend to a robot side or the real arm), the robot is
+// elsewhere: the controller reads the link's newest feedback and writes its command
+// to the link, and `twin` is only a mirror, never stepped: each cycle it is posed
+// at the measured joints so observers (the window, the status line) show what the
+// robot reports.
 
 #include <array>
 #include <chrono>
@@ -48,10 +54,12 @@ struct LiveStats {
 };
 
 // Runs until options.duration or options.stop(). The stack must be configured and
-// the twin reset; the stack is started from the twin's state. The source's clock must
-// be the loop's (ns since options.origin).
+// the twin reset; the stack is started from the twin's state (with a link: from the
+// link's state, which should be valid by then). The source's clock must be the
+// loop's (ns since options.origin).
 LiveStats RunLiveLoop(stack::ControlStack& stack, hand::HandSource& source,
                       backend::SimBackend& twin, const LiveOptions& options,
-                      const std::vector<LoopObserver*>& observers);
+                      const std::vector<LoopObserver*>& observers,
+                      backend::RobotBackend* link = nullptr);
 
 }  // namespace handjog::scenario
