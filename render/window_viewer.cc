@@ -15,7 +15,7 @@ void OnGlfwError(int code, const char* what) { (void)code, (void)what; }
 }  // namespace
 
 WindowViewer::WindowViewer(const mjModel* m, const std::string& title, const CameraSpec& cam,
-                           int width, int height)
+                           int width, int height, RenderQuality quality)
     : model_(m) {
   if (m == nullptr) throw std::invalid_argument("WindowViewer: model is null");
   mjv_defaultScene(&scene_);
@@ -27,7 +27,8 @@ WindowViewer::WindowViewer(const mjModel* m, const std::string& title, const Cam
   glfwSetErrorCallback(OnGlfwError);
   if (!glfwInit())
     throw std::runtime_error("cannot open a window: GLFW found no display (is DISPLAY set?)");
-  glfwWindowHint(GLFW_SAMPLES, 4);
+  const bool fast = quality == RenderQuality::kFast;
+  glfwWindowHint(GLFW_SAMPLES, fast ? 0 : 4);
   glfwWindowHint(GLFW_VISIBLE, GLFW_TRUE);
   window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (window_ == nullptr) {
@@ -39,6 +40,10 @@ WindowViewer::WindowViewer(const mjModel* m, const std::string& title, const Cam
 
   // the same scene as the off-screen renderer: groups 0-2 (2 = virtual walls)
   mjv_makeScene(m, &scene_, 5000);
+  if (fast) {
+    scene_.flags[mjRND_SHADOW] = 0;
+    scene_.flags[mjRND_REFLECTION] = 0;
+  }
   mjr_makeContext(m, &context_, FontScaleFor(height));
   for (int i = 0; i < mjNGROUP; ++i) {
     option_.geomgroup[i] = i <= 2 ? 1 : 0;

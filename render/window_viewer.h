@@ -23,8 +23,11 @@ class WindowViewer {
   // The camera starts as `cam` (a fixed camera's view is copied into the free,
   // orbitable camera). Not real-time safe; one viewer per process, on the thread
   // that made it.
+  // kFast leaves out shadows, reflections and multisampling: the choice beside a
+  // real-time loop on a machine without a GPU (software GL shares its cores).
   WindowViewer(const mjModel* m, const std::string& title, const CameraSpec& cam = {},
-               int width = 1024, int height = 768);
+               int width = 1024, int height = 768,
+               RenderQuality quality = RenderQuality::kQuality);
   ~WindowViewer();
   WindowViewer(const WindowViewer&) = delete;
   WindowViewer& operator=(const WindowViewer&) = delete;

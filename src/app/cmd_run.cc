@@ -6,6 +6,7 @@
 // in process (sim), or of a robot over the LabComm link (the lab's ExtCtrl, or
 // `handjog extctrl-sim`), with the same control stack. --view opens a window.
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +14,8 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -74,6 +77,9 @@ InputSpec ParseInput(const std::string& text) {
   }
   throw InputError("", 0, "--input '" + text + "': expected trace:FILE, leap or leap:HOST:PORT");
 }
+
+std::atomic<bool> g_window_closed{false};
+bool StopOrWindowClosed() { return StopRequested() || g_window_closed.load(); }
 
 bool IsLinkBackend(const std::string& backend) {
   if (backend == "sim") return false;
@@ -210,29 +216,57 @@ int Run(const RunArgs& a) {
     std::printf("control every %.1f ms over the link; Ctrl-C stops\n", config.period_s * 1e3);
   std::fflush(stdout);
 
-  // the window: the same rendering and overlay as `handjog view`; the live loop
-  // keeps its own wall-clock deadlines, so the view does not pace
+  // the window: the same rendering and overlay as `handjog view`, on this (the
+  // main) thread; the loop runs on its own and hands it snapshots without waiting
   std::vector<scenario::LoopObserver*> observers;
   scenario::HandView hands(stack);
-  std::unique_ptr<scenario::LiveView> view;
+  std::unique_ptr<scenario::ViewFeed> feed;
   if (a.view) {
-    scenario::LiveViewOptions v;
-    v.title = "handjog run: " + a.input;
-    v.pace = false;
-    try {
-      view = std::make_unique<scenario::LiveView>(*twin, &hands, v);
-    } catch (const std::runtime_error& e) {
-      throw std::runtime_error(std::string("--view: ") + e.what());
-    }
-    observers = {&hands, view.get()};
+    feed = std::make_unique<scenario::ViewFeed>("handjog run", &hands);
+    observers = {&hands, feed.get()};
+    options.stop = &StopOrWindowClosed;
   }
 
-  const scenario::LiveStats stats =
-      scenario::RunLiveLoop(stack, *source, *twin, options, observers, link.get());
+  scenario::LiveStats stats;
+  long view_frames = 0;
+  if (!feed) {
+    stats = scenario::RunLiveLoop(stack, *source, *twin, options, observers, link.get());
+  } else {
+    std::thread loop;
+    scenario::LiveViewOptions v;
+    v.title = "handjog run: " + a.input;
+    v.width = 800;
+    v.height = 600;
+    v.quality = render::RenderQuality::kFast;  // software GL shares the loop's cores
+    try {
+      const bool user_closed = scenario::RunWindow(
+          *feed, twin->model(), v,
+          [&] {
+            loop = std::thread([&] {
+              stats = scenario::RunLiveLoop(stack, *source, *twin, options, observers, link.get());
+              feed->Close();
+            });
+          },
+          &view_frames);
+      if (user_closed) g_window_closed.store(true);
+    } catch (const std::runtime_error& e) {
+      // no window: the loop never started, nothing moved (or, should drawing fail
+      // later, stop the loop first)
+      if (loop.joinable()) {
+        g_window_closed.store(true);
+        loop.join();
+      }
+      throw std::runtime_error(std::string("--view: ") + e.what());
+    }
+    loop.join();
+  }
   std::printf("stopped after %.1f s: %ld cycles, %ld overruns, %ld physics steps%s\n",
               NsToSeconds(stats.last.now), stats.last.cycles, stats.last.overruns,
-              stats.physics_steps, StopRequested() ? " (Ctrl-C)" : "");
-  if (view) std::printf("view: %ld frames shown%s\n", view->frames_shown(), view->closed() ? " (window closed)" : "");
+              stats.physics_steps,
+              g_window_closed.load() ? " (window closed)" : StopRequested() ? " (Ctrl-C)" : "");
+  if (feed)
+    std::printf("view: %ld frames shown, %ld snapshots skipped while the window drew\n",
+                view_frames, feed->skipped());
   if (link) std::printf("link: %s%s%s\n", backend::LinkStateName(link->state()),
                         *link->reason() ? ", " : "", link->reason());
 
@@ -247,7 +281,7 @@ int Run(const RunArgs& a) {
     j["max_lateness_ms"] = stats.last.max_lateness * 1e-6;
     j["physics_steps"] = stats.physics_steps;
     j["tcp_mm"] = {stats.last.tcp.x() * 1e3, stats.last.tcp.y() * 1e3, stats.last.tcp.z() * 1e3};
-    if (view) j["view_frames"] = view->frames_shown();
+    if (feed) j["view_frames"] = view_frames;
     if (link) {
       j["link"]["state"] = backend::LinkStateName(link->state());
       j["link"]["reason"] = link->reason();

@@ -5,8 +5,6 @@
 // judged by the MuJoCo ground truth each side reports, not by the controller.
 
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -17,11 +15,12 @@
 #include <fstream>
 #include <regex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include "child_process.h"
 
 namespace {
 
@@ -29,73 +28,20 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 const std::string kRoot = HANDJOG_SOURCE_DIR;
 
-// A handjog child process with stdout+stderr in a file; killed when this ends.
-class Child {
- public:
-  Child(const std::vector<std::string>& args, const fs::path& log) : log_(log) {
-    pid_ = fork();
-    if (pid_ == 0) {
-      FILE* f = std::fopen(log.c_str(), "w");
-      if (f == nullptr) _exit(127);
-      dup2(fileno(f), 1);
-      dup2(fileno(f), 2);
-      alarm(60);  // never outlive the test
-      std::vector<char*> argv;
-      std::string bin = HANDJOG_BINARY;
-      argv.push_back(bin.data());
-      std::vector<std::string> copy = args;
-      for (std::string& a : copy) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      if (chdir(HANDJOG_SOURCE_DIR) != 0) _exit(127);
-      execv(bin.c_str(), argv.data());
-      _exit(127);
-    }
-  }
-  ~Child() {
-    if (pid_ > 0 && !waited_) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
-  }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
+using handjog::testing::ChildProcess;
 
-  std::string Output() const {
-    std::ifstream in(log_);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-  // Waits until the output matches `pattern` (first group returned) or timeout.
-  std::string WaitFor(const std::string& pattern, double timeout_s) const {
-    const std::regex re(pattern);
-    const auto end = Clock::now() + std::chrono::duration<double>(timeout_s);
-    while (Clock::now() < end) {
-      std::smatch m;
-      const std::string out = Output();
-      if (std::regex_search(out, m, re)) return m.size() > 1 ? m[1].str() : m[0].str();
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    return "";
-  }
-  void Signal(int sig) const { kill(pid_, sig); }
-  // Exit code, or -1 when it did not exit within timeout_s (then killed).
-  int Wait(double timeout_s) {
-    const auto end = Clock::now() + std::chrono::duration<double>(timeout_s);
-    int status = 0;
-    while (Clock::now() < end) {
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        waited_ = true;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    return -1;
-  }
+ChildProcess Handjog(const std::vector<std::string>& args) {
+  return ChildProcess(HANDJOG_BINARY, args);
+}
 
- private:
-  fs::path log_;
-  pid_t pid_ = -1;
-  bool waited_ = false;
-};
+Clock::time_point In(double s) {
+  return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
+int ExitCode(ChildProcess& c, double timeout_s) {
+  c.Wait(In(timeout_s));
+  return c.exit_code();
+}
 
 fs::path TempDir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("handjog_run_" + name);
@@ -117,13 +63,13 @@ std::array<double, 3> ParseTcp(const std::string& text) {
   return p;
 }
 
-const std::string kTrace = "trace:traces/wall_stop.yaml";
+const std::string kTrace = "trace:" + kRoot + "/traces/wall_stop.yaml";
 
 // The in-process reference: where the twin's TCP ends (MuJoCo site, mm).
 std::array<double, 3> RunInProcess() {
   const fs::path dir = TempDir("sim");
-  Child run({"run", "--input", kTrace, "--backend", "sim", "--out", dir.string()}, dir / "log");
-  EXPECT_EQ(run.Wait(40.0), 0) << run.Output();
+  ChildProcess run = Handjog({"run", "--input", kTrace, "--backend", "sim", "--out", dir.string()});
+  EXPECT_EQ(ExitCode(run, 40.0), 0) << run.output();
   const nlohmann::json j = ReadJson(dir / "run.json");
   return {j["tcp_mm"][0].get<double>(), j["tcp_mm"][1].get<double>(), j["tcp_mm"][2].get<double>()};
 }
@@ -136,17 +82,17 @@ const std::array<double, 3>& InProcessEnd() {
 void ExpectSameEndOverTheLink(const std::string& wire, const std::string& version) {
   const std::array<double, 3>& reference = InProcessEnd();
   const fs::path dir = TempDir(wire + version);
-  Child run({"run", "--input", kTrace, "--backend", "labcomm:listen:127.0.0.1:0", "--wire", wire,
-             "--labcomm-version", version, "--out", dir.string()},
-            dir / "run.log");
-  const std::string port = run.WaitFor(R"(listening on 127\.0\.0\.1:([0-9]+))", 10.0);
-  ASSERT_FALSE(port.empty()) << run.Output();
-  Child robot({"extctrl-sim", "--connect", "127.0.0.1:" + port, "--wire", wire,
-               "--labcomm-version", version},
-              dir / "robot.log");
-  ASSERT_EQ(run.Wait(40.0), 0) << run.Output();
-  robot.Signal(SIGTERM);
-  ASSERT_EQ(robot.Wait(5.0), 0) << robot.Output();
+  ChildProcess run = Handjog({"run", "--input", kTrace, "--backend", "labcomm:listen:127.0.0.1:0",
+                              "--wire", wire, "--labcomm-version", version, "--out", dir.string()});
+  const std::string line = run.WaitForLine("listening on 127.0.0.1:", In(10.0));
+  ASSERT_FALSE(line.empty()) << run.output();
+  const std::string port = line.substr(line.find("127.0.0.1:") + 10, 5);
+  ChildProcess robot = Handjog({"extctrl-sim", "--connect", "127.0.0.1:" + std::to_string(std::stoi(port)),
+                                "--wire", wire, "--labcomm-version", version,
+                                "--cell", kRoot + "/models/lab_cell.xml"});
+  ASSERT_EQ(ExitCode(run, 40.0), 0) << run.output();
+  robot.Kill(SIGTERM);
+  ASSERT_EQ(robot.exit_code(), 0) << robot.output();
 
   const nlohmann::json j = ReadJson(dir / "run.json");
   EXPECT_EQ(j["link"]["connections"].get<int>(), 1);
@@ -160,10 +106,10 @@ void ExpectSameEndOverTheLink(const std::string& wire, const std::string& versio
   // the robot side's own MuJoCo ground truth: it moved, and it rests where the
   // in-process twin rests (the same wall stops both; 2 mm leaves room for cycles
   // the wall clock skips on a loaded machine, each worth < 1 mm at 250 mm/s)
-  const std::array<double, 3> end = ParseTcp(robot.Output());
-  ASSERT_FALSE(std::isnan(end[0])) << robot.Output();
-  for (int i = 0; i < 3; ++i)
-    EXPECT_NEAR(end[i], reference[i], 2.0) << "axis " << i << "\n" << robot.Output();
+  const std::string robot_out = robot.output();
+  const std::array<double, 3> end = ParseTcp(robot_out);
+  ASSERT_FALSE(std::isnan(end[0])) << robot_out;
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(end[i], reference[i], 2.0) << "axis " << i << "\n" << robot_out;
   EXPECT_GT(end[2], 220.0) << "above the table guard (models/cell_safety.yaml)";
 }
 
@@ -182,9 +128,9 @@ TEST(RunBackend, BadBackendFlagsAreOneLineExitTwo) {
         std::vector<std::string>{"run", "--input", kTrace, "--backend", "labcomm:listen:99999"},
         std::vector<std::string>{"run", "--input", kTrace, "--backend", "labcomm", "--wire", "rs232"},
         std::vector<std::string>{"run", "--input", kTrace, "--backend", "labcomm", "--labcomm-version", "2020"}}) {
-    Child c(args, dir / "log");
-    EXPECT_EQ(c.Wait(10.0), 2) << args[4];
-    const std::string out = c.Output();
+    ChildProcess c = Handjog(args);
+    EXPECT_EQ(ExitCode(c, 10.0), 2) << args[4];
+    const std::string out = c.output();
     EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
     EXPECT_NE(out.find("--"), std::string::npos) << "names the flag: " << out;
   }

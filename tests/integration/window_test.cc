@@ -1,0 +1,92 @@
+// The live window end to end under a virtual X server (xvfb-run, from Debian's
+// xvfb, installed by scripts/install-deps.sh): `handjog run --view` shows frames
+// while the loop keeps real time, and `handjog view` plays a scenario to its
+// verdict and writes a snapshot that is a picture, not a blank buffer.
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "child_process.h"
+#include "render/image.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using handjog::testing::ChildProcess;
+using Clock = std::chrono::steady_clock;
+const std::string kRoot = HANDJOG_SOURCE_DIR;
+
+bool HaveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
+
+// handjog under its own virtual display (-a: a free display number)
+ChildProcess UnderXvfb(const std::vector<std::string>& args) {
+  std::vector<std::string> a = {"-a", "-s", "-screen 0 1280x1024x24 -nolisten tcp", HANDJOG_BINARY};
+  a.insert(a.end(), args.begin(), args.end());
+  return ChildProcess("/usr/bin/xvfb-run", a);
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("handjog_window_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::size_t Colours(const handjog::render::Image& img) {
+  std::set<int> c;
+  for (std::size_t i = 0; i + 2 < img.rgb.size(); i += 3)
+    c.insert(img.rgb[i] << 16 | img.rgb[i + 1] << 8 | img.rgb[i + 2]);
+  return c.size();
+}
+
+TEST(Window, RunViewShowsFramesWhileTheLoopRuns) {
+  if (!HaveXvfb()) GTEST_SKIP() << "xvfb-run missing (scripts/install-deps.sh installs xvfb)";
+  const fs::path dir = TempDir("run");
+  ChildProcess run = UnderXvfb({"run", "--input", "trace:" + kRoot + "/traces/wall_stop.yaml",
+                                "--view", "--duration", "3", "--out", dir.string()});
+  run.Wait(Clock::now() + std::chrono::seconds(60));
+  ASSERT_EQ(run.exit_code(), 0) << run.output();
+  std::ifstream in(dir / "run.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  // 3 s at 30 snapshots a second; the window draws what it can of them
+  EXPECT_GT(j["view_frames"].get<long>(), 5) << run.output();
+  EXPECT_LE(j["view_frames"].get<long>(), 92) << run.output();
+  EXPECT_GT(j["control_cycles"].get<long>(), 0);
+  EXPECT_NE(run.output().find("frames shown"), std::string::npos) << run.output();
+}
+
+TEST(Window, ViewPlaysAScenarioToItsVerdictAndSnapshotsAPicture) {
+  if (!HaveXvfb()) GTEST_SKIP() << "xvfb-run missing (scripts/install-deps.sh installs xvfb)";
+  const fs::path dir = TempDir("view");
+  const fs::path png = dir / "last.png";
+  ChildProcess view = UnderXvfb({"view", kRoot + "/scenarios/wall_stop.yaml", "--speed", "50",
+                                 "--width", "320", "--height", "240", "--snapshot", png.string()});
+  view.Wait(Clock::now() + std::chrono::seconds(240));
+  ASSERT_EQ(view.exit_code(), 0) << view.output();
+  EXPECT_NE(view.output().find("PASS wall_stop"), std::string::npos) << view.output();
+  const handjog::render::Image img = handjog::render::ReadPng(png.string());
+  EXPECT_EQ(img.width, 320);
+  EXPECT_EQ(img.height, 240);
+  EXPECT_GT(Colours(img), 50u) << "a rendered cell, not a cleared buffer";
+}
+
+TEST(Window, NoDisplayIsOneLineAndNothingMoves) {
+  const fs::path dir = TempDir("nodisplay");
+  // no DISPLAY: the window cannot open; run says so and stops
+  ChildProcess run("/usr/bin/env", {"-u", "DISPLAY", "-u", "WAYLAND_DISPLAY", HANDJOG_BINARY, "run",
+                                    "--input", "trace:" + kRoot + "/traces/wall_stop.yaml", "--view",
+                                    "--duration", "3"});
+  run.Wait(Clock::now() + std::chrono::seconds(30));
+  EXPECT_EQ(run.exit_code(), 3) << run.output();
+  EXPECT_NE(run.output().find("--view: cannot open a window"), std::string::npos) << run.output();
+}
+
+}  // namespace
