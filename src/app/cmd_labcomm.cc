@@ -2,23 +2,22 @@
 // handjog labcomm bench [--samples N]
 //
 // dump decodes any LabComm stream (2006, 2013, 2014, detected from the first
-// bytes) into one readable line per packet. bench prints the codec's encode+decode
+// bytes) into one readable line per packet. bench prints the codec's encode and decode
 // time per sample and the loopback round-trip latency of the link (p50/p99).
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <memory>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
 #include <boost/asio.hpp>
 
 #include "app/commands.h"
+#include "backend/labcomm/link_bench.h"
 #include "backend/labcomm/labcomm_peer.h"
 #include "core/errors.h"
 #include "labcomm/codec.h"
@@ -26,8 +25,6 @@
 
 namespace handjog::app {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // prints every event the decoder has; false on a decoding error
 bool DumpEvents(labcomm::StreamDecoder* d, const std::string& source) {
@@ -113,76 +110,16 @@ int DumpListen(const std::string& where) {
   return kExitOk;
 }
 
-double Percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
-}
-
 int Bench(int samples) {
   if (samples < 10) throw InputError("--samples: at least 10");
-  const labcomm::ProjectSamples& s = labcomm::Samples();
-  std::printf("codec: encode + decode of one sample (mean over %d)\n", samples);
-  for (labcomm::Version v : {labcomm::Version::k2014, labcomm::Version::k2013, labcomm::Version::k2006}) {
-    for (const labcomm::SampleDecl* decl : {&s.leap2extctrl, &s.joint_reference}) {
-      const labcomm::Encoder e(v);
-      std::vector<std::uint8_t> stream;
-      e.Header(&stream);
-      e.Declare(0x40, *decl, &stream);
-      labcomm::StreamDecoder d(v);
-      d.Feed(stream.data(), stream.size());
-      labcomm::DecodeEvent ev;
-      while (d.Next(&ev) == labcomm::DecodeStatus::kEvent) {
-      }
-      labcomm::Value value = labcomm::MakeValue(decl->type);
-      std::vector<std::uint8_t> bytes;
-      bytes.reserve(1024);
-      double checksum = 0.0;
-      const Clock::time_point t0 = Clock::now();
-      for (int i = 0; i < samples; ++i) {
-        bytes.clear();
-        value.items[0].items[0].real = i;
-        e.Sample(0x40, decl->type, value, &bytes);
-        d.Feed(bytes.data(), bytes.size());
-        if (d.Next(&ev) == labcomm::DecodeStatus::kEvent && ev.value)
-          checksum += ev.value->items[0].items[0].real;
-      }
-      const double ns = std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / samples;
-      std::printf("  %-8s %-16s %3zu bytes  %7.0f ns%s\n", labcomm::VersionName(v), decl->name.c_str(),
-                  bytes.size(), ns, checksum >= 0 ? "" : "?");
-    }
-  }
-
-  // loopback round trip: joint_reference out, joint_state back from a thread
-  backend::PeerConfig a;
-  a.endpoint = backend::LinkEndpoint{true, "127.0.0.1", 0};
-  a.send = s.joint_reference;
-  a.receive = s.joint_state;
-  a.timeout_s = 0;
-  backend::LabcommPeer controller(a);
-  backend::PeerConfig b = a;
-  b.endpoint = backend::LinkEndpoint{false, "127.0.0.1", controller.port()};
-  std::swap(b.send, b.receive);
-  std::thread echo([b, samples] {
-    backend::LabcommPeer robot(b);
-    if (!robot.WaitConnected(2.0)) return;
-    for (int i = 0; i < samples; ++i) {
-      if (!robot.WaitNext(2.0)) return;
-      robot.Send(robot.outgoing());
-    }
-  });
-  std::vector<double> rtt_us;
-  if (controller.WaitConnected(2.0)) {
-    for (int i = 0; i < samples; ++i) {
-      const Clock::time_point t0 = Clock::now();
-      if (!controller.Send(controller.outgoing()) || !controller.WaitNext(2.0)) break;
-      rtt_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
-    }
-  }
-  echo.join();
-  if (rtt_us.size() < 10) throw std::runtime_error("the loopback link broke during the benchmark");
+  std::printf("codec: time per sample (mean over %d)\n", samples);
+  for (const backend::CodecTiming& t : backend::TimeCodec(samples))
+    std::printf("  %-8s %-16s %3zu bytes  encode %6.0f ns  decode %6.0f ns\n",
+                labcomm::VersionName(t.version), t.sample.c_str(), t.bytes, t.encode_ns, t.decode_ns);
+  const std::vector<double> rtt_us = backend::TimeLoopbackRoundTrips(samples);
   std::printf("loopback round trip (LabComm 2014, joint_reference -> joint_state, %zu samples): "
               "p50 %.1f us, p99 %.1f us, max %.1f us\n",
-              rtt_us.size(), Percentile(rtt_us, 0.5), Percentile(rtt_us, 0.99),
+              rtt_us.size(), backend::Percentile(rtt_us, 0.5), backend::Percentile(rtt_us, 0.99),
               *std::max_element(rtt_us.begin(), rtt_us.end()));
   return kExitOk;
 }

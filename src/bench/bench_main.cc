@@ -8,6 +8,7 @@
 //   throughput       real-time factor of a closed-loop scenario without and with
 //                    rendering at 25 fps, and raw MuJoCo stepping of the same model
 //   render           ms per 640x480 frame
+//   LabComm          encode and decode per sample, loopback round trip p50 / p99
 // Timings are measured here and never asserted in tests.
 
 #include <algorithm>
@@ -31,6 +32,7 @@
 #include <kdl_parser/kdl_parser.hpp>
 #include <nlohmann/json.hpp>
 
+#include "backend/labcomm/link_bench.h"
 #include "backend/sim/sim_backend.h"
 #include "hand/trace.h"
 #include "hand/trace_source.h"
@@ -395,6 +397,27 @@ void BenchThroughput(Figures* f) {
   f->Target("render_ms_per_frame", "<=", 20.0);
 }
 
+// ---- LabComm ----------------------------------------------------------------------
+
+void BenchLabcomm(int samples, Figures* f) {
+  // the sample the controller sends every cycle in the default setup: LabComm 2014,
+  // joint_reference (the legacy leap2extctrl is in the table too)
+  for (const backend::CodecTiming& t : backend::TimeCodec(samples)) {
+    const std::string k = std::string("labcomm_") + labcomm::VersionName(t.version) + "_" + t.sample;
+    f->Set(k + "_encode_ns", t.encode_ns);
+    f->Set(k + "_decode_ns", t.decode_ns);
+    if (t.version == labcomm::Version::k2014 && t.sample == "joint_reference") {
+      f->Set("labcomm_encode_ns", t.encode_ns);
+      f->Set("labcomm_decode_ns", t.decode_ns);
+    }
+  }
+  const std::vector<double> rtt = backend::TimeLoopbackRoundTrips(samples);
+  f->Set("labcomm_rtt_p50_us", backend::Percentile(rtt, 0.5));
+  f->Set("labcomm_rtt_p99_us", backend::Percentile(rtt, 0.99));
+  f->Set("labcomm_rtt_max_us", *std::max_element(rtt.begin(), rtt.end()));
+  f->Target("labcomm_rtt_p99_us", "<=", 200.0);
+}
+
 }  // namespace
 }  // namespace handjog::bench
 
@@ -436,6 +459,8 @@ int main(int argc, char** argv) {
     BenchKinematics(&f);
     std::printf("closed-loop throughput and rendering...\n");
     BenchThroughput(&f);
+    std::printf("LabComm codec and loopback round trip...\n");
+    BenchLabcomm(cycles >= 1000000 ? 20000 : 2000, &f);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "handjog bench: %s\n", e.what());
     return 2;
