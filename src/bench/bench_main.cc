@@ -32,6 +32,7 @@
 #include <kdl_parser/kdl_parser.hpp>
 #include <nlohmann/json.hpp>
 
+#include "core/allocation_counter.h"  // replaces operator new: this binary only
 #include "backend/labcomm/link_bench.h"
 #include "backend/sim/sim_backend.h"
 #include "hand/trace.h"
@@ -45,25 +46,6 @@
 #include "scenario/runner.h"
 #include "scenario/scenario_spec.h"
 #include "stack/control_stack.h"
-
-namespace {
-
-std::atomic<long> g_allocations{0};
-
-void* CountedAlloc(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-
-}  // namespace
-
-void* operator new(std::size_t n) { return CountedAlloc(n); }
-void* operator new[](std::size_t n) { return CountedAlloc(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace handjog::bench {
 namespace {
@@ -117,7 +99,7 @@ void BenchControlCycle(long cycles, Figures* f) {
   std::size_t next = 0;
   TimeNs episode_start = 0;
   HandFrame frame;
-  const long allocations_before = g_allocations.load();
+  const long allocations_before = AllocationCount();
   for (long c = 0; c < cycles; ++c) {
     const TimeNs now = c * period;
     if (now - episode_start >= episode) {
@@ -140,7 +122,7 @@ void BenchControlCycle(long cycles, Figures* f) {
     state.position = r.command.position + r.command.velocity * 0.004;
     state.velocity = r.command.velocity;
   }
-  const long allocations = g_allocations.load() - allocations_before;
+  const long allocations = AllocationCount() - allocations_before;
   f->Set("cycle_p50_us", Percentile(us, 0.50));
   f->Set("cycle_p99_us", Percentile(us, 0.99));
   f->Set("cycle_max_us", *std::max_element(us.begin(), us.end()));

@@ -8,23 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include "core/allocation_counter.h"  // replaces operator new: this binary only
 #include "gesture/gesture_recognizer.h"
 #include "test_frames.h"
-
-namespace {
-std::size_t g_allocations = 0;
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace handjog::gesture {
 namespace {
@@ -33,9 +19,9 @@ using testing::kFramePeriodNs;
 using testing::TwoHands;
 
 TEST(GestureAllocationTest, CounterSeesAllocations) {
-  const std::size_t before = g_allocations;
+  const long before = AllocationCount();
   std::vector<int> v(100, 1);
-  EXPECT_GT(g_allocations, before);
+  EXPECT_GT(AllocationCount(), before);
   EXPECT_EQ(v[99], 1);
 }
 
@@ -58,7 +44,7 @@ TEST(GestureAllocationTest, UpdateAllocatesNothing) {
     if (i % 97 == 0) f.right().palm_velocity.x() = 50.0;  // dropped
   }
 
-  const std::size_t before = g_allocations;
+  const long before = AllocationCount();
   int claps = 0;
   int taps = 0;
   for (int i = 0; i < kFrames; ++i) {
@@ -67,7 +53,7 @@ TEST(GestureAllocationTest, UpdateAllocatesNothing) {
     taps += g.tap >= 0 ? 1 : 0;
     r.Update(nullptr);
   }
-  const std::size_t after = g_allocations;
+  const long after = AllocationCount();
   EXPECT_EQ(after - before, 0u);
   EXPECT_EQ(claps, 1);
   EXPECT_EQ(taps, 1);

@@ -7,21 +7,7 @@
 
 #include <gtest/gtest.h>
 
-// count every allocation of this test binary
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "core/allocation_counter.h"  // replaces operator new: this binary only
 
 namespace handjog::hand {
 namespace {
@@ -79,12 +65,12 @@ TEST(TraceSourceTest, PollNeverAllocates) {
   TraceSource source(trace, kStart);
   HandFrame f;
   int returned = 0;
-  const long before = g_allocations.load();
+  const long before = AllocationCount();
   // a 250 Hz control cycle against 200 Hz frames
   for (TimeNs now = kStart; now <= kStart + kNsPerSecond; now += 4'000'000) {
     if (source.Poll(now, &f)) ++returned;
   }
-  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_EQ(AllocationCount(), before);
   EXPECT_EQ(returned, 201);
   EXPECT_EQ(f.id, 201);
 }

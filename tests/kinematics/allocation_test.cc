@@ -9,42 +9,20 @@
 
 #include <gtest/gtest.h>
 
+#include "core/allocation_counter.h"  // replaces operator new: this binary only
 #include "kinematics/kinematics.h"
 #include "kinematics/robot_model.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-
-void* CountedAlloc(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-
-void* operator new(std::size_t size) { return CountedAlloc(size); }
-void* operator new[](std::size_t size) { return CountedAlloc(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(size == 0 ? 1 : size);
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace handjog::kinematics {
 namespace {
 
 TEST(AllocationTest, CounterSeesAllocations) {
-  const long before = g_allocations.load();
+  const long before = AllocationCount();
   auto* p = new std::array<double, 64>();
-  delete p;
-  EXPECT_EQ(g_allocations.load() - before, 1);
+  static std::array<double, 64>* volatile escape;  // so the pair cannot be elided
+  escape = p;
+  delete escape;
+  EXPECT_EQ(AllocationCount() - before, 1);
 }
 
 TEST(AllocationTest, CycleFunctionsDoNotAllocate) {
@@ -59,7 +37,7 @@ TEST(AllocationTest, CycleFunctionsDoNotAllocate) {
   double sink = 0.0;
 
   // cycle: no allocation allowed
-  const long before = g_allocations.load();
+  const long before = AllocationCount();
   for (int i = 0; i < 100; ++i) {
     q[0] += 1e-3;
     ComputeFrames(model, q, &frames);
@@ -72,7 +50,7 @@ TEST(AllocationTest, CycleFunctionsDoNotAllocate) {
     sink += TcpPose(model, q).translation().x();
     sink += AnalyticIk(model, frames.tcp, &solutions);
   }
-  const long during = g_allocations.load() - before;
+  const long during = AllocationCount() - before;
   EXPECT_EQ(during, 0);
   EXPECT_TRUE(std::isfinite(sink));
 }

@@ -1,3 +1,4 @@
+#include "core/allocation_counter.h"  // replaces operator new: this binary only
 #include "render/offscreen_renderer.h"
 
 #include <gtest/gtest.h>
@@ -14,27 +15,6 @@
 #include <string>
 
 #include "render/image.h"
-
-// counts C++ heap allocations in this test binary while enabled (MuJoCo and Mesa
-// use malloc and are not seen)
-namespace {
-std::atomic<bool> g_count_allocations{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (g_count_allocations.load(std::memory_order_relaxed)) {
-    g_allocations.fetch_add(1, std::memory_order_relaxed);
-  }
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return ::operator new(size); }
-// not inlined, so GCC does not see free() meet new and warn about a mismatch
-[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { ::operator delete(p); }
-void operator delete(void* p, std::size_t) noexcept { ::operator delete(p); }
-void operator delete[](void* p, std::size_t) noexcept { ::operator delete(p); }
 
 namespace handjog::render {
 namespace {
@@ -265,12 +245,12 @@ TEST_F(RendererTest, RenderDoesNotAllocateWhenTheImageIsReused) {
     renderer.Render(model_.get(), data_.get(), front, overlay, &image);
     renderer.Render(model_.get(), data_.get(), free_camera, overlay, &image);
   }
-  g_allocations = 0;
-  g_count_allocations = true;
+  const long before = AllocationCount();
+  CountAllocations(true);
   renderer.Render(model_.get(), data_.get(), front, overlay, &image);
   renderer.Render(model_.get(), data_.get(), free_camera, overlay, &image);
-  g_count_allocations = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  CountAllocations(false);
+  EXPECT_EQ(AllocationCount() - before, 0);
 }
 
 TEST_F(RendererTest, UnknownCameraIsAnError) {

@@ -10,32 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/allocation_counter.h"  // replaces operator new: this binary only
 #include "safety/safety_filter.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-
-void* CountedAlloc(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-
-void* operator new(std::size_t size) { return CountedAlloc(size); }
-void* operator new[](std::size_t size) { return CountedAlloc(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(size == 0 ? 1 : size);
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace handjog::safety {
 namespace {
@@ -44,10 +20,13 @@ static_assert(noexcept(std::declval<SafetyFilter&>().Filter(
     std::declval<const MotionRequest&>(), 1.0, 0, nullptr, nullptr)));
 
 TEST(SafetyAllocationTest, CounterSeesAllocations) {
-  const long before = g_allocations.load();
-  auto* p = new std::array<double, 64>();
-  delete p;
-  EXPECT_EQ(g_allocations.load() - before, 1);
+  const long before = AllocationCount();
+  // the pointer escapes through a volatile, so the compiler may not elide the
+  // new/delete pair (C++14 allows that for an unobserved allocation; GCC 12 does)
+  static std::array<double, 64>* volatile escaped = nullptr;
+  escaped = new std::array<double, 64>();
+  delete escaped;
+  EXPECT_EQ(AllocationCount() - before, 1);
 }
 
 TEST(SafetyAllocationTest, FilterDoesNotAllocate) {
@@ -59,7 +38,7 @@ TEST(SafetyAllocationTest, FilterDoesNotAllocate) {
   s.position << 0.2, 0.3, -0.4, 0.5, 0.05, 1.2;   // joint 5 in its band: crossing runs
   filter.Reset(s);
   JointCommand cmd;
-  const long before = g_allocations.load();
+  const long before = AllocationCount();
   for (int i = 0; i < 3000; ++i) {
     MotionRequest r;
     switch (i % 4) {
@@ -71,7 +50,7 @@ TEST(SafetyAllocationTest, FilterDoesNotAllocate) {
     StepStatus st;
     filter.Filter(r, (i % 7) / 6.0, i, &cmd, &st);
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(AllocationCount() - before, 0);
 }
 
 }  // namespace

@@ -11,30 +11,10 @@
 
 #include <gtest/gtest.h>
 
+#include "core/allocation_counter.h"  // replaces operator new: this binary only
 #include "hand/trace.h"
 #include "kinematics/kinematics.h"
 #include "safety/safety_config.h"
-
-namespace {
-
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-
-// count every heap allocation made while g_counting is set
-void* CountedAlloc(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-
-}  // namespace
-
-void* operator new(std::size_t n) { return CountedAlloc(n); }
-void* operator new[](std::size_t n) { return CountedAlloc(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace handjog::stack {
 namespace {
@@ -131,19 +111,19 @@ TEST(ControlStack, StepAllocatesNothingAfterConfigure) {
   const hand::Trace trace = WallStopTrace();
   long cycles = 0;
   long moving = 0;
-  g_allocations = 0;
-  g_counting = true;
+  const long before = AllocationCount();
+  CountAllocations(true);
   Drive(stack, trace, [&](TimeNs, const StepResult& r) {
     ++cycles;
     if (r.command.velocity.norm() > 0.0) ++moving;
   });
-  g_counting = false;
+  CountAllocations(false);
   // the counter itself works: an allocation while counting is seen
-  g_counting = true;
+  CountAllocations(true);
   auto* probe = new int(1);
-  g_counting = false;
+  CountAllocations(false);
   delete probe;
-  EXPECT_EQ(g_allocations.load(), 1) << "allocations in " << cycles << " cycles";
+  EXPECT_EQ(AllocationCount() - before, 1) << "allocations in " << cycles << " cycles";
   EXPECT_GT(moving, 100);  // the run really moved: engaged, jogging, walls
 }
 

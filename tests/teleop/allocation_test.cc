@@ -8,22 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/allocation_counter.h"  // replaces operator new: this binary only
 #include "teleop/teleop.h"
-
-namespace {
-std::size_t g_allocations = 0;
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace handjog::teleop {
 namespace {
@@ -31,9 +17,9 @@ namespace {
 constexpr TimeNs kCycleNs = 4'000'000;
 
 TEST(TeleopAllocationTest, CounterSeesAllocations) {
-  const std::size_t before = g_allocations;
+  const long before = AllocationCount();
   std::vector<int> v(100, 1);
-  EXPECT_GT(g_allocations, before);
+  EXPECT_GT(AllocationCount(), before);
   EXPECT_EQ(v[99], 1);
 }
 
@@ -41,7 +27,7 @@ TEST(TeleopAllocationTest, UpdateAllocatesNothingInEitherMode) {
   for (TeleopMode mode : {TeleopMode::kLinear, TeleopMode::kJoint}) {
     Teleop t;
     t.Configure(TeleopConfig{}, mode, 3);
-    const std::size_t before = g_allocations;
+    const long before = AllocationCount();
     TimeNs now = 0;
     int moving = 0;
     for (int i = 0; i < 2000; ++i) {
@@ -58,7 +44,7 @@ TEST(TeleopAllocationTest, UpdateAllocatesNothingInEitherMode) {
       const MotionRequest r = t.Update(g, now);
       moving += r.kind != MotionKind::kHold ? 1 : 0;
     }
-    EXPECT_EQ(g_allocations - before, 0u);
+    EXPECT_EQ(AllocationCount() - before, 0);
     EXPECT_GT(moving, 0);
   }
 }
