@@ -1,8 +1,12 @@
 #include "scenario/suite_report.h"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <stdexcept>
 
 namespace handjog::scenario {
@@ -134,14 +138,64 @@ std::string SuiteReportHtml(const std::vector<ScenarioResult>& results,
   return h;
 }
 
+ScenarioResult LoadReportedResult(const std::string& report_path) {
+  ScenarioResult r;
+  std::ifstream in(report_path);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object() || !j.contains("scenario") || !j["scenario"].is_string() ||
+      !j.contains("passed") || !j["passed"].is_boolean())
+    return r;  // half-written by a run still going, or not ours: left out
+  const fs::path dir = fs::path(report_path).parent_path();
+  r.name = j["scenario"].get<std::string>();
+  r.passed = j["passed"].get<bool>();
+  r.report = j;
+  r.report_path = report_path;
+  if (j.contains("expectations") && j["expectations"].is_array())
+    for (const nlohmann::json& e : j["expectations"]) {
+      if (!e.is_object()) continue;
+      ExpectationResult x;
+      x.name = e.value("name", "");
+      x.passed = e.value("passed", false);
+      x.detail = e.value("detail", "");
+      r.expectations.push_back(x);
+    }
+  if (j.contains("frames") && j["frames"].is_array())
+    for (const nlohmann::json& f : j["frames"])
+      if (f.is_string()) r.frames.push_back((dir / f.get<std::string>()).string());
+  if (j.contains("plots") && j["plots"].is_object()) {
+    const nlohmann::json& p = j["plots"];
+    if (p.value("response", "") != "") r.plots.response = (dir / p.value("response", "")).string();
+    if (p.value("walls", "") != "") r.plots.walls = (dir / p.value("walls", "")).string();
+    if (p.value("timeline", "") != "") r.plots.timeline = (dir / p.value("timeline", "")).string();
+  }
+  if (j.contains("video") && j["video"].is_string()) r.video = (dir / j["video"].get<std::string>()).string();
+  return r;
+}
+
 std::string WriteSuiteReport(const std::vector<ScenarioResult>& results,
                              const std::string& out_dir) {
   const fs::path path = fs::path(out_dir) / "index.html";
-  const fs::path tmp = fs::path(out_dir) / "index.html.tmp";
+  // a name of its own: runs into the same folder may write the index at once
+  const fs::path tmp = fs::path(out_dir) / ("index.html." + std::to_string(::getpid()) + ".tmp");
   fs::create_directories(out_dir);
+  // this run's results, then what earlier runs reported here, by name
+  std::vector<ScenarioResult> all = results;
+  std::set<std::string> seen;
+  for (const ScenarioResult& r : results) seen.insert(r.name);
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(out_dir, ec)) {
+    const fs::path report = e.path() / "report.json";
+    if (!e.is_directory(ec) || !fs::exists(report, ec)) continue;
+    ScenarioResult r = LoadReportedResult(report.string());
+    if (r.name.empty() || seen.count(r.name) != 0) continue;
+    seen.insert(r.name);
+    all.push_back(std::move(r));
+  }
+  std::sort(all.begin(), all.end(),
+            [](const ScenarioResult& a, const ScenarioResult& b) { return a.name < b.name; });
   {
     std::ofstream out(tmp);
-    out << SuiteReportHtml(results, out_dir);
+    out << SuiteReportHtml(all, out_dir);
     if (!out) throw std::runtime_error("cannot write " + tmp.string());
   }
   fs::rename(tmp, path);

@@ -11,10 +11,16 @@
 namespace handjog::scenario {
 
 // Writes out_dir/index.html (atomically, via a .tmp file) and returns its path.
-// Links are relative to out_dir, where RunScenario wrote each <name>/ folder.
-// Throws std::runtime_error when the file cannot be written.
+// Links are relative to out_dir, where RunScenario wrote each <name>/ folder. The
+// page lists `results` and every other scenario already reported in out_dir
+// (<name>/report.json), so separate runs into one folder (one CTest per scenario)
+// add up to one suite. Throws std::runtime_error when the file cannot be written.
 std::string WriteSuiteReport(const std::vector<ScenarioResult>& results,
                              const std::string& out_dir);
+
+// A result read back from a report.json RunScenario wrote (name, verdict,
+// expectations, files; no recording). Empty name when the file is not one.
+ScenarioResult LoadReportedResult(const std::string& report_path);
 
 // The page itself (for tests).
 std::string SuiteReportHtml(const std::vector<ScenarioResult>& results,

@@ -190,3 +190,56 @@ TEST_F(SuiteTest, IndexRendersInHeadlessChromium) {
 
 }  // namespace
 }  // namespace handjog::scenario
+
+namespace handjog::scenario {
+namespace {
+
+// One CTest per scenario writes into one folder: each run's index must list every
+// scenario reported there so far, and skip a report.json that is not one.
+TEST(SuiteIndex, SeparateRunsIntoOneFolderAddUpToOneSuite) {
+  const fs::path dir = fs::temp_directory_path() / ("handjog_suite_index_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  const auto write_report = [&](const std::string& name, bool passed) {
+    fs::create_directories(dir / name);
+    nlohmann::json j;
+    j["scenario"] = name;
+    j["passed"] = passed;
+    j["description"] = "desc of " + name;
+    j["expectations"] = {{{"name", "moved(tcp)"}, {"passed", passed}, {"detail", "d"}}};
+    j["frames"] = nlohmann::json::array({"frame_0001.000s.png"});
+    j["plots"] = {{"response", "response.png"}, {"walls", "walls.png"}, {"timeline", "timeline.png"}};
+    std::ofstream(dir / name / "report.json") << j.dump();
+  };
+  write_report("alpha", true);
+  write_report("beta", false);
+  fs::create_directories(dir / "half");
+  std::ofstream(dir / "half" / "report.json") << "{\"scenario\": \"half\", \"pass";  // being written
+
+  // this run: gamma only (its own result wins over a stale report of the same name)
+  write_report("gamma", false);
+  ScenarioResult gamma = LoadReportedResult((dir / "gamma" / "report.json").string());
+  ASSERT_EQ(gamma.name, "gamma");
+  ASSERT_EQ(gamma.frames.size(), 1u);
+  EXPECT_EQ(gamma.plots.walls, (dir / "gamma" / "walls.png").string());
+  gamma.passed = true;
+  const std::string path = WriteSuiteReport({gamma}, dir.string());
+
+  std::ifstream in(path);
+  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("3 scenarios: 2 passed, 1 failed"), std::string::npos) << html.substr(0, 2000);
+  const std::size_t a = html.find("<tr id=\"alpha\""), b = html.find("<tr id=\"beta\""),
+                    g = html.find("<tr id=\"gamma\"");
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  ASSERT_NE(g, std::string::npos);
+  EXPECT_LT(a, b);
+  EXPECT_LT(b, g);  // by name
+  EXPECT_EQ(html.find("<tr id=\"half\""), std::string::npos);
+  EXPECT_NE(html.find("beta/walls.png"), std::string::npos);
+  EXPECT_TRUE(LoadReportedResult((dir / "half" / "report.json").string()).name.empty());
+  EXPECT_TRUE(LoadReportedResult((dir / "missing.json").string()).name.empty());
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace handjog::scenario
