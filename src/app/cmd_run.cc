@@ -27,12 +27,12 @@
 #include "hand/leap_websocket_source.h"
 #include "hand/trace.h"
 #include "hand/trace_source.h"
-#include "kinematics/robot_model.h"
-#include "safety/safety_config.h"
 #include "scenario/hand_view.h"
 #include "scenario/labcomm_loop.h"
 #include "scenario/live_loop.h"
 #include "scenario/live_view.h"
+#include "scenario/runner.h"
+#include "scenario/scenario_spec.h"
 #include "stack/control_stack.h"
 
 namespace handjog::app {
@@ -48,6 +48,8 @@ struct RunArgs {
   std::string safety = std::string(HANDJOG_SOURCE_DIR) + "/models/cell_safety.yaml";
   std::string mode = "linear";
   std::string speed = "medium";
+  int joint = 1;
+  std::string scaling = "normal";
   std::string labcomm_version = "2014";
   std::string wire = "joint";
   bool view = false;
@@ -133,21 +135,26 @@ int Run(const RunArgs& a) {
   const InputSpec input = ParseInput(a.input);
   if (a.duration_s < 0.0 || !std::isfinite(a.duration_s))
     throw InputError("", 0, "--duration must be >= 0 seconds (0: until Ctrl-C)");
-  if (a.mode != "linear" && a.mode != "joint")
-    throw InputError("", 0, "--mode '" + a.mode + "': expected linear or joint");
+  // the same options as a scenario file's, checked the same way
+  scenario::ScenarioSpec spec;
+  spec.robot = a.robot;
+  spec.safety = a.safety;
+  spec.mode = a.mode;
+  spec.joint = a.joint;
+  spec.speed = a.speed;
+  spec.scaling = a.scaling;
+  if (a.mode != "linear" && a.mode != "joint" && a.mode != "imitation" && a.mode != "menu")
+    throw InputError("", 0, "--mode '" + a.mode + "': expected linear, joint, imitation or menu");
+  if (a.joint < 1 || a.joint > 6) throw InputError("", 0, "--joint: expected 1..6");
   if (a.speed != "slow" && a.speed != "medium" && a.speed != "fast")
     throw InputError("", 0, "--speed '" + a.speed + "': expected slow, medium or fast");
+  if (a.scaling != "precise" && a.scaling != "normal" && a.scaling != "big")
+    throw InputError("", 0, "--scaling '" + a.scaling + "': expected precise, normal or big");
   backend::LinkOptions link_options;
   link_options.version = backend::ParseLabcommVersion(a.labcomm_version, "--labcomm-version");
   link_options.wire = backend::ParseWireContract(a.wire, "--wire");
   link_options.type_bindings = link_options.version == labcomm::Version::k2014Pre;
-  stack::StackConfig config;
-  config.robot = kinematics::RobotModel::FromUrdfFile(a.robot);
-  config.safety = safety::LoadSafetyConfig(a.safety);
-  config.mode = a.mode == "joint" ? teleop::TeleopMode::kJoint : teleop::TeleopMode::kLinear;
-  config.teleop.speed = a.speed == "slow"   ? teleop::SpeedOption::kSlow
-                        : a.speed == "fast" ? teleop::SpeedOption::kFast
-                                            : teleop::SpeedOption::kMedium;
+  const stack::StackConfig config = scenario::MakeStackConfig(spec);
   stack::ControlStack stack;
   try {
     stack.Configure(config);
@@ -332,7 +339,10 @@ void AddRunCommand(CLI::App& app, Commands* out) {
   cmd->add_option("--cell", args->cell, "MJCF of the cell")->capture_default_str();
   cmd->add_option("--robot", args->robot, "URDF of the arm")->capture_default_str();
   cmd->add_option("--safety", args->safety, "safety config")->capture_default_str();
-  cmd->add_option("--mode", args->mode, "linear or joint")->capture_default_str();
+  cmd->add_option("--mode", args->mode, "linear, joint, imitation or menu (start at the main menu)")
+      ->capture_default_str();
+  cmd->add_option("--joint", args->joint, "joint mode: the joint to start on, 1..6")->capture_default_str();
+  cmd->add_option("--scaling", args->scaling, "imitation: precise, normal or big")->capture_default_str();
   cmd->add_option("--speed", args->speed, "slow, medium or fast")->capture_default_str();
   out->push_back({cmd, [args] { return Run(*args); }});
 }

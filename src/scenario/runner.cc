@@ -30,7 +30,6 @@
 
 namespace handjog::scenario {
 namespace fs = std::filesystem;
-namespace {
 
 stack::StackConfig MakeStackConfig(const ScenarioSpec& spec) {
   stack::StackConfig c;
@@ -59,6 +58,8 @@ stack::StackConfig MakeStackConfig(const ScenarioSpec& spec) {
                                           : teleop::SpeedOption::kMedium;
   return c;
 }
+
+namespace {
 
 // The twin and the controller must agree on the arm, or nothing else means much.
 void CheckModelsAgree(const ScenarioSpec& spec, const kinematics::RobotModel& robot,

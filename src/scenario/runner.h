@@ -40,6 +40,11 @@ struct ScenarioResult {
   long view_frames = 0;          // frames shown in the window
 };
 
+// The control stack's configuration for a scenario's robot, safety config, mode and
+// options (what `handjog run` uses too, from its flags). Loads the URDF and the
+// safety file: throws InputError for either.
+stack::StackConfig MakeStackConfig(const ScenarioSpec& spec);
+
 // Runs one scenario. Throws InputError for bad input (files, names, values) before
 // anything moves; a failed expectation is a result, not an exception.
 ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options);
