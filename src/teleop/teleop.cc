@@ -355,22 +355,21 @@ MotionRequest Teleop::Imitation(const Gestures& g, double dt_s) noexcept {
   const double gain = scaling * Modulation(g);
   speed_scale_ = gain;
 
-  // the pose change since the previous frame is the raw velocity, held between frames
+  // the pose change since the last frame used, over this cycle, is the raw velocity:
+  // a cycle without a new frame adds no motion, so the commanded displacement sums to
+  // the hands' displacement exactly whatever the frame and cycle rates
+  v_raw_.setZero();
   if (g.frame_fresh) {
-    if (has_prev_ && g.frame_timestamp > prev_frame_) {
-      const double dt = NsToSeconds(g.frame_timestamp - prev_frame_);
+    if (has_prev_ && dt_s > 0.0) {
       Vector3d da;
       for (int i = 0; i < 3; ++i) da[i] = WrapAngle(g.sphere.rotation[i] - prev_rotation_[i]);
       const Vector6d d = MapToRobot(g.sphere.center - prev_center_, da);
-      v_raw_.head<3>() = d.head<3>() * (gain / dt);
-      v_raw_.tail<3>() = d.tail<3>() * (scaling / dt);
-    } else {
-      v_raw_.setZero();
+      v_raw_.head<3>() = d.head<3>() * (gain / dt_s);
+      v_raw_.tail<3>() = d.tail<3>() * (scaling / dt_s);
     }
     has_prev_ = true;
     prev_center_ = g.sphere.center;
     prev_rotation_ = g.sphere.rotation;
-    prev_frame_ = g.frame_timestamp;
   }
 
   // first-order low-pass, one step per control cycle

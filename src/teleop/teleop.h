@@ -66,11 +66,15 @@ bool ItemActive(const MenuItem& item, const TeleopConfig& config, int selected_j
 // pitch (fingers up) gives positive joint velocity. kJointVelocity, legacy_data[j],
 // legacy_jogbyjoint = j + 1.
 //
-// kImitation: on each fresh frame the change of the mapped sphere pose since the
-// previous frame, divided by the frames' timestamp difference, is the raw velocity:
-// translation * scaling factor * modulation, rotation * scaling factor. It is held
-// between frames and passed every cycle through a first-order low-pass filter
-// (alpha = 1 - exp(-2 pi cutoff dt), dt = time since the last cycle). The right fist
+// kImitation: in a cycle with a fresh frame the change of the mapped sphere pose since
+// the last frame used, divided by dt (the time since the last cycle), is the raw
+// velocity: translation * scaling factor * modulation, rotation * scaling factor; a
+// cycle without a fresh frame has zero raw velocity. So the raw velocity integrated
+// over the cycles is exactly the (scaled) pose change of the hands, whatever the frame
+// and cycle rates (holding a frame's velocity for the 1 or 2 cycles it spans would turn
+// sensor noise into drift when they differ, e.g. 200 Hz frames in 250 Hz cycles). It
+// passes every cycle through a first-order low-pass filter (alpha = 1 - exp(-2 pi
+// cutoff dt)), whose unit DC gain keeps that sum. The right fist
 // is the clutch: zero twist while closed, and on opening the pose is re-referenced
 // (the first frame after gives zero raw velocity) and the filter restarts from zero.
 // kTwist, legacy_jogbyjoint = -1. Strength of a component: |v| / base speed.
@@ -167,7 +171,6 @@ class Teleop {
   bool has_prev_ = false;
   Vector3d prev_center_ = Vector3d::Zero();
   Vector3d prev_rotation_ = Vector3d::Zero();
-  TimeNs prev_frame_ = 0;
   Vector6d v_raw_ = Vector6d::Zero();
   Vector6d v_filtered_ = Vector6d::Zero();
   bool clutched_ = false;

@@ -153,6 +153,50 @@ TEST_F(ModesTest, OptionsMenuChangesTheOptions) {
   EXPECT_EQ(teleop_.menu().current(), MenuId::kMain);
 }
 
+TEST(ModeOfMenuTest, OnlyTheThreeMotionMenusMove) {
+  EXPECT_EQ(ModeOfMenu(MenuId::kLinear), TeleopMode::kLinear);
+  EXPECT_EQ(ModeOfMenu(MenuId::kJointJog), TeleopMode::kJoint);
+  EXPECT_EQ(ModeOfMenu(MenuId::kImitation), TeleopMode::kImitation);
+  for (MenuId id : {MenuId::kMain, MenuId::kTeaching, MenuId::kOptions, MenuId::kSpeed,
+                    MenuId::kScaling, MenuId::kDimensions, MenuId::kActionList})
+    EXPECT_EQ(ModeOfMenu(id), TeleopMode::kIdle) << MenuName(id);
+}
+
+TEST(NoticeTextTest, EveryNoticeHasItsText) {
+  EXPECT_STREQ(NoticeText(Notice::kNone), "");
+  EXPECT_STREQ(NoticeText(Notice::kEnterMotionMode), "enter a motion mode to start (clap ignored)");
+  EXPECT_STREQ(NoticeText(Notice::kDisengagedByLoss), "hands lost too long: clap to start again");
+  EXPECT_STREQ(NoticeText(Notice::kNoGripperInJointMode),
+               "no gripper in joint mode: motion stopped");
+}
+
+// what the overlay marks "on", item by item, for one set of options
+TEST(ItemActiveTest, EveryOptionItemShowsItsState) {
+  TeleopConfig c;
+  c.speed = SpeedOption::kFast;
+  c.scaling = ImitationScaling::kPrecise;
+  c.dimension_enabled[4] = false;
+  c.single_dimension_lock = true;
+  c.plane_control = false;
+  c.thumb_gestures = true;
+  c.sphere_modulation = false;
+  const auto& options = MenuItems(MenuId::kOptions);
+  const bool expect_options[8] = {false, false, false, false, true, false, true, false};
+  for (int f = 0; f < 8; ++f) EXPECT_EQ(ItemActive(options[f], c, 0), expect_options[f]) << f;
+  const auto& speed = MenuItems(MenuId::kSpeed);
+  const bool expect_speed[8] = {false, false, true, false, false, false, false, false};
+  for (int f = 0; f < 8; ++f) EXPECT_EQ(ItemActive(speed[f], c, 0), expect_speed[f]) << f;
+  const auto& scaling = MenuItems(MenuId::kScaling);
+  const bool expect_scaling[8] = {true, false, false, false, false, false, false, false};
+  for (int f = 0; f < 8; ++f) EXPECT_EQ(ItemActive(scaling[f], c, 0), expect_scaling[f]) << f;
+  const auto& dims = MenuItems(MenuId::kDimensions);
+  const bool expect_dims[8] = {true, true, true, true, false, true, false, false};
+  for (int f = 0; f < 8; ++f) EXPECT_EQ(ItemActive(dims[f], c, 0), expect_dims[f]) << f;
+  // joint jog: the selected joint only
+  const auto& joints = MenuItems(MenuId::kJointJog);
+  for (int f = 0; f < 8; ++f) EXPECT_EQ(ItemActive(joints[f], c, 3), f == 3) << f;
+}
+
 TEST_F(ModesTest, ImitationVelocityIsTheFilteredPoseChange) {
   Configure(TeleopMode::kImitation);
   Engage();
@@ -162,30 +206,66 @@ TEST_F(ModesTest, ImitationVelocityIsTheFilteredPoseChange) {
   EXPECT_EQ(r.kind, MotionKind::kTwist);
   EXPECT_EQ(r.legacy_jogbyjoint, -1);
   EXPECT_EQ(r.twist, Vector6d::Zero());
-  // 1 mm toward the user in 5 ms: raw 0.2 m/s along robot X, filtered once
+  // 1 mm toward the user in one 4 ms cycle: raw 0.25 m/s along robot X, filtered once
   r = Step(Hands(kOrigin + Vector3d(0.0, 0.0, 0.001)));
-  EXPECT_DOUBLE_EQ(r.twist[0], a * 0.2);
+  EXPECT_DOUBLE_EQ(r.twist[0], a * 0.25);
   EXPECT_EQ(r.legacy_data[0], r.twist[0]);
-  // a cycle without a fresh frame holds the raw velocity: filtered again
+  // a cycle without a fresh frame adds no motion: raw 0, the filter decays
   Gestures quiet = Hands(kOrigin + Vector3d(0.0, 0.0, 0.001));
   quiet.frame_fresh = false;
   r = Step(quiet);
-  EXPECT_DOUBLE_EQ(r.twist[0], a * 0.2 + a * (0.2 - a * 0.2));
-  // hands up 1 mm: robot Z; X raw drops to zero
+  EXPECT_DOUBLE_EQ(r.twist[0], a * 0.25 - a * (a * 0.25));
+  // hands up 1 mm: robot Z; X raw stays zero
   const double x_prev = r.twist[0];
   r = Step(Hands(kOrigin + Vector3d(0.0, 0.001, 0.001)));
   EXPECT_DOUBLE_EQ(r.twist[0], x_prev - a * x_prev);
-  EXPECT_DOUBLE_EQ(r.twist[2], a * (((0.2 + 0.001) - 0.2) / 0.005));
+  EXPECT_DOUBLE_EQ(r.twist[2], a * (((0.2 + 0.001) - 0.2) / 0.004));
 }
 
 TEST_F(ModesTest, ImitationRotationMapsWithItsSign) {
   Configure(TeleopMode::kImitation);
   Engage();
   Step(Hands(kOrigin));
-  // yaw +0.01 rad in 5 ms: raw -2 rad/s about robot Z
+  // yaw +0.01 rad in one 4 ms cycle: raw -2.5 rad/s about robot Z
   const MotionRequest r = Step(Hands(kOrigin, Vector3d(0.0, 0.01, 0.0)));
-  EXPECT_DOUBLE_EQ(r.twist[5], Alpha(2.0) * -0.01 / 0.005);
+  EXPECT_DOUBLE_EQ(r.twist[5], Alpha(2.0) * -0.01 / 0.004);
   EXPECT_EQ(r.twist[4], 0.0);
+}
+
+// 200 Hz frames in 250 Hz cycles, the sphere jittering +-0.3 mm along sensor z (robot
+// X) around a 12 mm move: the commanded displacement (sum of twist * dt) is the hands'
+// net displacement from the reference frame to the last one, to rounding, once the
+// filter has settled. Holding each frame's velocity for the 1 or 2 cycles it spans
+// instead ends 0.03 mm short here, an error that grows as a random walk with time.
+TEST_F(ModesTest, ImitationDisplacementSumsToTheHandsDisplacement) {
+  Configure(TeleopMode::kImitation);
+  TimeNs now = 0;
+  auto pose = [](int k) -> Vector3d {
+    const double jitter = (k % 2 == 0 ? 0.0003 : -0.0003) * (k % 3 == 0 ? 1.0 : -0.5);
+    const double move = k < 60 ? 0.0002 * k : 0.012;
+    return kOrigin + Vector3d(0.0, 0.0, move + jitter);
+  };
+  // engaging clap on the cycle of frame 0; then one cycle every 4 ms, and the latest
+  // 5 ms frame since the last cycle, if any, arrives with it
+  Gestures g = Hands(pose(0));
+  g.clap = true;
+  teleop_.Update(g, now);
+  ASSERT_TRUE(teleop_.engaged());
+  int last_frame = 0;
+  double sum_x = 0.0, sum_other = 0.0;
+  for (int c = 1; c <= 1000; ++c) {
+    now += kCycleNs;
+    const int frame = static_cast<int>(now / kFrameNs);
+    Gestures h = Hands(pose(std::min(frame, 80)));
+    h.frame_fresh = frame != last_frame;
+    last_frame = frame;
+    const MotionRequest r = teleop_.Update(h, now);
+    sum_x += r.twist[0] * 0.004;
+    sum_other += std::abs(r.twist[1]) + std::abs(r.twist[2]);
+  }
+  // the reference is frame 0 (the clap); the last frame is 80
+  EXPECT_NEAR(sum_x, pose(80).z() - pose(0).z(), 1e-12);
+  EXPECT_EQ(sum_other, 0.0);
 }
 
 TEST_F(ModesTest, ImitationScalingAndModulation) {
@@ -194,7 +274,7 @@ TEST_F(ModesTest, ImitationScalingAndModulation) {
   Engage();
   Step(Hands(kOrigin));
   MotionRequest r = Step(Hands(kOrigin + Vector3d(0.001, 0.0, 0.0)));
-  EXPECT_DOUBLE_EQ(r.twist[1], Alpha(2.0) * 0.2 * 0.5);
+  EXPECT_DOUBLE_EQ(r.twist[1], Alpha(2.0) * 0.25 * 0.5);
   EXPECT_EQ(teleop_.speed_scale(), 0.5);
   config_.scaling = ImitationScaling::kBig;
   config_.sphere_modulation = true;
@@ -204,7 +284,7 @@ TEST_F(ModesTest, ImitationScalingAndModulation) {
   Step(Hands(kOrigin, Vector3d::Zero(), 0.3));
   r = Step(Hands(kOrigin + Vector3d(0.001, 0.0, 0.0), Vector3d::Zero(), 0.3));
   // Big 1.3 times modulation 0.3 / 0.15 = 2 on translation
-  EXPECT_DOUBLE_EQ(r.twist[1], Alpha(5.0) * 0.2 * 1.3 * 2.0);
+  EXPECT_DOUBLE_EQ(r.twist[1], Alpha(5.0) * 0.25 * 1.3 * 2.0);
   EXPECT_DOUBLE_EQ(teleop_.speed_scale(), 2.6);
 }
 
@@ -227,7 +307,7 @@ TEST_F(ModesTest, RightFistClutchFreezesAndReReferences) {
   EXPECT_FALSE(teleop_.clutched());
   EXPECT_EQ(r.twist, Vector6d::Zero());
   r = Step(Hands(kOrigin + Vector3d(0.0, 0.0, -0.039)));
-  EXPECT_DOUBLE_EQ(r.twist[0], Alpha(2.0) * ((-0.039 - -0.04) / 0.005));
+  EXPECT_DOUBLE_EQ(r.twist[0], Alpha(2.0) * ((-0.039 - -0.04) / 0.004));
   EXPECT_TRUE(teleop_.engaged());
 }
 
@@ -358,7 +438,7 @@ TEST_F(ModesTest, NeglectAppliesToImitationToo) {
   Step(Hands(kOrigin));
   const MotionRequest r = Step(Hands(kOrigin + Vector3d(0.001, 0.0, 0.001)));
   EXPECT_EQ(r.twist[0], 0.0);
-  EXPECT_DOUBLE_EQ(r.twist[1], Alpha(2.0) * 0.2);
+  EXPECT_DOUBLE_EQ(r.twist[1], Alpha(2.0) * 0.25);
 }
 
 TEST_F(ModesTest, TrackingLossOverTheLimitRaisesANotice) {
