@@ -38,6 +38,11 @@ class Trace:
             out.append('events:'); out+=['  - '+e for e in s.ev]
         open(os.path.join(ROOT,'traces',name+'.yaml'),'w').write('\n'.join(out)+'\n')
 
+def scenario_path(name):
+    # a scenario that passed lives in scenarios/; one not yet passing in scenarios/pending/
+    top=os.path.join(ROOT,'scenarios',name+'.yaml')
+    return top if os.path.exists(top) else os.path.join(ROOT,'scenarios','pending',name+'.yaml')
+
 def scenario(name, desc, trace, mode, expect, render, options=None, extra=None):
     out=['# '+l for l in desc.strip().split('\n')]
     out+=['version: 1','description: "'+desc.strip().split('\n')[0].replace('"',"'")+'"','trace: traces/%s.yaml'%trace,
@@ -48,7 +53,7 @@ def scenario(name, desc, trace, mode, expect, render, options=None, extra=None):
     out+=['  - '+e for e in expect]
     out.append('render:')
     out.append('  times_s: '+vec(render))
-    open(os.path.join(ROOT,'scenarios',name+'.yaml'),'w').write('\n'.join(out)+'\n')
+    open(scenario_path(name),'w').write('\n'.join(out)+'\n')
 
 # ---------- linear axes ----------
 def linear_axes(name, segs, desc, tcomment):
@@ -58,7 +63,9 @@ def linear_axes(name, segs, desc, tcomment):
     exp=[]
     for k,(off,rpy,lin,ang) in enumerate(segs):
         T=T0+L*k
-        tr.key(T, off=[0,0,0], rpy=[0,0,0])
+        # the first segment starts from rest; later ones start where the last one ended
+        # (T equals the previous segment's T+1.6 keyframe, which is already at the origin)
+        if k==0: tr.key(T, off=[0,0,0], rpy=[0,0,0])
         tr.key(T+0.3, off=off, rpy=rpy)
         tr.key(T+1.3)
         tr.key(T+1.6, off=[0,0,0], rpy=[0,0,0])
@@ -121,7 +128,10 @@ def joint_jog(name, joints):
     scenario(name,'''joint-by-joint jog of joints %s both ways: tilt up = positive joint motion (ground truth qpos), 0.2 rad/s within 2%%
 The tap selects the joint; tilting both hands beyond 0.5 rad jogs it at 0.2 rad/s
 (11.459 deg/s) x medium 1 x modulation 1; the sign must match (the thesis' robot had
-a sign mismatch). Other joints stay put.'''%', '.join(map(str,joints)), name,'joint',exp,[T0+1.0])
+a sign mismatch). Each window is 0.6 s of full speed (6.9 deg), so min_deg 5 fails a
+jog that stalls. Other joints stay put: their stiff axis loops hold them against the
+jogged joint's coupling torques to ~1e-4 deg; others_max_deg 0.1 (under 1 mm at the TCP)
+fails any second joint that really moves.'''%', '.join(map(str,joints)), name,'joint',exp,[T0+1.0])
 joint_jog('joint_jog_123',[1,2,3])
 joint_jog('joint_jog_456',[4,5,6])
 
@@ -211,16 +221,22 @@ arc(tr, 1.0, 3.0, 0, math.pi, 0)          # A -> B
 tr.key(3.5)
 tr.event('{t: 3.5, fist: right, until: 4.4}')
 tr.key(3.6); tr.key(4.2, off=[0,0,0])      # clutched: hands back from B to A
-tr.key(4.7)
+# the hands rest at A until 4.7: the second arc's first keyframe (t 4.7) is A itself
 arc(tr, 4.7, 6.7, math.pi, 2*math.pi, 2*R) # second half, shifted by A - B
 tr.key(7.1)
 tr.event('{t: 7.3, clap: {}}')
 tr.write('imitation_circle','imitation_circle: specular imitation. Clap; the hands trace the upper half of a 60 mm\ncircle in the sensor x-y plane (2 s), pause, close the right fist (clutch) and carry\nthe sphere back to the start, open it, pause, and trace the lower half shifted by the\nclutch, so the robot completes one full circle in its Y-Z plane.')
 scenario('imitation_circle','''specular imitation follows a 60 mm circle traced by the hands, with one scroll (right-fist clutch) halfway
 The TCP path (MuJoCo site) between 1.0 and 7.1 s must fit a 60 mm circle in the base
-Y-Z plane within 3 mm and sweep at least 350 deg; while clutched it stands still.''','imitation_circle','imitation',[
+Y-Z plane within 3 mm and sweep at least 350 deg; while clutched it stands still
+(< 0.1 mm, the dead band's drift bound). The 3 mm is the 2 Hz low-pass filter's doing:
+its time constant (80 ms) at the hands' 94 mm/s makes the path lag 7.5 mm behind the
+hands, so at each start and stop of an arc the path cuts or runs past the curve by about
+7.5^2 / (2 * 60) = 0.5 mm, and its gain at the circle's 0.25 Hz shrinks the radius by
+0.5 mm; the 0.1 mm sensor noise and the drives add well under a millimetre. 3 mm (5 %
+of the radius) leaves room for these and fails a wrong radius, shape or plane.''','imitation_circle','imitation',[
  'tcp_circle: {from_s: 1.0, to_s: 7.1, plane: yz, radius_mm: 60, tolerance_mm: 3, min_arc_deg: 350}',
- 'tcp_still: {from_s: 3.55, to_s: 4.4, max_mm: 0.5}',
+ 'tcp_still: {from_s: 3.55, to_s: 4.4, max_mm: 0.1}',
  'joint_range: {}','no_contact: {}'],[3.0, 7.2])
 
 # ---------- gripper pick and place ----------
@@ -282,23 +298,40 @@ scenario('clap_false_positives','''the two non-claps of the guide (fast motion f
  'engaged: {value: false}','tcp_still: {max_mm: 0.1}'],[4.2])
 
 # ---------- tracking loss ----------
+# Both scenarios push along sensor +x (robot +Y). Pushing up (+Z) from the start pose for
+# the 156 mm these runs travel drives joint 5 into its upper limit band (2.0 of 2.007 rad
+# at 6.9 s), where the joint-limit scaling bends the path: that is not what they test.
 tr=Trace(7.0, seed=111, noise=0.3)
 tr.event('{t: 0.5, clap: {}}')
-tr.key(0.8); tr.key(1.1, off=[0,150,0])
+tr.key(0.8); tr.key(1.1, off=[150,0,0])
 tr.event('{t: 2.5, lost: both, until: 3.5}')
-tr.write('tracking_softener','tracking_softener: clap, push up (robot +Z at 40 mm/s), both hands lost for 1 s and back\nstill pushing up: the softener ramps the speed back over 2 s.')
-scenario('tracking_softener','''tracking loss: zero command while lost; on reacquire the 2 s softener ramps up with no speed peak above the pre-loss speed''','tracking_softener','linear',[
- 'tcp_still: {from_s: 2.65, to_s: 3.5, max_mm: 0.5}',
+tr.write('tracking_softener','tracking_softener: clap, push right (robot +Y at 40 mm/s), both hands lost for 1 s and\nback still pushing right: the softener ramps the speed back over 2 s.')
+scenario('tracking_softener','''tracking loss: zero command while lost; on reacquire the 2 s softener ramps up with no speed peak above the pre-loss speed
+Lost 2.5..3.5 s: the TCP stands still (< 0.1 mm, the dead band's drift bound) once the
+40 mm/s stop is over (0.15 s). From 3.5 s the softener ramps linearly 0 -> 1 over 2 s,
+so the mean TCP velocity over 3.5..5.5 s is half of 40 mm/s (the softener is one of
+the speed factors: 2 %); after the ramp it is 40 mm/s again (2 %). softener_no_peak
+compares two maxima of the same 40 mm/s command as the axis drives track it; the 1 %
+covers their ripple (the pre-loss maximum itself is 40.4 mm/s, 0.9 % above the command).''','tracking_softener','linear',[
+ 'tcp_still: {from_s: 2.65, to_s: 3.5, max_mm: 0.1}',
+ 'tcp_twist: {from_s: 3.5, to_s: 5.5, linear_mm_s: [0, 20, 0], tolerance_pct: 2}',
  'softener_no_peak: {pre_from_s: 1.5, pre_to_s: 2.5, post_from_s: 3.5, post_to_s: 7.0, tolerance_pct: 1}',
- 'tcp_twist: {from_s: 5.6, to_s: 7.0, linear_mm_s: [0, 0, 40], tolerance_pct: 2}',
+ 'tcp_twist: {from_s: 5.6, to_s: 7.0, linear_mm_s: [0, 40, 0], tolerance_pct: 2}',
  'engaged: {from_s: 0.6, value: true}'],[4.5])
 tr=Trace(7.0, seed=112, noise=0.3)
 tr.event('{t: 0.5, clap: {}}')
-tr.key(0.8); tr.key(1.1, off=[0,150,0])
+tr.key(0.8); tr.key(1.1, off=[150,0,0])
 tr.event('{t: 2.0, lost: both, until: 5.0}')
 tr.event('{t: 6.2, clap: {}}')
-tr.write('tracking_disengage','tracking_disengage: clap, push up, both hands lost for 3 s, back still pushing up:\nnothing moves until the clap at 6.2 s, which re-engages at the current hand pose.')
-scenario('tracking_disengage','''tracking lost longer than 2.5 s disengages: the hands come back and nothing moves until a new clap''','tracking_disengage','linear',[
- 'tcp_still: {from_s: 2.2, max_mm: 0.5}',
- 'engaged: {from_s: 4.55, to_s: 6.15, value: false}',
+tr.write('tracking_disengage','tracking_disengage: clap, push right, both hands lost for 3 s, back still pushing right:\nnothing moves until the clap at 6.2 s, which re-engages at the current hand pose.')
+scenario('tracking_disengage','''tracking lost longer than 2.5 s disengages: the hands come back and nothing moves until a new clap
+Lost 2.0..5.0 s. The TCP moves at 40 mm/s before the loss, then never again: it stops
+within 0.2 s and stands still (< 0.1 mm, the dead band's drift bound) although the hands
+come back at 5.0 s still 150 mm past the origin; the clap at 6.2 s re-engages at that
+pose, so nothing moves after it either. Engagement holds for the first 2.5 s of the
+loss (to 4.5 s) and is gone from then until the clap.''','tracking_disengage','linear',[
+ 'tcp_twist: {from_s: 1.4, to_s: 2.0, linear_mm_s: [0, 40, 0], tolerance_pct: 2}',
+ 'tcp_still: {from_s: 2.2, max_mm: 0.1}',
+ 'engaged: {from_s: 0.6, to_s: 4.49, value: true}',
+ 'engaged: {from_s: 4.51, to_s: 6.15, value: false}',
  'engaged: {from_s: 6.25, value: true}'],[5.5])
