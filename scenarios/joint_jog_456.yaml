@@ -1,7 +1,10 @@
 # joint-by-joint jog of joints 4, 5, 6 both ways: tilt up = positive joint motion (ground truth qpos), 0.2 rad/s within 2%
 # The tap selects the joint; tilting both hands beyond 0.5 rad jogs it at 0.2 rad/s
 # (11.459 deg/s) x medium 1 x modulation 1; the sign must match (the thesis' robot had
-# a sign mismatch). Other joints stay put.
+# a sign mismatch). Each window is 0.6 s of full speed (6.9 deg), so min_deg 5 fails a
+# jog that stalls. Other joints stay put: their stiff axis loops hold them against the
+# jogged joint's coupling torques to ~1e-4 deg; others_max_deg 0.1 (under 1 mm at the TCP)
+# fails any second joint that really moves.
 version: 1
 description: "joint-by-joint jog of joints 4, 5, 6 both ways: tilt up = positive joint motion (ground truth qpos), 0.2 rad/s within 2%"
 trace: traces/joint_jog_456.yaml
