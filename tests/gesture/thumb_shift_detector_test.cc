@@ -40,6 +40,27 @@ TEST(ThumbShiftDetectorTest, HysteresisOnAbove40OffBelow30) {
   EXPECT_FALSE(d.Update(ThumbAt(35.0)));  // inside the band: stays neutral
 }
 
+TEST(ThumbShiftDetectorTest, ThresholdsSitAt40And30Degrees) {
+  // a micro-degree either side of each edge (acos rounding is ~1e-14 deg): on above
+  // 40 deg, off below 30 deg, nothing changes in between
+  ThumbShiftDetector d;
+  EXPECT_FALSE(d.Update(ThumbAt(40.0 - 1e-6)));
+  EXPECT_TRUE(d.Update(ThumbAt(40.0 + 1e-6)));
+  EXPECT_TRUE(d.Update(ThumbAt(30.0 + 1e-6)));
+  EXPECT_FALSE(d.Update(ThumbAt(30.0 - 1e-6)));
+  EXPECT_FALSE(d.Update(ThumbAt(40.0 - 1e-6)));
+  EXPECT_FALSE(d.shifted());
+}
+
+TEST(ThumbAngleTest, ZeroDirectionGivesZero) {
+  Hand h = ThumbAt(65.0);
+  h.fingers[0].direction = Vector3d::Zero();
+  EXPECT_EQ(ThumbAngle(h), 0.0);
+  h = ThumbAt(65.0);
+  h.direction = Vector3d::Zero();
+  EXPECT_EQ(ThumbAngle(h), 0.0);
+}
+
 TEST(ThumbShiftDetectorTest, AbsentHandOrDisabledIsNeverShifted) {
   ThumbShiftDetector d;
   EXPECT_TRUE(d.Update(ThumbAt(65.0)));
