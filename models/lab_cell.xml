@@ -49,9 +49,14 @@
     <!-- table: x 0.40..0.90, y -0.40..0.40, top at z = 0.20 -->
     <geom name="table" class="cell" type="box" pos="0.65 0 0.1" size="0.25 0.4 0.1"
           rgba="0.55 0.4 0.25 1"/>
-    <!-- physical back wall: x -0.62..-0.58, y -1.2..1.2, z 0..2 -->
-    <geom name="back_wall" class="cell" type="box" pos="-0.6 0 1.0" size="0.02 1.2 1.0"
-          rgba="0.8 0.8 0.78 1"/>
+    <!-- physical back wall: its face at x = -0.58, solid behind (x < -0.58). A plane,
+         not a 2.4 m box: a box's bounding sphere (r 1.56 m) covered the whole arm and
+         sent every link to convex narrow-phase against it each step, half of
+         MuJoCo's collision time; plane contacts are analytic. Drawn y -1.2..1.2,
+         z 0..2; the arm cannot reach past that extent (reach about 1.0 m with the
+         gripper), so the infinite plane behaves as the wall. -->
+    <geom name="back_wall" class="cell" type="plane" pos="-0.58 0 1.0" xyaxes="0 1 0 0 0 1"
+          size="1.2 1.0 0.05" rgba="0.8 0.8 0.78 1"/>
     <!-- side cabinet: x -0.25..0.25, y 0.55..0.95, z 0..1.0 -->
     <geom name="cabinet" class="cell" type="box" pos="0 0.75 0.5" size="0.25 0.2 0.5"
           rgba="0.35 0.4 0.5 1"/>

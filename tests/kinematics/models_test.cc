@@ -178,7 +178,6 @@ TEST(LabCellTest, ObstaclesAndCameraExist) {
     double lo[3], hi[3];
   };
   const Box boxes[] = {{"table", {0.40, -0.40, 0.0}, {0.90, 0.40, 0.20}},
-                       {"back_wall", {-0.62, -1.2, 0.0}, {-0.58, 1.2, 2.0}},
                        {"cabinet", {-0.25, 0.55, 0.0}, {0.25, 0.95, 1.0}},
                        {"box", {0.525, -0.025, 0.20}, {0.575, 0.025, 0.25}}};
   for (const Box& b : boxes) {
@@ -192,6 +191,15 @@ TEST(LabCellTest, ObstaclesAndCameraExist) {
       EXPECT_NEAR(d->geom_xpos[3 * g + k] + m->geom_size[3 * g + k], b.hi[k], 1e-12) << b.name;
     }
   }
+  // the back wall is a plane: face at x = -0.58, facing the robot (+x), solid behind
+  const int wall = IdOf(m, mjOBJ_GEOM, "back_wall");
+  ASSERT_GE(wall, 0);
+  EXPECT_EQ(m->geom_type[wall], mjGEOM_PLANE);
+  EXPECT_NEAR(d->geom_xpos[3 * wall], -0.58, 1e-12);
+  EXPECT_NEAR(d->geom_xmat[9 * wall + 2], 1.0, 1e-12);  // local z (the normal) = world +x
+  EXPECT_NEAR(d->geom_xmat[9 * wall + 5], 0.0, 1e-12);
+  EXPECT_NEAR(d->geom_xmat[9 * wall + 8], 0.0, 1e-12);
+  EXPECT_NE(m->geom_contype[wall] & m->geom_conaffinity[IdOf(m, mjOBJ_GEOM, "link_3")], 0);
   const int box_body = IdOf(m, mjOBJ_BODY, "box");
   EXPECT_NEAR(m->body_mass[box_body], 0.2, 1e-12);
   EXPECT_EQ(m->jnt_type[m->body_jntadr[box_body]], mjJNT_FREE);
