@@ -18,8 +18,55 @@ constexpr double kFarAway = 0.30;
 constexpr long kTurnaroundCycles = 125;
 // m/s: approach speeds this small are rounding, not motion (after a projection)
 constexpr double kApproachTolerance = 1e-9;
+// The TCP speed cap is approached, never stepped onto: per cycle the commanded TCP
+// speed may rise by at most this fraction of what is left below the cap. The axis
+// drives follow a velocity step with a lag of about half a cycle and then recover
+// the position they lost, so a command that ramps at a TCP acceleration a and stops
+// rising at the cap overshoots it by roughly a * dt / 2 (measured on the twin: 20
+// mm/s per cycle gave 256.7 mm/s against 250). Halving the headroom each cycle makes
+// the last steps before the cap small (250 - s halves: 2 mm/s below the cap the step
+// is 1 mm/s) while leaving starts from rest untouched (the joint acceleration bound
+// is far tighter there).
+constexpr double kCapApproach = 0.5;
+// A turnaround at a singular band stops this far outside the band (rad, 0.5 deg):
+// the drives' standstill tracking error (~1e-5 rad) must not leave the joint
+// resting on the band's edge, i.e. numerically inside it.
+constexpr double kBandStopMargin = 0.5 * M_PI / 180.0;
 
 bool AllFinite(const Vector6d& v) noexcept { return v.allFinite(); }
+
+// Largest speed (rad/s, >= 0) from which a joint braking by accel * dt per cycle stops
+// within `room` (rad): it travels about v^2 / (2 accel) + v dt / 2 while braking.
+double BrakingSpeed(double room, double accel, double dt) noexcept {
+  if (!(room > 0.0)) return 0.0;
+  const double h = 0.5 * accel * dt;
+  return std::sqrt(2.0 * accel * room + h * h) - h;
+}
+
+// Joint position limits: per joint only the approach toward a limit is ramped down
+// (the config's ramp across joint_margin), and never faster than the joint can brake
+// at the acceleration bound before the stop band. Without the braking bound the
+// ramp asks for cap^2 / margin (122 rad/s^2 for joint 1), the acceleration stage
+// refuses it, and the reference hits the stop band's clamp at full speed: the fuzz
+// found joint 1 overshooting its range by 1.1 deg that way (seed 1, run 715).
+void LimitJointPositions(const Vector6d& q_ref, const kinematics::RobotModel& model,
+                         const SafetyConfig& config, const Vector6d& speed_limit, double dt,
+                         Vector6d* qd, StepStatus* status) noexcept {
+  for (int i = 0; i < kNumJoints; ++i) {
+    const double v = (*qd)[i];
+    if (v == 0.0) continue;
+    const double room = v > 0.0 ? model.upper()[i] - q_ref[i] : q_ref[i] - model.lower()[i];
+    const double allowed =
+        std::min(AllowedJointApproach(room, config.joint_stop, config.joint_margin,
+                                      speed_limit[i], dt),
+                 BrakingSpeed(room - config.joint_stop, config.joint_accel, dt));
+    if (std::abs(v) > allowed) {
+      (*qd)[i] = std::copysign(allowed, v);
+      status->Raise(allowed == 0.0 ? SafetyCode::kHaltJointLimit
+                                   : SafetyCode::kScaledForJointLimit);
+    }
+  }
+}
 
 int Sign(double v) noexcept { return v > 1e-9 ? 1 : (v < -1e-9 ? -1 : 0); }
 
@@ -71,8 +118,10 @@ void SafetyFilter::Filter(const MotionRequest& request, double softener, TimeNs 
                           JointCommand* command, StepStatus* status) noexcept {
   ++cycle_;
   Vector6d qd = Vector6d::Zero();
+  // frames and the TCP Jacobian of the reference, once for every stage of the cycle
   kinematics::ComputeFrames(model_, q_ref_, &frames_);
   const int n = BuildConstraints();
+  const Matrix6d jac = kinematics::JacobianFromFrames(model_, frames_);
 
   // input check: anything non-finite holds
   const bool finite = AllFinite(request.twist) && AllFinite(request.joint_velocity) &&
@@ -114,8 +163,8 @@ void SafetyFilter::Filter(const MotionRequest& request, double softener, TimeNs 
         }
       }
       // damped least squares, damping growing as the smallest singular value falls
-      const Matrix6d jac = kinematics::JacobianFromFrames(model_, frames_);
-      const double lambda = Damping(kinematics::MinSingularValue(jac));
+      // (the eigenvalue route: within ~1e-8 of the SVD, far below the 0.04 onset)
+      const double lambda = Damping(kinematics::MinSingularValueFast(jac));
       last_lambda_ = lambda;
       if (lambda > 0.0) status->Raise(SafetyCode::kScaledForSingularity);
       Vector6d twist;
@@ -143,7 +192,10 @@ void SafetyFilter::Filter(const MotionRequest& request, double softener, TimeNs 
     // smooth: the change of joint velocity per cycle is bounded
     if (LimitAcceleration(qd_prev_, config_.joint_accel, period_s_, &qd) < 1.0)
       status->Raise(SafetyCode::kScaledForAcceleration);
-    RecheckCartesian(&qd, status);
+    // the joint limits again: the common factor of the acceleration stage may have
+    // slowed a braking joint less than it must (safety wins over smoothness)
+    LimitJointPositions(q_ref_, model_, config_, joint_speed_limit_, period_s_, &qd, status);
+    RecheckCartesian(jac, &qd, status);
     if (!qd.allFinite()) {
       qd.setZero();
       status->Raise(SafetyCode::kHaltInvalidInput);
@@ -214,9 +266,15 @@ void SafetyFilter::Cross(const Matrix6d& jac, const Vector6d& twist, double lamb
       blocked_[k] = true;
     if (into < 0) blocked_[k] = false;
     if (blocked_[k] && into > 0) {
-      // the motion turns here: stop at the band's edge like at a joint limit
-      const double allowed = AllowedJointApproach(std::abs(off), c.band, c.band,
-                                                  joint_speed_limit_[k], period_s_);
+      // the motion turns here: stop short of the band like at a joint limit, braking
+      // at half the acceleration bound a (so that bound never has to undo the stop:
+      // v = sqrt(2 (a / 2) room) stops within room) and never crossing the stop in
+      // a cycle
+      const double room = std::abs(off) - c.band - kBandStopMargin;
+      const double allowed =
+          room > 0.0 ? std::min({joint_speed_limit_[k], room / period_s_,
+                                 std::sqrt(config_.joint_accel * room)})
+                     : 0.0;
       if (std::abs(v) > allowed) {
         (*qd)[k] = std::copysign(allowed, v);
         status->Raise(SafetyCode::kScaledForSingularity);
@@ -251,10 +309,16 @@ int SafetyFilter::BuildConstraints() noexcept {
   {
     for (const ZoneSphere& s : config_.spheres) {
       const Vector3d p = frame(s.link) * s.center;
-      const Eigen::Matrix<double, 3, 6> jp = kinematics::PointJacobian(model_, frames_, s.link, p);
+      // the sphere's Jacobian only once a zone is near enough to need it
+      Eigen::Matrix<double, 3, 6> jp;
+      bool have_jp = false;
       auto add = [&](double d, const Vector3d& normal) {
         zone_clearance_ = std::min(zone_clearance_, d);
         if (d > kFarAway || !config_.zones_enabled) return;
+        if (!have_jp) {
+          jp = kinematics::PointJacobian(model_, frames_, s.link, p);
+          have_jp = true;
+        }
         const double allowed = RampedApproachSpeed(d, config_.wall_stop, config_.wall_margin,
                                                    config_.cartesian_speed, period_s_);
         AddConstraint(jp.transpose() * normal, allowed, false);
@@ -301,30 +365,23 @@ void SafetyFilter::LimitJoints(Vector6d* qd, StepStatus* status) const noexcept 
     *qd *= s;
     status->Raise(SafetyCode::kScaledForSpeed);
   }
-  // position limits: per joint, only the approach toward a limit is ramped down
-  for (int i = 0; i < kNumJoints; ++i) {
-    const double v = (*qd)[i];
-    if (v == 0.0) continue;
-    const double room = v > 0.0 ? model_.upper()[i] - q_ref_[i] : q_ref_[i] - model_.lower()[i];
-    const double allowed = AllowedJointApproach(room, config_.joint_stop, config_.joint_margin,
-                                                joint_speed_limit_[i], period_s_);
-    if (std::abs(v) > allowed) {
-      (*qd)[i] = std::copysign(allowed, v);
-      status->Raise(allowed == 0.0 ? SafetyCode::kHaltJointLimit
-                                   : SafetyCode::kScaledForJointLimit);
-    }
-  }
+  // position limits: only the approach toward a limit, within braking distance
+  LimitJointPositions(q_ref_, model_, config_, joint_speed_limit_, period_s_, qd, status);
 }
 
-void SafetyFilter::RecheckCartesian(Vector6d* qd, StepStatus* status) const noexcept {
+void SafetyFilter::RecheckCartesian(const Matrix6d& jac, Vector6d* qd,
+                                    StepStatus* status) const noexcept {
   // what the joint motion really does at the TCP, after IK and joint limits
-  const Matrix6d jac = kinematics::JacobianFromFrames(model_, frames_);
   const Vector3d v = jac.topRows<3>() * *qd;
   const Vector3d p = frames_.tcp.translation();
   double scale = 1.0;
   const double vn = v.norm();
-  if (vn > config_.cartesian_speed) {
-    scale = config_.cartesian_speed / vn;
+  // the cap, approached by halving the headroom left by last cycle's TCP speed
+  const double cap = config_.cartesian_speed;
+  const double prev = (jac.topRows<3>() * qd_prev_).norm();
+  const double cap_now = prev >= cap ? cap : prev + kCapApproach * (cap - prev);
+  if (vn > cap_now) {
+    scale = cap_now / vn;
     status->Raise(SafetyCode::kScaledForSpeed);
   }
   const double speed_scale = scale;

@@ -7,8 +7,10 @@
 //   zones (robot spheres vs walls and keep-out boxes) and self-collision (capsules
 //   of non-adjacent links), projected so that sliding stays free -> joint position
 //   limits -> common joint speed scale -> acceleration bound -> final re-check of
-//   the Cartesian cap, walls, zones and self-collision by one common factor (safety
-//   wins over smoothness) -> integration to a position reference.
+//   the Cartesian cap (approached, never stepped onto), walls, zones and
+//   self-collision by one common factor (safety wins over smoothness) ->
+//   integration to a position reference.
+// Frames and the TCP Jacobian are computed once per cycle and shared by the stages.
 // The filter always produces a command, "hold" when nothing else is safe.
 // Configure may allocate and throw; Filter is noexcept and allocation-free.
 
@@ -63,7 +65,8 @@ class SafetyFilter {
  private:
   // Joint-space stages shared by twist and joint requests.
   void LimitJoints(Vector6d* qd, StepStatus* status) const noexcept;
-  void RecheckCartesian(Vector6d* qd, StepStatus* status) const noexcept;
+  // `jac` is the TCP Jacobian of this cycle's reference (shared with the DLS stage).
+  void RecheckCartesian(const Matrix6d& jac, Vector6d* qd, StepStatus* status) const noexcept;
   void Cross(const Matrix6d& jac, const Vector6d& twist, double lambda, Vector6d* qd,
              StepStatus* status) noexcept;
   void AddConstraint(const Vector6d& g, double allowed, bool self) noexcept;

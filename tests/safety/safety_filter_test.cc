@@ -3,6 +3,7 @@
 
 #include "safety/safety_filter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -162,13 +163,41 @@ TEST(SafetyFilter, HoldReportsDisengaged) {
   EXPECT_EQ(f.cmd.velocity, Vector6d::Zero());
 }
 
+// commanded TCP speed (m/s) of the last cycle, at the reference it started from
+double TcpSpeed(const Fixture& f) {
+  const Matrix6d j = kinematics::TcpJacobian(f.filter.model(), f.cmd.position);
+  return (j.topRows<3>() * f.cmd.velocity).norm();
+}
+
 TEST(SafetyFilter, CartesianCapIs250MmPerSecond) {
   Fixture f(Unsmoothed(), Deg(0, 20, -10, 0, 60, 0));
-  const StepStatus st = f.Step(Twist(0.0, 1.0, 0.0));
-  const Matrix6d j = kinematics::TcpJacobian(f.filter.model(), f.cmd.position);
-  const Vector3d v = j.topRows<3>() * f.cmd.velocity;
-  EXPECT_NEAR(v.norm(), 0.250, 1e-3);
+  StepStatus st;
+  for (int i = 0; i < 40; ++i) st = f.Step(Twist(0.0, 1.0, 0.0));
+  // 40 halvings of the headroom: 0.25 * 2^-40 m/s below the cap, plus the change of
+  // the Jacobian over one 1 mm cycle (the speed is measured at the new reference)
+  EXPECT_NEAR(TcpSpeed(f), 0.250, 1e-3);
+  EXPECT_LE(TcpSpeed(f), 0.250 + 1e-3);
   EXPECT_TRUE(st.Has(SafetyCode::kScaledForSpeed));
+}
+
+TEST(SafetyFilter, CartesianCapIsApproachedByHalvingTheHeadroom) {
+  // from rest the first cycle may reach half the cap, the next half of what is left
+  Fixture f(Unsmoothed(), Deg(0, 20, -10, 0, 60, 0));
+  const StepStatus st = f.Step(Twist(0.0, 1.0, 0.0));
+  EXPECT_NEAR(TcpSpeed(f), 0.125, 1e-9);
+  EXPECT_TRUE(st.Has(SafetyCode::kScaledForSpeed));
+  // the second cycle: the previous speed is evaluated at the new reference, so the
+  // expected value follows from it rather than from 0.125 exactly
+  const Vector6d qd_prev = f.cmd.velocity;
+  const Matrix6d j = kinematics::TcpJacobian(f.filter.model(), f.filter.reference());
+  const double prev = (j.topRows<3>() * qd_prev).norm();
+  f.Step(Twist(0.0, 1.0, 0.0));
+  EXPECT_NEAR(TcpSpeed(f), prev + 0.5 * (0.250 - prev), 1e-9);
+  // a request below the headroom is not touched
+  Fixture g(Unsmoothed(), Deg(0, 20, -10, 0, 60, 0));
+  const StepStatus slow = g.Step(Twist(0.0, 0.1, 0.0));
+  EXPECT_NEAR(TcpSpeed(g), 0.1, 1e-9);
+  EXPECT_FALSE(slow.Has(SafetyCode::kScaledForSpeed));
 }
 
 TEST(SafetyFilter, DampingGrowsTowardTheSingularity) {
@@ -197,6 +226,40 @@ TEST(SafetyFilter, WristSingularityIsCrossedNotHalted) {
   // from rest at 8 rad/s^2 up to 0.8 rad/s: out of a 6 deg band in under 0.2 s
   EXPECT_LT(cycles * kPeriod, 0.2);
   EXPECT_LE(max_speed, f.filter.model().max_velocity()[4]);
+}
+
+TEST(SafetyFilter, ElbowTurnaroundStopsOutsideTheBandNotOnItsEdge) {
+  // reaching outward along an almost stretched arm: joint 3 crosses -90 deg once,
+  // then the motion turns (the arm can reach no farther) and the band acts as a
+  // limit whose stop lies 0.5 deg outside it
+  SafetyConfig c = Cell();
+  c.zones_enabled = false;
+  Fixture f(c, Deg(0, 45, -88, 0, 100, 0));   // joint 3 2 deg inside its band
+  const double band = 3.0 * kDeg, stop = 3.5 * kDeg, angle = -90.0 * kDeg;
+  int in_band = 0, longest = 0, exits = 0, entries = 0;
+  bool was_in = true;
+  double off = 0.0;
+  for (int i = 0; i < 500; ++i) {
+    f.Step(Twist(0.17, 0.0, 0.17));
+    off = std::abs(f.filter.reference()[2] - angle);
+    const bool in = off < band;
+    in_band = in ? in_band + 1 : 0;
+    longest = std::max(longest, in_band);
+    if (was_in && !in) ++exits;
+    if (!was_in && in) ++entries;
+    was_in = in;
+    EXPECT_LE(std::abs(f.cmd.velocity[2]), f.filter.model().max_velocity()[2]);
+  }
+  EXPECT_EQ(exits, 1);
+  EXPECT_EQ(entries, 0);
+  // out within 0.105 rad / 0.4 rad/s + 0.4 / 8 s = 0.31 s of the crossing speed
+  EXPECT_LE(longest * kPeriod, 0.31);
+  // still pushed outward, it rests at the stop 0.5 deg outside the band, not on
+  // the band's edge; the acceleration stage may keep one cycle's change (8 rad/s^2
+  // x 4 ms) more speed than the brake allows, which carries it at most 8 x 0.004^2
+  // = 1.3e-4 rad past the stop, still 0.0086 rad outside the band
+  EXPECT_GE(off, stop - 1.3e-4);
+  EXPECT_GT(off, band + 0.008);
 }
 
 TEST(SafetyFilter, CrossingOffStallsInTheBand) {
