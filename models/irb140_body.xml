@@ -43,6 +43,8 @@
               <joint name="joint_5" class="irb140_wrist" axis="0 1 0"
                      range="-2.007128639793479 2.007128639793479"/>
               <geom name="link_5" type="cylinder" fromto="0 -0.04 0 0 0.04 0" size="0.04"/>
+              <!-- the wrist centre (axes 4, 5, 6 meet here): a point for monitors -->
+              <site name="wrist_centre" pos="0 0 0"/>
 
               <body name="link_6" pos="0.065 0 0">
                 <inertial pos="-0.0075 0 0" mass="0.5" diaginertia="0.000306 0.000162 0.000162"/>

@@ -6,6 +6,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <cmath>
 #include <random>
 #include <string>
 
@@ -94,6 +95,26 @@ TEST_F(CellModel, KeepOutBoxesAreTheObstacleGeomsExactly) {
   for (const KeepOutBox& b : Cell().boxes) {
     const int g = mj_name2id(m_, mjOBJ_GEOM, b.name.c_str());
     ASSERT_GE(g, 0) << b.name;
+    if (m_->geom_type[g] == mjGEOM_PLANE) {
+      // a solid wall drawn as a plane (the back wall): the box's face on the free
+      // side lies on the plane, and the box spans the plane's drawn extent
+      const Vector3d c(d_->geom_xpos[3 * g], d_->geom_xpos[3 * g + 1], d_->geom_xpos[3 * g + 2]);
+      const Vector3d n(d_->geom_xmat[9 * g + 2], d_->geom_xmat[9 * g + 5], d_->geom_xmat[9 * g + 8]);
+      int axis = 0;
+      n.cwiseAbs().maxCoeff(&axis);
+      ASSERT_NEAR(std::abs(n[axis]), 1.0, 1e-9) << b.name << ": plane not axis-aligned";
+      EXPECT_NEAR(n[axis] > 0 ? b.max[axis] : b.min[axis], c[axis], 1e-9) << b.name;
+      for (int k = 0; k < 2; ++k) {
+        const Vector3d t(d_->geom_xmat[9 * g + k], d_->geom_xmat[9 * g + 3 + k],
+                         d_->geom_xmat[9 * g + 6 + k]);
+        int along = 0;
+        t.cwiseAbs().maxCoeff(&along);
+        const double h = m_->geom_size[3 * g + k];
+        EXPECT_NEAR(b.min[along], c[along] - h, 1e-9) << b.name << " axis " << along;
+        EXPECT_NEAR(b.max[along], c[along] + h, 1e-9) << b.name << " axis " << along;
+      }
+      continue;
+    }
     ASSERT_EQ(m_->geom_type[g], mjGEOM_BOX);
     for (int a = 0; a < 3; ++a) {
       const double c = d_->geom_xpos[3 * g + a], h = m_->geom_size[3 * g + a];
