@@ -1,5 +1,11 @@
 # Imitation mode sweeping the hands toward the front wall faster than the cap: every
 # robot point stops before the wall, ground truth.
+# Rest: the fingertip spheres (r 13 mm, 17.5 mm beyond the TCP on the tool axis)
+# lead with the tool forward and stop 2 mm from the wall: the TCP rests about
+# 2 + 13 + 17.5 = 32.5 mm from it (measured 35 mm, the tool leaning slightly);
+# 60 mm bounds it for a lean of up to 30 deg of the tool from the normal.
+# TCP speed: the cap is approached by halving the headroom each cycle, so the drive
+# lag no longer overshoots it (before: 256.7 mm/s); 255 is the monitors' 2 % bound.
 version: 1
 description: "imitation toward the front wall at over the speed cap; every robot point stops before it"
 trace: traces/safety_imitation_front.yaml
