@@ -2,19 +2,24 @@
 //                 build NEW SPEC | segment NAME | play NAME [--scale S] [--out DIR]
 // The teaching mode's action library from the command line. build and segment
 // validate against the cell (robot limits, safety config) before saving; play runs
-// the action on the MuJoCo twin headless through the cell's safety filter and
-// reports the TCP path error against the recording.
+// the action on the MuJoCo twin headless through the cell's safety filter, reports
+// the TCP path error against the recording and judges the twin's ground truth (the
+// TCP site against the cell's vwall_* geoms, qpos against the joint ranges): exit 0
+// when the arm stayed inside, 1 when it did not.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <ctime>
 #include <memory>
 #include <numbers>
 #include <string>
 #include <vector>
 
+#include <mujoco/mujoco.h>
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
@@ -211,6 +216,46 @@ int PlayCmd(const ActionsArgs& a) {
   const TimeNs dt = twin->timestep();
   std::vector<Vector3d> measured;   // the twin's TCP at each action sample
   long unsafe = 0;
+  // ground truth: the cell's virtual walls as the twin has them (vwall_<name>
+  // planes, +z into the safe side), its joint ranges (MJCF joint_1..joint_6) and the
+  // TCP site's speed
+  const mjModel* m = twin->model();
+  std::vector<int> walls;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const char* gname = mj_id2name(m, mjOBJ_GEOM, g);
+    if (gname != nullptr && std::string(gname).rfind("vwall_", 0) == 0) walls.push_back(g);
+  }
+  std::vector<int> joints;
+  for (int j = 1; j <= kNumJoints; ++j) {
+    const int id = mj_name2id(m, mjOBJ_JOINT, ("joint_" + std::to_string(j)).c_str());
+    if (id < 0) throw InputError(Model(a.cell), 0, "the cell has no joint_" + std::to_string(j));
+    joints.push_back(id);
+  }
+  double min_wall_m = std::numeric_limits<double>::infinity();
+  std::string nearest_wall = "-";
+  double joint_excess = -std::numeric_limits<double>::infinity(), peak_tcp_mps = 0.0;
+  Vector3d prev_tcp = Vector3d::Zero();
+  auto judge = [&](bool first) {
+    const mjData* d = twin->data();
+    const double* x = d->site_xpos + 3 * twin->tcp_site();
+    const Vector3d tcp(x[0], x[1], x[2]);
+    for (int g : walls) {
+      const mjtNum* c = d->geom_xpos + 3 * g;
+      const mjtNum* r = d->geom_xmat + 9 * g;
+      const double dist = r[2] * (x[0] - c[0]) + r[5] * (x[1] - c[1]) + r[8] * (x[2] - c[2]);
+      if (dist < min_wall_m) {
+        min_wall_m = dist;
+        nearest_wall = std::string(mj_id2name(m, mjOBJ_GEOM, g)).substr(6);
+      }
+    }
+    for (int id : joints) {
+      const double q = d->qpos[m->jnt_qposadr[id]];
+      joint_excess = std::max({joint_excess, m->jnt_range[2 * id] - q, q - m->jnt_range[2 * id + 1]});
+    }
+    if (!first) peak_tcp_mps = std::max(peak_tcp_mps, (tcp - prev_tcp).norm() / act.period_s);
+    prev_tcp = tcp;
+  };
+  judge(true);
   TimeNs now = 0;
   std::size_t cycle = 0;
   while (player.active()) {
@@ -235,6 +280,7 @@ int PlayCmd(const ActionsArgs& a) {
     while (twin->time() + dt <= next) twin->Step();
     now = next;
     ++cycle;
+    judge(false);
   }
   // time-aligned TCP error against the recording (FK of the recorded reference)
   double sum = 0.0, worst = 0.0;
@@ -252,12 +298,19 @@ int PlayCmd(const ActionsArgs& a) {
   std::printf("tcp path error vs the recording: rms %.3f mm, max %.3f mm over %zu samples\n",
               rms * 1e3, worst * 1e3, n);
   std::printf("cycles held back at a wall, zone or limit: %ld of %zu\n", unsafe, cycle);
+  const bool inside = min_wall_m >= 0.0 && joint_excess <= 0.0;
+  std::printf("twin: closest to wall %s %.3f mm, least joint range room %.4f rad, peak tcp "
+              "speed %.1f mm/s: %s\n",
+              nearest_wall.c_str(), min_wall_m * 1e3, -joint_excess, peak_tcp_mps * 1e3,
+              inside ? "inside the cell's limits" : "LIMITS BREACHED");
   if (!a.out.empty()) {
     fs::create_directories(a.out);
     nlohmann::json j = {{"action", a.name}, {"scale", a.scale}, {"approach_s", approach_s},
                         {"duration_s", act.duration_s()}, {"tcp_rms_mm", rms * 1e3},
                         {"tcp_max_mm", worst * 1e3}, {"limited_cycles", unsafe},
-                        {"cycles", cycle}};
+                        {"cycles", cycle}, {"min_wall_distance_mm", min_wall_m * 1e3},
+                        {"nearest_wall", nearest_wall}, {"joint_excess_rad", joint_excess},
+                        {"peak_tcp_speed_mm_s", peak_tcp_mps * 1e3}, {"inside_limits", inside}};
     std::ofstream(fs::path(a.out) / "play.json") << j.dump(2) << "\n";
     std::ofstream csv(fs::path(a.out) / "play_tcp.csv");
     csv << "t_s,rec_x,rec_y,rec_z,twin_x,twin_y,twin_z,err_mm\n";
@@ -269,7 +322,7 @@ int PlayCmd(const ActionsArgs& a) {
     }
     std::printf("wrote %s/play.json and play_tcp.csv\n", a.out.c_str());
   }
-  return kExitOk;
+  return inside ? kExitOk : kExitFailed;
 }
 
 }  // namespace

@@ -1,0 +1,121 @@
+// `handjog actions play NAME` plays an action on the twin through the cell's
+// SafetyFilter and judges the twin's ground truth: an action written to dive through
+// the table guard is held at the wall (exit 0, the arm stays inside, cycles held
+// back), and with a safety config that lacks that wall the same action breaches it
+// and play says so (exit 1), so the check can fail.
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "child_process.h"
+#include "kinematics/kinematics.h"
+#include "kinematics/robot_model.h"
+#include "safety/safety_config.h"
+#include "teach/action_library.h"
+#include "teach/trajectory.h"
+
+namespace handjog {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using testing::ChildProcess;
+
+const std::string kRoot = HANDJOG_SOURCE_DIR;
+const std::string kBinary = HANDJOG_BINARY;
+
+Vector6d Deg(double a, double b, double c, double d, double e, double f) {
+  Vector6d q;
+  q << a, b, c, d, e, f;
+  return q * (std::numbers::pi / 180.0);
+}
+
+struct Played {
+  int exit_code = -1;
+  std::string output;
+  nlohmann::json report;
+};
+
+Played Play(const fs::path& lib, const std::string& name, const fs::path& out,
+            const std::string& safety) {
+  std::vector<std::string> args{"actions", "--library", lib.string()};
+  if (!safety.empty()) args.insert(args.end(), {"--safety", safety});
+  args.insert(args.end(), {"play", name, "--out", out.string()});
+  ChildProcess p(kBinary, args);
+  p.Wait(Clock::now() + std::chrono::seconds(120));
+  Played r;
+  r.exit_code = p.exit_code();
+  r.output = p.output();
+  std::ifstream in(out / "play.json");
+  if (in) r.report = nlohmann::json::parse(in);
+  return r;
+}
+
+TEST(ActionsPlay, AnActionThroughTheTableGuardIsHeldAtTheWall) {
+  const fs::path d = fs::temp_directory_path() / ("handjog_play_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  const auto robot = kinematics::RobotModel::FromUrdfFile(kRoot + "/models/irb140.urdf");
+  const auto cell = safety::LoadSafetyConfig(kRoot + "/models/cell_safety.yaml");
+  // a hand-edited action: from home down through the table guard (z = 0.22 m)
+  teach::Action dive;
+  dive.name = "dive";
+  dive.created = "2026-12-13T08:00:00";
+  dive.source = "test: through the table guard";
+  dive.robot_hash = robot.hash();
+  dive.cell = "lab_cell";
+  dive.period_s = 0.004;
+  dive.samples = teach::JointBlend(robot, Deg(0, 0, 0, 0, 90, 0), Deg(0, 70, 30, 0, 60, 0), 0.0,
+                                   teach::PlanningLimits(robot, cell), 0.004);
+  ASSERT_LT(kinematics::TcpPose(robot, dive.samples.back().q).translation().z(), 0.20);
+  teach::ActionLibrary(d.string()).Save(dive);
+
+  // the cell's own safety config: held at the wall, the twin stays inside
+  const Played held = Play(d, "dive", d / "held", "");
+  ASSERT_EQ(held.exit_code, 0) << held.output;
+  EXPECT_NE(held.output.find("inside the cell's limits"), std::string::npos) << held.output;
+  ASSERT_TRUE(held.report.is_object()) << held.output;
+  EXPECT_TRUE(held.report["inside_limits"].get<bool>());
+  EXPECT_EQ(held.report["nearest_wall"], "table");
+  const double gap_mm = held.report["min_wall_distance_mm"].get<double>();
+  EXPECT_GE(gap_mm, 0.0);
+  // it did go down to the wall, most of the way from where it started (the gripper's
+  // zone spheres meet the wall a few centimetres before the TCP would)
+  double start_gap_mm = 0.0;
+  for (const safety::Wall& w : cell.walls)
+    if (w.name == "table")
+      start_gap_mm =
+          w.normal.dot(kinematics::TcpPose(robot, dive.samples.front().q).translation() - w.point) * 1e3;
+  ASSERT_GT(start_gap_mm, 100.0);
+  EXPECT_LT(gap_mm, 0.15 * start_gap_mm);
+  EXPECT_GT(held.report["limited_cycles"].get<long>(), 0);
+  EXPECT_GT(held.report["tcp_max_mm"].get<double>(), 20.0);   // it could not follow the file
+  EXPECT_LE(held.report["peak_tcp_speed_mm_s"].get<double>(), 255.0);
+
+  // without the table wall in the safety config the same file goes through it, and
+  // play's ground-truth judgement says so
+  const Played breached =
+      Play(d, "dive", d / "breached", kRoot + "/tests/fixtures/cell_safety_no_table_wall.yaml");
+  EXPECT_EQ(breached.exit_code, 1) << breached.output;
+  EXPECT_NE(breached.output.find("LIMITS BREACHED"), std::string::npos) << breached.output;
+  ASSERT_TRUE(breached.report.is_object()) << breached.output;
+  EXPECT_FALSE(breached.report["inside_limits"].get<bool>());
+  EXPECT_LT(breached.report["min_wall_distance_mm"].get<double>(), 0.0);
+
+  std::printf("[ figures ] dive held: exit %d, %.3f mm from the table wall (started %.1f mm above "
+              "it), %ld of %ld cycles held back, tcp max error %.1f mm; unguarded: exit %d, %.1f mm "
+              "through the wall\n",
+              held.exit_code, gap_mm, start_gap_mm, held.report["limited_cycles"].get<long>(),
+              held.report["cycles"].get<long>(), held.report["tcp_max_mm"].get<double>(),
+              breached.exit_code, -breached.report["min_wall_distance_mm"].get<double>());
+  fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace handjog
