@@ -4,9 +4,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -177,6 +179,35 @@ void ExpectConsistent(const ActionLibrary& lib, const std::vector<std::string>& 
   for (const std::string& n : must_load) EXPECT_NO_THROW(lib.Load(n)) << n;
 }
 
+// A forked child that runs `work` forever once it has signalled that it is ready
+// (its library opened: opening parses every file, which takes longer and longer as
+// the directory fills), so the kill timer starts where the writes do.
+template <typename Work>
+pid_t ForkReady(Work work) {
+  int fds[2];
+  if (::pipe(fds) != 0) return -1;
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::close(fds[0]);
+    work([fd = fds[1]] {
+      const char ready = 'r';
+      if (::write(fd, &ready, 1) != 1) ::_exit(3);
+      ::close(fd);
+    });
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  char got = 0;
+  if (pid > 0 && ::read(fds[0], &got, 1) != 1) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+    ::close(fds[0]);
+    return -1;
+  }
+  ::close(fds[0]);
+  return pid;
+}
+
 TEST(ActionLibraryCrash, KilledWhileSavingLeavesEveryEarlierActionLoadable) {
   const std::string dir = ScratchDir();
   std::mt19937 rng(7);
@@ -189,17 +220,17 @@ TEST(ActionLibraryCrash, KilledWhileSavingLeavesEveryEarlierActionLoadable) {
   // seeded kill times; keep going until kills have landed inside writes (how often
   // they do depends on the machine's speed, never on luck of the seed alone)
   for (int round = 0; round < 60 && (round < 12 || killed_mid_write < 3); ++round) {
-    const pid_t pid = ::fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-      // the child records one demonstration after another until it is killed
+    // the child records one demonstration after another until it is killed
+    const pid_t pid = ForkReady([&](auto ready) {
       ActionLibrary child(dir);
+      ready();
       Action a = big;
       for (int i = 0;; ++i) {
         a.name = "rec" + std::to_string(round) + "_" + std::to_string(i);
         child.Save(a);
       }
-    }
+    });
+    ASSERT_GT(pid, 0);
     std::uniform_int_distribution<int> us(5000, 250000);
     ::usleep(static_cast<useconds_t>(us(rng)));
     ::kill(pid, SIGKILL);
@@ -219,46 +250,76 @@ TEST(ActionLibraryCrash, KilledWhileSavingLeavesEveryEarlierActionLoadable) {
     }
     lib.RemoveStaleTemps();
   }
+  std::printf("[ figures ] %zu actions saved before SIGKILLs, %d kills inside a write\n",
+              saved.size(), killed_mid_write);
   EXPECT_GT(killed_mid_write, 0) << "no kill landed inside a write; the test proved nothing";
+}
+
+// The "name" field stored inside an action file, read raw (Load overrides it with
+// the file's stem).
+std::string StoredName(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  const std::string key = "\"name\": \"";
+  const std::size_t at = s.find(key);
+  if (at == std::string::npos) return "";
+  const std::size_t from = at + key.size();
+  return s.substr(from, s.find('"', from) - from);
 }
 
 TEST(ActionLibraryCrash, KilledWhileRenamingLeavesExactlyOneName) {
   const std::string dir = ScratchDir();
   std::mt19937 rng(11);
   ActionLibrary lib(dir);
-  const Action big = PickAndPlace(0.004, nullptr);
+  const Action big = PickAndPlace(0.004, nullptr);   // ~1 MB: a rename takes a while
   Action other = big;
   other.name = "other";
   lib.Save(other);
   Action a = big;
   a.name = "x0";
   lib.Save(a);
-  for (int round = 0; round < 12; ++round) {
-    const pid_t pid = ::fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
+  // a kill inside a Rename leaves the file under its new name with the old name
+  // stored in it (between rename(2) and the rewrite) or a temp file of the rewrite;
+  // keep going until kills have landed there (how often depends on the machine)
+  int mid_rename = 0, rounds = 0;
+  for (; rounds < 60 && (rounds < 12 || mid_rename < 3); ++rounds) {
+    // the child renames x0 <-> x1 back and forth until it is killed
+    const pid_t pid = ForkReady([&](auto ready) {
       ActionLibrary child(dir);
+      ready();
       for (;;) {
-        child.Refresh();
-        for (const std::string& n : child.names()) {
-          if (n == "other") continue;
-          child.Rename(n, n == "x0" ? "x1" : "x0");
-        }
+        const bool at0 = child.Exists("x0");
+        child.Rename(at0 ? "x0" : "x1", at0 ? "x1" : "x0");
       }
-    }
-    std::uniform_int_distribution<int> us(1000, 40000);
+    });
+    ASSERT_GT(pid, 0);
+    std::uniform_int_distribution<int> us(5000, 400000);
     ::usleep(static_cast<useconds_t>(us(rng)));
     ::kill(pid, SIGKILL);
     int st = 0;
     ::waitpid(pid, &st, 0);
     ASSERT_TRUE(WIFSIGNALED(st));
+    // exactly one of the two names, every file loads, the other action untouched
     ExpectConsistent(lib, {"other"});
     const bool x0 = lib.Exists("x0"), x1 = lib.Exists("x1");
-    EXPECT_NE(x0, x1) << "round " << round;
-    const Action got = lib.Load(x0 ? "x0" : "x1");
+    ASSERT_NE(x0, x1) << "round " << rounds;
+    const std::string now = x0 ? "x0" : "x1";
+    const Action got = lib.Load(now);
+    EXPECT_EQ(got.name, now);   // the file's stem wins over a stale stored name
     EXPECT_EQ(got.samples.size(), big.samples.size());
+    EXPECT_LT((got.samples.back().q - big.samples.back().q).cwiseAbs().maxCoeff(), 1e-7);
+    bool temp_left = false;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      temp_left |= e.path().filename().string()[0] == '.';
+    if (temp_left || StoredName(lib.PathOf(now)) != now) ++mid_rename;
+    EXPECT_EQ(lib.List().size(), 2u);
     lib.RemoveStaleTemps();
   }
+  std::printf("[ figures ] %d SIGKILLs during renames, %d inside a Rename's rename-and-rewrite\n",
+              rounds, mid_rename);
+  EXPECT_GT(mid_rename, 0) << "no kill landed inside a rename; the test proved nothing";
 }
 
 }  // namespace
