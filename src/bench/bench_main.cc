@@ -7,7 +7,7 @@
 //                    with Orocos KDL loaded from the same URDF (Google Benchmark)
 //   throughput       real-time factor of a closed-loop scenario without and with
 //                    rendering at 25 fps, and raw MuJoCo stepping of the same model
-//   render           ms per 640x480 frame
+//   render           ms per 640x480 frame (the video's fast quality; stills' quality too)
 //   LabComm          encode and decode per sample, loopback round trip p50 / p99
 // Timings are measured here and never asserted in tests.
 
@@ -287,10 +287,12 @@ void BenchKinematics(Figures* f) {
 
 // ---- closed-loop throughput and rendering ----------------------------------------
 
-// renders every 40 ms of sim time into memory (no PNG), as a 25 fps video would
+// renders every 40 ms of sim time into memory (no PNG), as a 25 fps video does:
+// in the fast quality the video observer uses (scenario/video_observer.cc)
 class Render25 final : public scenario::LoopObserver {
  public:
-  explicit Render25(const backend::SimBackend& twin) : r_(twin.model(), 640, 480) {
+  explicit Render25(const backend::SimBackend& twin, render::RenderQuality quality)
+      : r_(twin.model(), 640, 480, quality) {
     cam_.fixed_camera = "overview";
   }
   void OnPhysicsStep(const backend::SimBackend& twin) override {
@@ -321,7 +323,8 @@ struct LoopRun {
   double render_ms = 0.0;
 };
 
-LoopRun RunWallStop(bool render, int repeats) {
+LoopRun RunWallStop(bool render, int repeats,
+                    render::RenderQuality quality = render::RenderQuality::kFast) {
   const scenario::ScenarioSpec spec = scenario::LoadScenario(kRoot + "/scenarios/wall_stop.yaml");
   stack::StackConfig config;
   config.robot = kinematics::RobotModel::FromUrdfFile(spec.robot);
@@ -338,7 +341,7 @@ LoopRun RunWallStop(bool render, int repeats) {
     std::unique_ptr<Render25> r;
     std::vector<scenario::LoopObserver*> observers;
     if (render) {
-      r = std::make_unique<Render25>(*twin);
+      r = std::make_unique<Render25>(*twin, quality);
       observers.push_back(r.get());
     }
     const TimeNs end = SecondsToNs(trace.duration_s);
@@ -352,22 +355,61 @@ LoopRun RunWallStop(bool render, int repeats) {
   return out;
 }
 
-// the twin alone: the same model and axis drives holding the start pose, the same
-// number of physics steps, no control stack and no monitors
-double RawMujocoSeconds(long steps) {
-  auto twin = backend::SimBackend::Load(kRoot + "/models/lab_cell.xml");
-  Vector6d q;
-  q << 0, 0, 0, 0, M_PI / 2, 0;
-  twin->Reset(q);
-  const auto t0 = Clock::now();
-  for (long i = 0; i < steps; ++i) twin->Step();
-  return Seconds(Clock::now() - t0);
+// every command the stack sent in one closed-loop run (untimed)
+class CommandLog final : public scenario::LoopObserver {
+ public:
+  void OnCycle(TimeNs, const stack::StepResult& s, const backend::SimBackend&) override {
+    commands.push_back(s.command);
+  }
+  std::vector<JointCommand> commands;
+};
+
+// The twin alone: the same model and axis drives fed the very commands the stack
+// sent in the closed loop (so the physics, contacts and all, is the same), the
+// same number of physics steps, no stack, no hand source, no observers. Returns
+// seconds per run.
+double RawMujocoSeconds(int repeats) {
+  const scenario::ScenarioSpec spec = scenario::LoadScenario(kRoot + "/scenarios/wall_stop.yaml");
+  stack::StackConfig config;
+  config.robot = kinematics::RobotModel::FromUrdfFile(spec.robot);
+  config.safety = safety::LoadSafetyConfig(spec.safety);
+  config.teleop.speed = teleop::SpeedOption::kFast;
+  const hand::Trace trace = hand::LoadTraceFile(spec.trace);
+  const TimeNs end = SecondsToNs(trace.duration_s);
+  const TimeNs period = SecondsToNs(0.004);
+  CommandLog log;
+  {
+    auto twin = backend::SimBackend::Load(spec.cell);
+    twin->Reset(spec.start_q);
+    stack::ControlStack stack;
+    stack.Configure(config);
+    hand::TraceSource source(trace);
+    scenario::RunClosedLoop(stack, source, *twin, scenario::LoopLink{}, end, period, {&log});
+  }
+  double total = 0.0;
+  for (int k = 0; k < repeats; ++k) {
+    auto twin = backend::SimBackend::Load(spec.cell);
+    twin->Reset(spec.start_q);
+    const TimeNs dt = twin->timestep();
+    const auto t0 = Clock::now();
+    std::size_t next = 0;
+    for (TimeNs t = 0; t <= end; t += dt) {
+      if (t % period == 0 && next < log.commands.size()) twin->WriteCommand(log.commands[next++]);
+      if (t == end) break;
+      twin->Step();
+    }
+    total += Seconds(Clock::now() - t0);
+  }
+  return total / repeats;
 }
 
 void BenchThroughput(Figures* f) {
   const LoopRun closed = RunWallStop(false, 5);
-  const double raw = RawMujocoSeconds(closed.steps);
+  const double raw = RawMujocoSeconds(5) * 5;  // the same five runs' worth of stepping
   const LoopRun rendered = RunWallStop(true, 1);
+  // the still frames' quality (shadows, reflections, multisampling), for comparison
+  const LoopRun stills = RunWallStop(true, 1, render::RenderQuality::kQuality);
+  f->Set("render_quality_ms_per_frame", stills.render_ms);
   f->Set("rtf_no_render", closed.sim_s / closed.wall_s);
   f->Set("rtf_render", rendered.sim_s / rendered.wall_s);
   f->Set("rtf_raw_mujoco", closed.sim_s / raw);
