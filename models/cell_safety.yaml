@@ -35,7 +35,11 @@ singularity:
 # checks them against the MJCF geoms); the spheres below keep wall_stop_m + box
 # clearance away from them. Spheres: points of the robot (link 0 = base, 1..6 =
 # link_1..link_6 frames, all aligned with the base at q = 0; in link_6's frame x
-# points out of the flange, tool z = link_6 x, tool y = link_6 y).
+# points out of the flange, tool z = link_6 x, tool y = link_6 y). A sphere rigid
+# with the tool (on link 6, or on joint 6's axis like the wrist centre) is kept out
+# by a TCP translation along the zone normal, so the tool's orientation and the
+# motion along a wall stay as asked; the others by the least change of the joint
+# velocity.
 zones:
   enabled: true
   box_clearance_m: 0.010

@@ -32,6 +32,12 @@ constexpr double kCapApproach = 0.5;
 // the drives' standstill tracking error (~1e-5 rad) must not leave the joint
 // resting on the band's edge, i.e. numerically inside it.
 constexpr double kBandStopMargin = 0.5 * M_PI / 180.0;
+// A tool sphere's constraint is met by a TCP translation only while a unit
+// translation along the normal still moves the sphere at least this much outward
+// (1 away from singularities; the damping shrinks it near one).
+constexpr double kMinTranslationGain = 0.2;
+// m: a point this close to a joint's axis turns with it but does not move
+constexpr double kOnAxisTolerance = 1e-9;
 
 bool AllFinite(const Vector6d& v) noexcept { return v.allFinite(); }
 
@@ -88,6 +94,24 @@ void SafetyFilter::Configure(const kinematics::RobotModel& model, const SafetyCo
   for (const CrossingJoint& c : config.crossings)
     if (c.speed > joint_speed_limit_[c.joint])
       throw std::invalid_argument("singularity crossing speed exceeds the joint's speed limit");
+  // spheres rigid with the tool: on link 6, or on every later joint's axis (the
+  // wrist centre on link 5), checked at q = 0 (rotating a joint moves the later
+  // axes and a point on its own axis alike, so the relation holds at every q)
+  kinematics::ChainFrames home;
+  kinematics::ComputeFrames(model_, Vector6d::Zero(), &home);
+  sphere_tool_.fill(false);
+  for (std::size_t k = 0; k < config_.spheres.size(); ++k) {
+    const ZoneSphere& s = config_.spheres[k];
+    if (s.link < 0) continue;
+    const Vector3d p = home.joint[s.link] * s.center;
+    bool rigid = true;
+    for (int j = s.link + 1; j < kNumJoints; ++j) {
+      const Vector3d axis = home.joint[j].linear() * model_.joints()[j].axis;
+      const Vector3d off = p - home.joint[j].translation();
+      if (off.cross(axis).norm() > kOnAxisTolerance) rigid = false;
+    }
+    sphere_tool_[k] = rigid;
+  }
   configured_ = true;
   RobotState zero;
   zero.position = Vector6d::Zero();
@@ -171,8 +195,13 @@ void SafetyFilter::Filter(const MotionRequest& request, double softener, TimeNs 
       twist << v, w;
       qd = kinematics::DampedLeastSquares(jac, twist, lambda);
       Cross(jac, twist, lambda, &qd, status);
-      // zones and self-collision: the least change of qd that satisfies each, so
-      // motion along a wall or past a link stays free
+      // zones and self-collision, so that motion along a wall or past a link stays
+      // free: a sphere rigid with the tool gives up its approach by a TCP
+      // translation along the zone normal (the tool's orientation and the
+      // tangential motion are what was asked for), any other point by the least
+      // change of qd (the translation columns only once a tool sphere needs them)
+      Eigen::Matrix<double, 6, 3> shift = Eigen::Matrix<double, 6, 3>::Zero();
+      bool have_shift = false;
       for (int pass = 0; pass < 3; ++pass) {
         for (int i = 0; i < n; ++i) {
           const JointConstraint& c = constraints_[i];
@@ -180,7 +209,11 @@ void SafetyFilter::Filter(const MotionRequest& request, double softener, TimeNs 
           if (gg < 1e-12) continue;
           const double deficit = -c.allowed - c.g.dot(qd);
           if (deficit <= 0.0) continue;
-          qd += c.g * (deficit / gg);
+          if (constraint_tool_[i] && !have_shift) {
+            shift = TranslationColumns(jac, lambda);
+            have_shift = true;
+          }
+          qd += CorrectionDirection(shift, i) * deficit;
           status->Raise(constraint_self_[i] ? SafetyCode::kScaledForCollision
                                             : SafetyCode::kScaledForWall);
         }
@@ -290,11 +323,49 @@ void SafetyFilter::Cross(const Matrix6d& jac, const Vector6d& twist, double lamb
   status->Raise(SafetyCode::kCrossingSingularity);
 }
 
-void SafetyFilter::AddConstraint(const Vector6d& g, double allowed, bool self) noexcept {
+Eigen::Matrix<double, 6, 3> SafetyFilter::TranslationColumns(const Matrix6d& jac,
+                                                              double lambda) const noexcept {
+  // a joint inside its singular band keeps the crossing speed: it takes no part
+  Matrix6d free = jac;
+  for (int k = 0; k < kNumJoints; ++k)
+    if (cross_dir_[k] != 0) free.col(k).setZero();
+  // damped like the DLS stage, never less than the crossing stage's damping when
+  // a column is gone (the rest of the arm may then be singular)
+  const bool crossing = free != jac;
+  const double damping = crossing ? std::max(lambda, config_.singularity_lambda) : lambda;
+  Eigen::Matrix<double, 6, 3> cols;
+  for (int a = 0; a < 3; ++a) {
+    Vector6d twist = Vector6d::Zero();
+    twist[a] = 1.0;
+    cols.col(a) = kinematics::DampedLeastSquares(free, twist, damping);
+  }
+  return cols;
+}
+
+Vector6d SafetyFilter::CorrectionDirection(const Eigen::Matrix<double, 6, 3>& shift,
+                                           int i) const noexcept {
+  const JointConstraint& c = constraints_[i];
+  // a tool sphere: the joint velocity of a unit TCP translation along the normal,
+  // scaled so that one unit of it removes one unit of approach (g.u = 1 away from
+  // singularities, where the damped translation still moves the sphere outward)
+  if (constraint_tool_[i]) {
+    const Vector6d u = shift * constraint_normal_[i];
+    const double gu = c.g.dot(u);
+    if (gu > kMinTranslationGain) return u / gu;
+  }
+  // anything else, or a tool sphere the damped translation barely moves: the least
+  // change of qd
+  return c.g / c.g.squaredNorm();
+}
+
+void SafetyFilter::AddConstraint(const Vector6d& g, double allowed, bool self, bool tool,
+                                 const Vector3d& normal) noexcept {
   if (num_constraints_ >= kMaxConstraints) return;
   constraints_[num_constraints_].g = g;
   constraints_[num_constraints_].allowed = allowed;
   constraint_self_[num_constraints_] = self;
+  constraint_tool_[num_constraints_] = tool;
+  constraint_normal_[num_constraints_] = normal;
   ++num_constraints_;
 }
 
@@ -307,7 +378,8 @@ int SafetyFilter::BuildConstraints() noexcept {
   };
   // clearances are measured even with a stage off (tests and overlays see them)
   {
-    for (const ZoneSphere& s : config_.spheres) {
+    for (std::size_t k = 0; k < config_.spheres.size(); ++k) {
+      const ZoneSphere& s = config_.spheres[k];
       const Vector3d p = frame(s.link) * s.center;
       // the sphere's Jacobian only once a zone is near enough to need it
       Eigen::Matrix<double, 3, 6> jp;
@@ -321,7 +393,7 @@ int SafetyFilter::BuildConstraints() noexcept {
         }
         const double allowed = RampedApproachSpeed(d, config_.wall_stop, config_.wall_margin,
                                                    config_.cartesian_speed, period_s_);
-        AddConstraint(jp.transpose() * normal, allowed, false);
+        AddConstraint(jp.transpose() * normal, allowed, false, sphere_tool_[k], normal);
       };
       for (const Wall& w : config_.walls) add(WallDistance(w, p) - s.radius, w.normal);
       for (const KeepOutBox& b : config_.boxes) {
@@ -351,7 +423,7 @@ int SafetyFilter::BuildConstraints() noexcept {
         const Eigen::Matrix<double, 3, 6> jb = kinematics::PointJacobian(model_, frames_, b.link, pb);
         const double allowed = RampedApproachSpeed(d, config_.self_stop, config_.self_margin,
                                                    config_.self_speed, period_s_);
-        AddConstraint((ja - jb).transpose() * normal, allowed, true);
+        AddConstraint((ja - jb).transpose() * normal, allowed, true, false, normal);
       }
     }
   }

@@ -5,7 +5,10 @@
 //   prediction) -> damped least squares IK (damping grows near a singularity) ->
 //   singularity crossing (joints 3 and 5 never rest in their singular band) ->
 //   zones (robot spheres vs walls and keep-out boxes) and self-collision (capsules
-//   of non-adjacent links), projected so that sliding stays free -> joint position
+//   of non-adjacent links), so that sliding stays free: a sphere rigid with the
+//   tool gives up its approach by a TCP translation along the zone normal (tool
+//   orientation and tangential motion kept), any other point by the least change
+//   of the joint velocity -> joint position
 //   limits -> common joint speed scale -> acceleration bound -> final re-check of
 //   the Cartesian cap (approached, never stepped onto), walls, zones and
 //   self-collision by one common factor (safety wins over smoothness) ->
@@ -62,6 +65,9 @@ class SafetyFilter {
   // returns how many.
   int BuildConstraints() noexcept;
   const JointConstraint* constraints() const { return constraints_.data(); }
+  // Whether zone sphere k (config order) is rigid with the tool, so that its zone
+  // constraints are met by a TCP translation rather than a joint-space projection.
+  bool sphere_rigid_with_tool(int k) const { return sphere_tool_[static_cast<std::size_t>(k)]; }
  private:
   // Joint-space stages shared by twist and joint requests.
   void LimitJoints(Vector6d* qd, StepStatus* status) const noexcept;
@@ -69,7 +75,13 @@ class SafetyFilter {
   void RecheckCartesian(const Matrix6d& jac, Vector6d* qd, StepStatus* status) const noexcept;
   void Cross(const Matrix6d& jac, const Vector6d& twist, double lambda, Vector6d* qd,
              StepStatus* status) noexcept;
-  void AddConstraint(const Vector6d& g, double allowed, bool self) noexcept;
+  void AddConstraint(const Vector6d& g, double allowed, bool self, bool tool,
+                     const Vector3d& normal) noexcept;
+  // Joint velocities of unit TCP translations along base x, y, z with the tool's
+  // orientation kept (damped least squares; joints crossing a singular band held).
+  Eigen::Matrix<double, 6, 3> TranslationColumns(const Matrix6d& jac, double lambda) const noexcept;
+  // The change of qd that removes one unit (m/s) of constraint i's approach.
+  Vector6d CorrectionDirection(const Eigen::Matrix<double, 6, 3>& shift, int i) const noexcept;
 
   kinematics::RobotModel model_;
   SafetyConfig config_;
@@ -84,6 +96,9 @@ class SafetyFilter {
       static_cast<int>(kMaxSpheres * kMaxZones + kMaxCapsules * kMaxCapsules / 2);
   std::array<JointConstraint, kMaxConstraints> constraints_{};
   std::array<bool, kMaxConstraints> constraint_self_{};
+  std::array<bool, kMaxConstraints> constraint_tool_{};     // a sphere rigid with the tool
+  std::array<Vector3d, kMaxConstraints> constraint_normal_{};  // the zone normal (unit)
+  std::array<bool, kMaxSpheres> sphere_tool_{};            // per sphere, from Configure
   int num_constraints_ = 0;
   std::array<int, kNumJoints> cross_dir_{};   // direction of a crossing under way (0: none)
   std::array<bool, kNumJoints> blocked_{};    // turnaround: the band acts as a limit

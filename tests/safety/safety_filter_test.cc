@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -292,6 +293,96 @@ TEST(SafetyFilter, WallHaltsApproachAndLetsTheTcpSlide) {
   EXPECT_NEAR(v.z(), -0.005, 1e-4);
   EXPECT_NEAR(v.x(), 0.1, 2e-3);   // sliding along the wall stays free
   EXPECT_TRUE(st.Has(SafetyCode::kScaledForWall));
+}
+
+// one zone sphere of the cell by name, every other sphere, wall and box removed
+SafetyConfig OneSphere(const std::string& name) {
+  SafetyConfig c = Unsmoothed();
+  c.self_collision_enabled = false;
+  c.walls.clear();
+  c.boxes.clear();
+  std::vector<ZoneSphere> kept;
+  for (const ZoneSphere& s : c.spheres)
+    if (s.name == name) kept.push_back(s);
+  c.spheres = kept;
+  return c;
+}
+
+TEST(SafetyFilter, SpheresRigidWithTheToolAreTheLinkSixOnesAndTheWristCentre) {
+  SafetyConfig c = Cell();
+  // a point of link 5 off joint 6's axis turns with joint 6's axis, not with the tool
+  ZoneSphere off_axis;
+  off_axis.name = "off_axis";
+  off_axis.link = 4;
+  off_axis.center = Vector3d(0.0, 0.05, 0.0);
+  c.spheres.push_back(off_axis);
+  SafetyFilter f;
+  f.Configure(Robot(), c, kPeriod);
+  for (std::size_t k = 0; k < c.spheres.size(); ++k) {
+    const std::string& n = c.spheres[k].name;
+    const bool expected = n != "forearm" && n != "elbow" && n != "off_axis";
+    EXPECT_EQ(f.sphere_rigid_with_tool(static_cast<int>(k)), expected) << n;
+  }
+}
+
+TEST(SafetyFilter, ToolSphereAtAWallStopsByTranslationKeepingTheToolOrientation) {
+  // tool level (the safety_wall_ceiling pose); only the gripper housing (r 80 mm)
+  // and a ceiling 12 mm above it: 10 mm of room past the 2 mm stop, so the ramp
+  // allows 0.25 * 0.010 / 0.050 = 50 mm/s toward the wall
+  const kinematics::RobotModel robot = Robot();
+  const Vector6d q = Deg(0, -20, -5, 0, 25, 0);
+  SafetyConfig c = OneSphere("gripper_housing");
+  ASSERT_EQ(c.spheres.size(), 1u);
+  kinematics::ChainFrames frames;
+  kinematics::ComputeFrames(robot, q, &frames);
+  const Vector3d housing = frames.joint[5] * c.spheres[0].center;
+  Wall ceiling;
+  ceiling.name = "ceiling";
+  ceiling.point = Vector3d(0.0, 0.0, housing.z() + 0.080 + 0.012);
+  ceiling.normal = Vector3d(0.0, 0.0, -1.0);
+  c.walls.push_back(ceiling);
+  Fixture f(c, q);
+  // 100 mm/s along the wall, 100 mm/s into it (under the first cycle's 125 mm/s
+  // cap approach once the approach is cut to 50 mm/s)
+  const StepStatus st = f.Step(Twist(0.1, 0.0, 0.1));
+  const Matrix6d j = kinematics::TcpJacobian(robot, f.cmd.position);
+  const Vector6d twist = j * f.cmd.velocity;
+  EXPECT_NEAR(twist[0], 0.1, 1e-9);    // sliding along the wall stays free
+  EXPECT_NEAR(twist[1], 0.0, 1e-9);
+  EXPECT_NEAR(twist[2], 0.05, 1e-9);   // only the approach beyond the ramp is removed
+  EXPECT_NEAR(twist.tail<3>().norm(), 0.0, 1e-9);  // the tool does not turn
+  EXPECT_TRUE(st.Has(SafetyCode::kScaledForWall));
+}
+
+TEST(SafetyFilter, UpperArmSphereKeepsTheLeastChangeOfTheJointVelocity) {
+  // the elbow sphere (r 70 mm) under a keep-out box: 4 mm of clearance past the
+  // 10 mm box clearance, so 2 mm of room past the stop and 0.25 * 0.002 / 0.050 =
+  // 10 mm/s of approach allowed; the projection along g = Jp^T n is kept for it
+  const kinematics::RobotModel robot = Robot();
+  const Vector6d q = Deg(0, -20, -5, 0, 25, 0);
+  SafetyConfig c = OneSphere("elbow");
+  ASSERT_EQ(c.spheres.size(), 1u);
+  kinematics::ChainFrames frames;
+  kinematics::ComputeFrames(robot, q, &frames);
+  const Vector3d elbow = frames.joint[2] * c.spheres[0].center;
+  KeepOutBox lid;
+  lid.name = "lid";
+  lid.min = elbow + Vector3d(-0.05, -0.05, 0.070 + 0.010 + 0.004);
+  lid.max = elbow + Vector3d(0.05, 0.05, 0.2);
+  c.boxes.push_back(lid);
+  Fixture f(c, q);
+  const MotionRequest up = Twist(0.0, 0.0, 0.1);
+  f.Step(up);
+  // what the stage must have done, from the DLS solution and the constraint
+  const Matrix6d j = kinematics::TcpJacobian(robot, q);
+  const Vector6d qd0 = kinematics::DampedLeastSquares(j, up.twist, 0.0);
+  const Vector6d g =
+      kinematics::PointJacobian(robot, frames, 2, elbow).transpose() * Vector3d(0, 0, -1);
+  const double deficit = -0.010 - g.dot(qd0);
+  ASSERT_GT(deficit, 0.0);  // the request does push the elbow up too fast
+  const Vector6d expected = qd0 + g * (deficit / g.squaredNorm());
+  for (int i = 0; i < kNumJoints; ++i) EXPECT_NEAR(f.cmd.velocity[i], expected[i], 1e-9) << i;
+  EXPECT_NEAR(g.dot(f.cmd.velocity), -0.010, 1e-9);
 }
 
 TEST(SafetyFilter, ZoneSpheresKeepTheirClearanceWhileJogging) {
