@@ -1,15 +1,13 @@
 # full-speed linear jog into the left wall (tool down: the wrist sphere stops first); every robot point stops before it
-# Rest distance, from the geometry: at rest the leading robot point is the wrist
-# sphere (models/cell_safety.yaml: radius 60 mm at the wrist centre), which the zone
-# ramp stops 2 mm (wall_stop_m) from the wall, so the wrist centre rests 62 mm from
-# it; 3 mm more cover the ramp's tail (approach speed 5 s^-1 x room across the 50 mm
-# margin: the last millimetres close exponentially). The TCP itself rests farther
-# (112-127 mm) because the tool leans away from the wall as the wrist stops: the
-# TCP lies 225 mm beyond the wrist centre on the tool axis. That lean is the zone
-# projection rotating the tool, which linear/imitation mode did not ask for (see
-# scenarios/pending/README.md); if that is fixed the gripper housing (r 80 mm, on
-# the tool axis 105 mm past the wrist centre) may lead instead, and this bound must
-# be re-derived (wrist centre <= 2 + 80 mm then).
+# Rest distance, from the geometry: the zone stage keeps the tool's orientation (a
+# sphere rigid with the tool gives up its approach by a TCP translation along the
+# wall normal), so the tool stays parallel to the wall as at the start, and the
+# leading robot point is the gripper housing (models/cell_safety.yaml: radius 80 mm,
+# on the tool axis 105 mm past the wrist centre, hence exactly as far from the wall
+# as the wrist centre; the wrist sphere, radius 60 mm, trails it by 20 mm). The zone
+# ramp stops the housing 2 mm (wall_stop_m) from the wall, so the wrist centre
+# rests 2 + 80 = 82 mm from it; 3 mm more cover the ramp's tail (approach speed
+# 5 s^-1 x room across the 50 mm margin: the last millimetres close exponentially).
 version: 1
 description: "full-speed linear jog into the left wall (tool down: the wrist sphere stops first); every robot point stops before it"
 trace: traces/safety_wall_left.yaml
@@ -17,7 +15,7 @@ start_pose_deg: [60, 0, 30, 0, 60, 0]
 mode: linear
 options: {speed: fast, sphere_modulation: true}
 expect:
-  - wall_stop: {wall: left, point: wrist_centre, max_penetration_mm: 0, rest_within_mm: 65}
+  - wall_stop: {wall: left, point: wrist_centre, max_penetration_mm: 0, rest_within_mm: 85}
   - zone_clearance: {max_penetration_mm: 0}
   - no_contact: {}
   - no_self_contact: {}
