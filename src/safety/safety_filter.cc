@@ -13,6 +13,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // constraints whose clearance exceeds this are left out of the cycle (m)
 constexpr double kFarAway = 0.30;
+// standstill: joint speeds under 1e-4 rad/s (issue 5's definition)
+constexpr double kStandstillRadps = 1e-4;
 // a crossing reversed within this many cycles means the motion turns at the
 // singularity (the reach boundary): the band then acts as a limit
 constexpr long kTurnaroundCycles = 125;
@@ -62,10 +64,13 @@ void LimitJointPositions(const Vector6d& q_ref, const kinematics::RobotModel& mo
     const double v = (*qd)[i];
     if (v == 0.0) continue;
     const double room = v > 0.0 ? model.upper()[i] - q_ref[i] : q_ref[i] - model.lower()[i];
-    const double allowed =
+    double allowed =
         std::min(AllowedJointApproach(room, config.joint_stop, config.joint_margin,
                                       speed_limit[i], dt),
                  BrakingSpeed(room - config.joint_stop, config.joint_accel, dt));
+    // the braking ramp only tends to zero at the stop: below standstill speed the
+    // joint has arrived, and says so (halt, not scaled)
+    if (allowed < kStandstillRadps) allowed = 0.0;
     if (std::abs(v) > allowed) {
       (*qd)[i] = std::copysign(allowed, v);
       status->Raise(allowed == 0.0 ? SafetyCode::kHaltJointLimit

@@ -140,6 +140,19 @@ TEST(SafetyFilter, JointLimitAllowsOnlyReleasingMotion) {
   EXPECT_TRUE(st.Has(SafetyCode::kScaledForJointLimit));
 }
 
+// the braking ramp only tends to zero at the stop: a joint a hair (1e-12 rad) short
+// of it has arrived — allowed below standstill (1e-4 rad/s) is a halt, not a scaling
+TEST(SafetyFilter, JointArrivedAtItsStopHaltsInsteadOfCreeping) {
+  const kinematics::RobotModel robot = Robot();
+  Vector6d q = Deg(30, 0, 0, 0, 60, 0);
+  q[0] = robot.upper()[0] - 0.01 - 1e-12;  // joint_stop 0.01 rad, 1e-12 rad of room left
+  Fixture f(JointStagesOnly(), q);
+  const StepStatus st = f.Step(JointJog(0, 0.5));
+  EXPECT_EQ(f.cmd.velocity[0], 0.0);
+  EXPECT_TRUE(st.Has(SafetyCode::kHaltJointLimit));
+  EXPECT_FALSE(st.Has(SafetyCode::kScaledForJointLimit));
+}
+
 TEST(SafetyFilter, NonFiniteInputHoldsWithAStatus) {
   Fixture f(Unsmoothed(), Deg(0, 0, 0, 0, 90, 0));
   f.Step(JointJog(0, 0.3));
