@@ -7,6 +7,7 @@
 
 #include "config/yaml_reader.h"
 #include "core/errors.h"
+#include "scenario/monitor_util.h"
 #include "scenario/monitors_motion.h"
 #include "scenario/monitors_safety.h"
 #include "scenario/monitors_teach.h"
@@ -16,40 +17,15 @@ namespace {
 
 using config::YamlFields;
 using config::YamlReader;
+using monitor_util::Fmt;
+using monitor_util::Params;
+using monitor_util::kRadToDeg;
+using monitor_util::RequireSite;
+using monitor_util::SitePos;
+using monitor_util::SiteLinearVelocity;
+using monitor_util::kRestSpeed;
 
-constexpr double kRadToDeg = 180.0 / M_PI;
-constexpr double kRestSpeed = 1e-3;  // m/s: "at rest" for a point
 constexpr double kRestJointSpeed = 1e-3;  // rad/s
-
-int RequireSite(const mjModel* m, const std::string& name, const std::string& file, int line) {
-  const int id = mj_name2id(m, mjOBJ_SITE, name.c_str());
-  if (id < 0) throw InputError(file, line, "the cell has no site '" + name + "'");
-  return id;
-}
-
-Vector3d SitePos(const mjData* d, int site) {
-  return {d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]};
-}
-
-Vector3d SiteLinearVelocity(const mjModel* m, const mjData* d, int site) {
-  mjtNum v[6];
-  mj_objectVelocity(m, d, mjOBJ_SITE, site, v, 0);
-  return {v[3], v[4], v[5]};
-}
-
-std::string Fmt(double v, int prec = 3) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(prec);
-  s << v;
-  return s.str();
-}
-
-// the mapping of an expectation's parameters (null = empty)
-YamlFields Params(const YamlReader& r, const ExpectationSpec& e,
-                  std::initializer_list<std::string_view> allowed) {
-  return YamlFields(r, e.params, e.kind, allowed, {}, e.line);
-}
 
 class WallStop final : public Monitor {
  public:
@@ -397,7 +373,6 @@ class PhysicsOk final : public Monitor {
  private:
   bool finite_ = true;
 };
-
 
 template <class M>
 void Validate(const ExpectationSpec& e, const std::string& file) {

@@ -10,6 +10,7 @@
 
 #include "config/yaml_reader.h"
 #include "core/errors.h"
+#include "scenario/monitor_util.h"
 #include "teleop/menu.h"
 
 namespace handjog::scenario {
@@ -17,23 +18,14 @@ namespace {
 
 using config::YamlFields;
 using config::YamlReader;
+using monitor_util::Fmt;
+using monitor_util::Params;
+using monitor_util::kRadToDeg;
+using monitor_util::RequireSite;
+using monitor_util::SitePos;
+using monitor_util::kRestSpeed;
 
-constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kRestSpeed = 1e-3;  // m/s
-
-std::string Fmt(double v, int prec = 3) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(prec);
-  s << v;
-  return s.str();
-}
-
-YamlFields Params(const YamlReader& r, const ExpectationSpec& e,
-                  std::initializer_list<std::string_view> allowed) {
-  return YamlFields(r, e.params, e.kind, allowed, {}, e.line);
-}
 
 // a time window [from, to] in simulated seconds
 struct Window {
@@ -59,16 +51,6 @@ Window ReadWindow(const YamlReader& r, const YamlFields& f, const char* from_key
   }
   if (w.to < w.from) r.Fail(f.Require(to_key), std::string(to_key) + " is before " + from_key);
   return w;
-}
-
-int RequireSite(const mjModel* m, const std::string& name, const std::string& file, int line) {
-  const int id = mj_name2id(m, mjOBJ_SITE, name.c_str());
-  if (id < 0) throw InputError(file, line, "the cell has no site '" + name + "'");
-  return id;
-}
-
-Vector3d SitePos(const mjData* d, int site) {
-  return {d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]};
 }
 
 Matrix3d SiteRot(const mjData* d, int site) {

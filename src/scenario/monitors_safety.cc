@@ -7,6 +7,7 @@
 
 #include "config/yaml_reader.h"
 #include "core/errors.h"
+#include "scenario/monitor_util.h"
 #include "kinematics/robot_model.h"
 #include "scenario/scenario_spec.h"
 
@@ -15,21 +16,9 @@ namespace {
 
 using config::YamlFields;
 using config::YamlReader;
-
-constexpr double kRadToDeg = 180.0 / M_PI;
-
-std::string Fmt(double v, int prec = 3) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(prec);
-  s << v;
-  return s.str();
-}
-
-YamlFields Params(const YamlReader& r, const ExpectationSpec& e,
-                  std::initializer_list<std::string_view> allowed) {
-  return YamlFields(r, e.params, e.kind, allowed, {}, e.line);
-}
+using monitor_util::Fmt;
+using monitor_util::Params;
+using monitor_util::kRadToDeg;
 
 Vector3d Vec(const mjtNum* p) { return {p[0], p[1], p[2]}; }
 
