@@ -99,24 +99,29 @@ SafetyConfig ParseSafetyConfig(const std::string& yaml, const std::string& origi
     Optional(r, f, "box_clearance_m", 0.0, 0.5, &c.box_clearance);
     if (const YAML::Node* bs = f.Find("boxes")) {
       for (const YAML::Node& b : List(r, *bs, "boxes")) {
-        const YamlFields bf(r, b, "a keep-out box", {"name", "min", "max"});
+        const YamlFields bf(r, b, "a keep-out box", {"name", "min", "max", "graspable"});
         KeepOutBox box;
         box.name = UniqueName(r, bf, &names);
         box.min = r.Vec3(bf.Require("min"), "min");
         box.max = r.Vec3(bf.Require("max"), "max");
         if (!(box.min.array() < box.max.array()).all())
           r.Fail(bf.Require("max"), "keep-out box '" + box.name + "': max must exceed min on every axis");
+        if (const YAML::Node* g = bf.Find("graspable")) box.graspable = r.Bool(*g, "graspable");
         c.boxes.push_back(box);
       }
     }
     if (const YAML::Node* ss = f.Find("spheres")) {
       for (const YAML::Node& n : List(r, *ss, "spheres")) {
-        const YamlFields sf(r, n, "a zone sphere", {"name", "link", "center", "radius_m"});
+        const YamlFields sf(r, n, "a zone sphere", {"name", "link", "center", "radius_m", "grip"});
         ZoneSphere sp;
         sp.name = UniqueName(r, sf, &names);
         sp.link = r.Integer(sf.Require("link"), "link", 0, kNumJoints) - 1;
         sp.center = r.Vec3(sf.Require("center"), "center");
         sp.radius = r.InRange(sf.Require("radius_m"), "radius_m", 0.0, 0.5);
+        if (const YAML::Node* g = sf.Find("grip")) {
+          const std::string role = r.OneOf(*g, "grip", {"between", "finger"});
+          sp.grip = role == "between" ? GripRole::kBetween : GripRole::kFinger;
+        }
         c.spheres.push_back(sp);
       }
     }

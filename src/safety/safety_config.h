@@ -26,7 +26,21 @@ struct KeepOutBox {
   std::string name;
   Vector3d min = Vector3d::Zero();
   Vector3d max = Vector3d::Zero();
+  // An object to be gripped (the cube), not furniture: the open gripper may enclose
+  // it. Spheres with a grip role (ZoneSphere::grip) treat it as below; every other
+  // sphere keeps out of it like from any obstacle. The filter knows the object at
+  // this box, where the cell file puts it: it has no perception of where the object
+  // is after it was carried away.
+  bool graspable = false;
 };
+
+// What a zone sphere is to the gripper, for graspable boxes only:
+//   kBetween: the space between the fingers (the TCP, the closed fingertips). Exempt
+//     from a graspable box while the gripper is commanded open, and while it holds
+//     the object (it closed with the sphere inside the box's zone), until it opens.
+//   kFinger: a finger of the open gripper. Keeps out of a graspable box, by the
+//     wall stop only (not box_clearance): the fingers pass right beside the object.
+enum class GripRole { kNone, kBetween, kFinger };
 
 // A sphere of the robot that must stay out of every zone: centre fixed in the frame
 // of link `link` (0..5 = the frame after joint link+1, as kinematics::ChainFrames).
@@ -35,6 +49,7 @@ struct ZoneSphere {
   int link = 5;
   Vector3d center = Vector3d::Zero();  // m, link frame
   double radius = 0.0;                 // m
+  GripRole grip = GripRole::kNone;
 };
 
 // A capsule of the robot's self-collision model: segment a-b in link `link`'s frame
@@ -80,6 +95,26 @@ struct SafetyConfig {
   double singularity_sigma = 0.04;  // DLS damping starts below this smallest singular value
   double singularity_lambda = 0.05; // DLS damping at a singularity
 };
+
+// The grip rules of GripRole: whether sphere s is exempt from box b (the gripper
+// commanded open, or closed holding the object of b), and the clearance beyond its
+// radius it keeps from b otherwise.
+inline bool ExemptFromBox(const ZoneSphere& s, const KeepOutBox& b, bool gripper_open,
+                          bool holding) noexcept {
+  return b.graspable && s.grip == GripRole::kBetween && (gripper_open || holding);
+}
+inline double BoxClearanceOf(const ZoneSphere& s, const KeepOutBox& b,
+                             double box_clearance) noexcept {
+  return b.graspable && s.grip == GripRole::kFinger ? 0.0 : box_clearance;
+}
+// The gripper, closing, takes hold of the object of a graspable box when the centre
+// of a kBetween sphere is inside the box (the fingers close on its sides).
+inline bool TakesHold(const ZoneSphere& s, const KeepOutBox& b, const Vector3d& centre) noexcept {
+  return b.graspable && s.grip == GripRole::kBetween &&
+         (centre.array() > b.min.array()).all() && (centre.array() < b.max.array()).all();
+}
+// The gripper reference (0 open .. 1 closed) counts as open below this.
+inline constexpr double kGripperClosedAt = 0.5;
 
 // Loads the YAML config; throws InputError("FILE:LINE: what") on bad content.
 SafetyConfig LoadSafetyConfig(const std::string& path);

@@ -134,6 +134,7 @@ void SafetyFilter::Reset(const RobotState& state) noexcept {
   last_exit_cycle_.fill(0);
   cycle_ = 0;
   kinematics::ComputeFrames(model_, q_ref_, &frames_);
+  UpdateHolding();  // a robot that starts closed around the object holds it
   BuildConstraints();
 }
 
@@ -259,8 +260,10 @@ void SafetyFilter::Filter(const MotionRequest& request, double softener, TimeNs 
 
   // gripper: grab closes, release opens, the reference holds otherwise
   if (finite && request.kind != MotionKind::kHold) {
+    const bool was_open = gripper_ref_ < kGripperClosedAt;
     if (request.gripper == GripperCommand::kGrab) gripper_ref_ = 1.0;
     if (request.gripper == GripperCommand::kRelease) gripper_ref_ = 0.0;
+    if (was_open != (gripper_ref_ < kGripperClosedAt)) UpdateHolding();
   }
 
   command->velocity = qd;
@@ -363,6 +366,17 @@ Vector6d SafetyFilter::CorrectionDirection(const Eigen::Matrix<double, 6, 3>& sh
   return c.g / c.g.squaredNorm();
 }
 
+void SafetyFilter::UpdateHolding() noexcept {
+  holding_.fill(false);
+  if (gripper_ref_ < kGripperClosedAt) return;
+  for (std::size_t b = 0; b < config_.boxes.size(); ++b) {
+    for (const ZoneSphere& s : config_.spheres) {
+      const Vector3d p = (s.link < 0 ? Isometry3d::Identity() : frames_.joint[s.link]) * s.center;
+      if (TakesHold(s, config_.boxes[b], p)) holding_[b] = true;
+    }
+  }
+}
+
 void SafetyFilter::AddConstraint(const Vector6d& g, double allowed, bool self, bool tool,
                                  const Vector3d& normal) noexcept {
   if (num_constraints_ >= kMaxConstraints) return;
@@ -401,9 +415,14 @@ int SafetyFilter::BuildConstraints() noexcept {
         AddConstraint(jp.transpose() * normal, allowed, false, sphere_tool_[k], normal);
       };
       for (const Wall& w : config_.walls) add(WallDistance(w, p) - s.radius, w.normal);
-      for (const KeepOutBox& b : config_.boxes) {
+      // an object to be gripped: the open gripper may enclose it (GripRole)
+      const bool open = gripper_ref_ < kGripperClosedAt;
+      for (std::size_t bi = 0; bi < config_.boxes.size(); ++bi) {
+        const KeepOutBox& b = config_.boxes[bi];
+        if (ExemptFromBox(s, b, open, holding_[bi])) continue;
         Vector3d normal;
-        const double d = BoxDistance(b.min, b.max, p, &normal) - s.radius - config_.box_clearance;
+        const double d = BoxDistance(b.min, b.max, p, &normal) - s.radius -
+                         BoxClearanceOf(s, b, config_.box_clearance);
         add(d, normal);
       }
     }

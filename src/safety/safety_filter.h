@@ -54,6 +54,9 @@ class SafetyFilter {
   // and between self-collision capsules (+inf when there are none).
   double zone_clearance() const { return zone_clearance_; }
   double self_clearance() const { return self_clearance_; }
+  // Whether the gripper holds the object of graspable box b (config order): it
+  // closed with a between-the-fingers sphere inside the box, and has not opened.
+  bool holding(int b) const { return holding_[static_cast<std::size_t>(b)]; }
   // The DLS damping used in the last twist cycle.
   double last_lambda() const { return last_lambda_; }
 
@@ -75,6 +78,8 @@ class SafetyFilter {
   void RecheckCartesian(const Matrix6d& jac, Vector6d* qd, StepStatus* status) const noexcept;
   void Cross(const Matrix6d& jac, const Vector6d& twist, double lambda, Vector6d* qd,
              StepStatus* status) noexcept;
+  // On a change of the gripper reference: which graspable objects it now holds.
+  void UpdateHolding() noexcept;
   void AddConstraint(const Vector6d& g, double allowed, bool self, bool tool,
                      const Vector3d& normal) noexcept;
   // Joint velocities of unit TCP translations along base x, y, z with the tool's
@@ -90,6 +95,7 @@ class SafetyFilter {
   Vector6d q_ref_ = Vector6d::Zero();
   Vector6d qd_prev_ = Vector6d::Zero();   // the last cycle's commanded velocity
   double gripper_ref_ = 0.0;
+  std::array<bool, kMaxZones> holding_{};   // per keep-out box (graspable ones only)
   kinematics::ChainFrames frames_{};
   bool configured_ = false;
   static constexpr int kMaxConstraints =

@@ -63,6 +63,52 @@ TEST(SafetyConfig, ErrorsNameTheLine) {
   EXPECT_NE(ErrorOf("version: 1\nzones: {enabled: maybe}\n").find("x.yaml:2"), std::string::npos);
 }
 
+TEST(SafetyConfig, TheCubeIsGraspableAndTheSpheresCarryGripRoles) {
+  const SafetyConfig c = Cell();
+  for (const KeepOutBox& b : c.boxes) EXPECT_EQ(b.graspable, b.name == "box") << b.name;
+  for (const ZoneSphere& s : c.spheres) {
+    const GripRole want = s.name == "tcp" || s.name == "fingertips_closed" ? GripRole::kBetween
+                          : s.name == "fingertip_left" || s.name == "fingertip_right"
+                              ? GripRole::kFinger
+                              : GripRole::kNone;
+    EXPECT_EQ(s.grip, want) << s.name;
+  }
+  EXPECT_EQ(ErrorOf("version: 1\nzones:\n  spheres:\n"
+                    "    - {name: s, link: 6, center: [0, 0, 0], radius_m: 0.1, grip: palm}\n"),
+            "x.yaml:4: unknown grip 'palm' (expected one of: between, finger)");
+  EXPECT_NE(ErrorOf("version: 1\nzones:\n  boxes:\n"
+                    "    - {name: a, min: [0, 0, 0], max: [1, 1, 1], graspable: often}\n")
+                .find("x.yaml:4"),
+            std::string::npos);
+}
+
+TEST(SafetyConfig, GripRulesExemptOnlyTheSpaceBetweenTheFingers) {
+  KeepOutBox cube{"cube", Vector3d(0, 0, 0), Vector3d(0.05, 0.05, 0.05), true};
+  KeepOutBox table{"table", Vector3d(0, 0, -1), Vector3d(1, 1, 0), false};
+  ZoneSphere between{"b", 5, Vector3d::Zero(), 0.0, GripRole::kBetween};
+  ZoneSphere finger{"f", 5, Vector3d::Zero(), 0.013, GripRole::kFinger};
+  ZoneSphere housing{"h", 5, Vector3d::Zero(), 0.08, GripRole::kNone};
+  // open: the space between the fingers may enter the cube, nothing else
+  EXPECT_TRUE(ExemptFromBox(between, cube, /*gripper_open=*/true, /*holding=*/false));
+  EXPECT_FALSE(ExemptFromBox(finger, cube, true, false));
+  EXPECT_FALSE(ExemptFromBox(housing, cube, true, false));
+  EXPECT_FALSE(ExemptFromBox(between, table, true, false));
+  // closed: only while holding it
+  EXPECT_FALSE(ExemptFromBox(between, cube, false, false));
+  EXPECT_TRUE(ExemptFromBox(between, cube, false, true));
+  EXPECT_FALSE(ExemptFromBox(between, table, false, true));
+  // fingers keep the stop alone from the cube, box_clearance from furniture
+  EXPECT_EQ(BoxClearanceOf(finger, cube, 0.010), 0.0);
+  EXPECT_EQ(BoxClearanceOf(finger, table, 0.010), 0.010);
+  EXPECT_EQ(BoxClearanceOf(housing, cube, 0.010), 0.010);
+  EXPECT_EQ(BoxClearanceOf(between, cube, 0.010), 0.010);
+  // taking hold: the centre strictly inside the cube
+  EXPECT_TRUE(TakesHold(between, cube, Vector3d(0.025, 0.025, 0.049)));
+  EXPECT_FALSE(TakesHold(between, cube, Vector3d(0.025, 0.025, 0.051)));
+  EXPECT_FALSE(TakesHold(finger, cube, Vector3d(0.025, 0.025, 0.025)));
+  EXPECT_FALSE(TakesHold(between, table, Vector3d(0.5, 0.5, -0.5)));
+}
+
 class CellModel : public ::testing::Test {
  protected:
   void SetUp() override {

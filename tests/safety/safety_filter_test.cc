@@ -444,5 +444,75 @@ TEST(SafetyFilter, SelfCollisionOffLetsTheFoldReachTheJointLimit) {
   EXPECT_LT(f.filter.self_clearance(), 0.0);  // the capsules overlap: nothing stopped it
 }
 
+// The grip rules over the cube (models/cell_safety.yaml: box x 0.525..0.575,
+// y +-25 mm, z 0.20..0.25, graspable). Start [0, 15, -15, 0, 90, 0]: tool straight
+// down, TCP over the cube's centre line at 0.475 m; the fingers close along base y.
+struct OverTheCube : Fixture {
+  explicit OverTheCube(double gripper, double joint1_deg = 0.0)
+      : Fixture(Cell(), Deg(joint1_deg, 15, -15, 0, 90, 0)) {
+    RobotState s;
+    s.position = Deg(joint1_deg, 15, -15, 0, 90, 0);
+    s.gripper = gripper;
+    filter.Reset(s);
+  }
+  // 200 mm/s straight down for 6 s: far past every stop
+  void JogDown() {
+    for (int i = 0; i < 1500; ++i) Step(Twist(0.0, 0.0, -0.2));
+  }
+  static constexpr int kCube = 2;   // the cube's index among the config's boxes
+};
+
+TEST(SafetyFilter, ClosedGripperStopsAboveTheCube) {
+  OverTheCube f(1.0);
+  ASSERT_EQ(f.filter.config().boxes[OverTheCube::kCube].name, "box");
+  EXPECT_FALSE(f.filter.holding(OverTheCube::kCube));
+  f.JogDown();
+  // fingertips_closed (r 13 mm, 17.5 mm past the TCP) keeps 10 mm + the 2 mm stop
+  // from the box top at 0.25 m: TCP at 0.25 + 0.012 + 0.013 + 0.0175 = 0.2925 m
+  EXPECT_NEAR(f.filter.tcp_position().z(), 0.2925, 1e-3);
+  EXPECT_FALSE(f.filter.holding(OverTheCube::kCube));
+}
+
+TEST(SafetyFilter, OpenGripperEnclosesTheCubeAndHoldsItOnceClosed) {
+  OverTheCube f(0.0);
+  f.JogDown();
+  // the open fingertip spheres (y +-42 mm, r 13) pass the cube's sides with 4 mm and
+  // stop 2 mm + 13 mm above the table wall (0.22 m): TCP at 0.2525 m
+  EXPECT_NEAR(f.filter.tcp_position().z(), 0.2525, 1e-3);
+  // nothing pushed the tool sideways toward a finger (the damped solve drifts ~20 um)
+  EXPECT_NEAR(f.filter.tcp_position().y(), 0.0, 1e-4);
+  EXPECT_FALSE(f.filter.holding(OverTheCube::kCube));
+  // close: fingertips_closed's centre (z 0.235) is inside the box, so it holds
+  MotionRequest grab;
+  grab.kind = MotionKind::kJointVelocity;
+  grab.gripper = GripperCommand::kGrab;
+  f.Step(grab);
+  EXPECT_TRUE(f.filter.holding(OverTheCube::kCube));
+  // and may lift it: 100 mm up at 200 mm/s, no box stage in the way
+  for (int i = 0; i < 150; ++i) f.Step(Twist(0.0, 0.0, 0.2));
+  EXPECT_GT(f.filter.tcp_position().z(), 0.2525 + 0.1);
+  EXPECT_TRUE(f.filter.holding(OverTheCube::kCube));
+  // opening lets go: the box at the cube's home keeps out a closed gripper again
+  MotionRequest release = grab;
+  release.gripper = GripperCommand::kRelease;
+  f.Step(release);
+  EXPECT_FALSE(f.filter.holding(OverTheCube::kCube));
+  f.Step(grab);   // closed well above the cube: not holding
+  EXPECT_FALSE(f.filter.holding(OverTheCube::kCube));
+  f.JogDown();
+  EXPECT_NEAR(f.filter.tcp_position().z(), 0.2925, 1e-3);
+}
+
+TEST(SafetyFilter, OpenFingerOverTheCubeStopsOnItByTheWallStopAlone) {
+  // joint 1 at 3.17 deg puts the TCP 30 mm to +y (0.543 m x sin 3.17 deg): the right
+  // fingertip (y -42 mm from the TCP) comes down at y -12 mm, over the cube
+  OverTheCube f(0.0, 3.17);
+  ASSERT_NEAR(f.filter.tcp_position().y(), 0.030, 5e-4);
+  f.JogDown();
+  // its sphere (r 13) keeps the 2 mm stop only from the box top (0.25 m): centre at
+  // 0.265 m, TCP 17.5 mm above it at 0.2825 m
+  EXPECT_NEAR(f.filter.tcp_position().z(), 0.2825, 1e-3);
+}
+
 }  // namespace
 }  // namespace handjog::safety
