@@ -238,6 +238,8 @@ std::vector<std::string> ValidateAction(const Action& action, const kinematics::
   const double dt = action.period_s;
   kinematics::ChainFrames f;
   Vector3d prev_tcp = Vector3d::Zero();
+  std::vector<bool> holding(safety.boxes.size(), false);
+  bool was_open = true;
   for (std::size_t k = 0; k < action.samples.size(); ++k) {
     const ActionSample& s = action.samples[k];
     for (int j = 0; j < kNumJoints; ++j) {
@@ -268,8 +270,21 @@ std::vector<std::string> ValidateAction(const Action& action, const kinematics::
         if (dz < 0.0) report(kWall, k, "sphere %s %.1f mm", z.name + " crosses wall " + w.name + " by", -dz * 1e3);
       }
     }
-    for (const safety::KeepOutBox& b : safety.boxes) {
+    // the grip rules of the live filter: an open gripper may enclose an object to be
+    // gripped, and holds it once it closes around it (safety::GripRole)
+    const bool open = s.gripper < safety::kGripperClosedAt;
+    if (k == 0 || open != was_open) {
+      holding.assign(safety.boxes.size(), false);
+      for (std::size_t bi = 0; bi < safety.boxes.size() && !open; ++bi)
+        for (const safety::ZoneSphere& z : safety.spheres)
+          if (safety::TakesHold(z, safety.boxes[bi], (z.link < 0 ? Isometry3d::Identity() : f.joint[z.link]) * z.center))
+            holding[bi] = true;
+    }
+    was_open = open;
+    for (std::size_t bi = 0; bi < safety.boxes.size(); ++bi) {
+      const safety::KeepOutBox& b = safety.boxes[bi];
       for (const safety::ZoneSphere& z : safety.spheres) {
+        if (safety::ExemptFromBox(z, b, open, holding[bi])) continue;
         const Vector3d c = (z.link < 0 ? Isometry3d::Identity() : f.joint[z.link]) * z.center;
         const double dz = BoxDistance(b, c) - z.radius;
         if (dz < 0.0) report(kBox, k, "sphere %s %.1f mm", z.name + " enters keep-out box " + b.name + " by", -dz * 1e3);

@@ -1,5 +1,6 @@
 #include "teach/trajectory.h"
 
+#include <array>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -140,6 +141,61 @@ TEST(Validate, RefusesLimitsSpeedsAndWalls) {
   bool wall = false;
   for (const auto& line : p) wall |= line.find("wall table") != std::string::npos;
   EXPECT_TRUE(wall) << (p.empty() ? "" : p[0]);
+}
+
+// The pose that grasps the cube: tool straight down (as Deg(0, 15, -15, 0, 90, 0)),
+// TCP lowered to 0.2525 m, where the open fingertips stop over the table wall; the
+// fingertips_closed sphere (17.5 mm past the TCP, z 0.235) is then inside the cube.
+Vector6d GraspPose() {
+  Isometry3d pose = kinematics::TcpPose(Robot(), Deg(0, 15, -15, 0, 90, 0));
+  pose.translation().z() = 0.2525;
+  std::array<Vector6d, 8> sol;
+  const int n = kinematics::AnalyticIk(Robot(), pose, &sol);
+  EXPECT_GT(n, 0);
+  Vector6d best = sol[0];
+  for (int i = 1; i < n; ++i)
+    if ((sol[i] - Deg(0, 15, -15, 0, 90, 0)).norm() < (best - Deg(0, 15, -15, 0, 90, 0)).norm())
+      best = sol[i];
+  return best;
+}
+
+bool MentionsTheCube(const std::vector<std::string>& p) {
+  for (const auto& line : p)
+    if (line.find("enters keep-out box box") != std::string::npos) return true;
+  return false;
+}
+
+TEST(Validate, FollowsTheGripRulesOverTheCube) {
+  Action a;
+  a.name = "grasp";
+  a.period_s = 0.004;
+  ActionSample s;
+  s.q = GraspPose();
+  a.samples = {s, s, s};
+  for (std::size_t k = 0; k < a.samples.size(); ++k) a.samples[k].t = 0.004 * k;
+  // open around the cube, then closed on it (holding): no problem
+  a.samples[2].gripper = 1.0;
+  EXPECT_TRUE(ValidateAction(a, Robot(), Cell()).empty());
+  // a closed gripper that does not hold the cube may not reach that pose: closed
+  // at a pose 50 mm up, then down (the 50 mm in one step also breaks the TCP cap)
+  ActionSample up = s;
+  Isometry3d above = kinematics::TcpPose(Robot(), s.q);
+  above.translation().z() += 0.05;
+  std::array<Vector6d, 8> sol;
+  ASSERT_GT(kinematics::AnalyticIk(Robot(), above, &sol), 0);
+  up.q = sol[0];
+  for (const Vector6d& q : sol)
+    if ((q - s.q).norm() < (up.q - s.q).norm()) up.q = q;
+  up.gripper = 1.0;
+  a.samples = {up, up, s};
+  a.samples[2].gripper = 1.0;
+  for (std::size_t k = 0; k < a.samples.size(); ++k) a.samples[k].t = 0.004 * k;
+  EXPECT_TRUE(MentionsTheCube(ValidateAction(a, Robot(), Cell())));
+  // nor may it, opened there and closed again above the cube
+  a.samples = {s, up, up, s};
+  a.samples[1].gripper = a.samples[2].gripper = a.samples[3].gripper = 1.0;
+  for (std::size_t k = 0; k < a.samples.size(); ++k) a.samples[k].t = 0.004 * k;
+  EXPECT_TRUE(MentionsTheCube(ValidateAction(a, Robot(), Cell())));
 }
 
 TEST(Segment, PickAndPlaceGivesItsFiveNaturalPieces) {
