@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "config/yaml_reader.h"
 #include "core/errors.h"
@@ -95,14 +96,24 @@ class NoContact final : public Monitor {
   struct Spec {
     int line = 0;
     std::vector<std::string> geoms;
+    // [robot geom, other geom] pairs whose contact is a grasp, not a collision
+    std::vector<std::pair<std::string, std::string>> allow;
   };
   static Spec Parse(const YamlReader& r, const ExpectationSpec& e) {
-    const YamlFields f = Params(r, e, {"with"});
+    const YamlFields f = Params(r, e, {"with", "allow"});
     Spec s;
     s.line = e.line;
     if (const YAML::Node* w = f.Find("with")) {
       if (!w->IsSequence()) r.Fail(*w, "no_contact 'with' must be a list of geom names");
       for (const auto& g : *w) s.geoms.push_back(r.Name(g, "geom name"));
+    }
+    if (const YAML::Node* a = f.Find("allow")) {
+      if (!a->IsSequence()) r.Fail(*a, "no_contact 'allow' must be a list of [robot geom, geom] pairs");
+      for (const auto& p : *a) {
+        if (!p.IsSequence() || p.size() != 2)
+          r.Fail(p, "no_contact 'allow' entries are [robot geom, geom] pairs, not " + config::Quote(p));
+        s.allow.emplace_back(r.Name(p[0], "robot geom name"), r.Name(p[1], "geom name"));
+      }
     }
     return s;
   }
@@ -117,6 +128,15 @@ class NoContact final : public Monitor {
         watched_[g] = 1;
       }
     }
+    for (const auto& [robot, other] : e.allow) {
+      const int a = mj_name2id(m, mjOBJ_GEOM, robot.c_str());
+      const int b = mj_name2id(m, mjOBJ_GEOM, other.c_str());
+      if (a < 0 || !c.sim.IsRobotGeom(a))
+        throw InputError(c.file, e.line, "no_contact allow: '" + robot + "' is not a robot geom");
+      if (b < 0 || c.sim.IsRobotGeom(b))
+        throw InputError(c.file, e.line, "no_contact allow: '" + other + "' is not a cell geom");
+      allowed_.emplace_back(a, b);
+    }
   }
   void OnPhysicsStep(const backend::SimBackend& sim) override {
     const mjData* d = sim.data();
@@ -125,9 +145,12 @@ class NoContact final : public Monitor {
       const mjContact& c = d->contact[i];
       const bool r1 = sim.IsRobotGeom(c.geom1), r2 = sim.IsRobotGeom(c.geom2);
       if ((r1 && !r2 && watched_[c.geom2]) || (r2 && !r1 && watched_[c.geom1])) {
+        const int robot = r1 ? c.geom1 : c.geom2, other = r1 ? c.geom2 : c.geom1;
+        if (std::find(allowed_.begin(), allowed_.end(), std::make_pair(robot, other)) !=
+            allowed_.end())
+          continue;
         touching = true;
         if (first_.empty()) {
-          const int robot = r1 ? c.geom1 : c.geom2, other = r1 ? c.geom2 : c.geom1;
           const char* rn = mj_id2name(sim.model(), mjOBJ_GEOM, robot);
           const char* on = mj_id2name(sim.model(), mjOBJ_GEOM, other);
           first_ = std::string(rn ? rn : "robot geom") + " touched " + (on ? on : "a geom") +
@@ -152,6 +175,7 @@ class NoContact final : public Monitor {
 
  private:
   std::vector<char> watched_;
+  std::vector<std::pair<int, int>> allowed_;   // (robot geom, cell geom)
   long steps_ = 0;
   double deepest_ = 0.0;
   std::string first_;

@@ -7,8 +7,9 @@
 //   wall_stop {wall, point: tcp, max_penetration_mm: 0, rest_within_mm: 50}
 //       the point never crosses plane vwall_<wall> by more than max_penetration_mm and
 //       ends at rest (< 1 mm/s) within rest_within_mm of it
-//   no_contact {with: [geoms]}   no contact between a robot geom and those geoms
-//       (every non-robot geom when `with` is left out)
+//   no_contact {with: [geoms], allow: [[robot geom, geom], ...]}   no contact between a
+//       robot geom and those geoms (every non-robot geom when `with` is left out);
+//       the `allow` pairs are grasps, not collisions (the pads on the cube)
 //   joint_range {max_excess_deg: 0}   every joint stays inside its MJCF range
 //   joint_limit_stop {joint, side: lower|upper, margin_deg}   the joint ends at rest
 //       within margin_deg inside that limit (default: the safety config's joint

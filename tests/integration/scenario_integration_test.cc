@@ -137,6 +137,20 @@ TEST(HandjogCli, UnknownExpectationNamesFileAndLine) {
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
 }
 
+// a grasp allowance must pair a robot geom with a cell geom, both in the model
+TEST(HandjogCli, NoContactAllowNamesTheBadGeom) {
+  const fs::path d = TempDir("bad_allow");
+  const std::string head = "version: 1\ntrace: traces/wall_stop.yaml\nexpect:\n";
+  const std::string swapped = WriteFile(
+      d / "swapped.yaml", head + "  - no_contact: {allow: [[box, pad_left]]}\n");
+  ExpectBadInput(Handjog("scenario --no-render " + swapped),
+                 swapped + ":4: no_contact allow: 'box' is not a robot geom");
+  const std::string furniture = WriteFile(
+      d / "robot_pair.yaml", head + "  - no_contact: {allow: [[pad_left, pad_right]]}\n");
+  ExpectBadInput(Handjog("scenario --no-render " + furniture),
+                 furniture + ":4: no_contact allow: 'pad_right' is not a cell geom");
+}
+
 TEST(HandjogCli, MissingTraceNamesFileAndLine) {
   const fs::path d = TempDir("missing_trace");
   const std::string f = WriteFile(d / "bad.yaml",
