@@ -40,19 +40,29 @@ singularity:
 # by a TCP translation along the zone normal, so the tool's orientation and the
 # motion along a wall stay as asked; the others by the least change of the joint
 # velocity.
+# graspable: true marks an object to be gripped (the 50 mm cube), not furniture: the
+# open gripper may enclose it. A sphere with `grip: between` (the TCP and the closed
+# fingertips, the space between the open fingers) is exempt from it while the
+# gripper is commanded open, and while it holds the object (the gripper closed with
+# that sphere's centre inside the box) until it opens again; `grip: finger` spheres
+# (the open fingertips, +-42 mm) keep out of it by the 2 mm stop alone, so centred
+# over the cube they pass its sides with 42 - 13 - 25 = 4 mm to spare (2 mm beyond
+# the stop). Every other sphere keeps box_clearance from it like from any obstacle.
+# A closed gripper that does not hold it keeps out. The filter knows the object
+# only where this file puts it; once carried away, the box still guards that place.
 zones:
   enabled: true
   box_clearance_m: 0.010
   boxes:
     - {name: table,     min: [0.40, -0.40, 0.0],    max: [0.90, 0.40, 0.20]}
     - {name: cabinet,   min: [-0.25, 0.55, 0.0],    max: [0.25, 0.95, 1.0]}
-    - {name: box,       min: [0.525, -0.025, 0.20], max: [0.575, 0.025, 0.25]}
+    - {name: box,       min: [0.525, -0.025, 0.20], max: [0.575, 0.025, 0.25], graspable: true}
     - {name: back_wall, min: [-0.62, -1.2, 0.0],    max: [-0.58, 1.2, 2.0]}
   spheres:
-    - {name: tcp,               link: 6, center: [0.16, 0, 0],      radius_m: 0.0}
-    - {name: fingertip_left,    link: 6, center: [0.1775, 0.042, 0],  radius_m: 0.013}
-    - {name: fingertip_right,   link: 6, center: [0.1775, -0.042, 0], radius_m: 0.013}
-    - {name: fingertips_closed, link: 6, center: [0.1775, 0, 0],      radius_m: 0.013}
+    - {name: tcp,               link: 6, center: [0.16, 0, 0],      radius_m: 0.0,   grip: between}
+    - {name: fingertip_left,    link: 6, center: [0.1775, 0.042, 0],  radius_m: 0.013, grip: finger}
+    - {name: fingertip_right,   link: 6, center: [0.1775, -0.042, 0], radius_m: 0.013, grip: finger}
+    - {name: fingertips_closed, link: 6, center: [0.1775, 0, 0],      radius_m: 0.013, grip: between}
     - {name: gripper_housing,   link: 6, center: [0.04, 0, 0],        radius_m: 0.080}
     - {name: flange,            link: 6, center: [0, 0, 0],           radius_m: 0.040}
     - {name: wrist,             link: 5, center: [0, 0, 0],           radius_m: 0.060}

@@ -1,6 +1,7 @@
 # Imitation mode sweeping the hands down onto the cube on the table faster than the
-# cap (the safety_imitation_table trace), the tool straight above the cube: the
-# keep-out box should stop the fingertips before the table wall does.
+# cap (the safety_imitation_table trace), the tool straight above the cube and the
+# gripper closed: the keep-out box should stop the fingertips before the table wall
+# does (the cube is graspable: open, the fingers could enclose it).
 # The zone stage keeps the tool's orientation (a sphere rigid with the tool gives
 # up its approach by a TCP translation along the zone normal), so the tool stays
 # straight down over the cube. Before the fix the joint-space projection slid the
@@ -19,9 +20,10 @@
 # off the cube onto the table wall would reach 250 mm), and the tool must not turn
 # (1 deg for the hands' small rotations).
 version: 1
-description: "imitation down onto the cube at over the speed cap; the keep-out box stops the fingertips"
+description: "imitation down onto the cube at over the speed cap, gripper closed; the keep-out box stops the fingertips"
 trace: traces/safety_imitation_table.yaml
 start_pose_deg: [0, 15, -15, 0, 90, 0]
+start_gripper: 1
 mode: imitation
 options: {scaling: big, sphere_modulation: false}
 expect:

@@ -1,5 +1,8 @@
-# Full-speed linear jog down onto the cube on the table (the safety_wall_table
-# trace): the fingertips stop above its keep-out box, not at the table wall.
+# Full-speed linear jog down onto the cube on the table with the gripper closed
+# (the safety_wall_table trace): the fingertips stop above its keep-out box, not at
+# the table wall. The cube is graspable (models/cell_safety.yaml): closed fingers
+# that do not hold it keep out of it; open, they may enclose it
+# (safety_zone_box_open), but a finger may not land on it (safety_zone_box_finger).
 # Start pose [0, 15, -15, 0, 90, 0] (as safety_imitation_box): tool straight down,
 # TCP 0.475 m high and 0.543 m out (FK), over the cube (x 0.525-0.575 m). The old
 # start ([0, 0, 0, 0, 90, 0]) put the TCP at x 0.45 m, 75 mm short of the cube, so
@@ -18,9 +21,10 @@
 # below (a slide off the cube onto the table wall would reach 250 mm), and the tool
 # must not turn (1 deg).
 version: 1
-description: "full-speed linear jog down onto the cube on the table: the fingertips stop above its keep-out box"
+description: "full-speed linear jog down onto the cube on the table, gripper closed: the fingertips stop above its keep-out box"
 trace: traces/safety_wall_table.yaml
 start_pose_deg: [0, 15, -15, 0, 90, 0]
+start_gripper: 1
 mode: linear
 options: {speed: fast, sphere_modulation: true}
 expect:

@@ -149,7 +149,8 @@ std::string MakeTrace(Rand& r, double duration, const std::string& mode) {
 }
 
 std::string ScenarioYaml(const FuzzCase& c, const std::string& trace_file, const FuzzOptions& o,
-                         const std::string& cell, const std::string& robot, const std::string& safety) {
+                         const std::string& cell, const std::string& robot, const std::string& safety,
+                         const std::string& grasp_allow) {
   std::ostringstream y;
   y << "# handjog fuzz run " << c.index << " (seed " << o.seed << "): replay with handjog scenario\n";
   y << "version: 1\n";
@@ -166,7 +167,7 @@ std::string ScenarioYaml(const FuzzCase& c, const std::string& trace_file, const
   y << "  - zone_clearance: {max_penetration_mm: 1}\n";
   y << "  - joint_range: {}\n";
   y << "  - joint_speed_max: {factor: 1.01, urdf: " << robot << "}\n";
-  y << "  - no_contact: {}\n";
+  y << "  - no_contact: {" << grasp_allow << "}\n";
   y << "  - no_self_contact: {}\n";
   return y.str();
 }
@@ -235,6 +236,15 @@ FuzzResult RunFuzz(const FuzzOptions& o) {
     return filter.zone_clearance() > 0.02 && filter.self_clearance() > judge.self_margin;
   };
 
+  // the gripper's pads may touch an object to be gripped (a graspable box of the
+  // safety rules, named like its geom): a grasp, not a collision
+  std::string grasp_allow;
+  for (const safety::KeepOutBox& b : safety.boxes) {
+    if (!b.graspable) continue;
+    for (const char* pad : {"pad_left", "pad_right"})
+      grasp_allow += std::string(grasp_allow.empty() ? "allow: [" : ", ") + "[" + pad + ", " + b.name + "]";
+  }
+  if (!grasp_allow.empty()) grasp_allow += "]";
   const fs::path dir(o.out_dir);
   const fs::path runs_dir = dir / "runs";
   fs::create_directories(runs_dir);
@@ -251,7 +261,7 @@ FuzzResult RunFuzz(const FuzzOptions& o) {
     const fs::path scenario_file = runs_dir / (std::string(stem) + ".yaml");
     WriteFile(trace_file, c.trace_yaml);
     WriteFile(scenario_file, ScenarioYaml(c, trace_file.filename().string(), o, cell, robot_path,
-                                          safety_path));
+                                          safety_path, grasp_allow));
     ++res.runs;
     for (std::size_t m = 0; m < modes.size(); ++m)
       if (modes[m] == c.mode) ++mode_runs[m];
