@@ -23,7 +23,7 @@
       <default class="gripper">
         <geom rgba="0.2 0.2 0.22 1"/>
         <default class="gripper_finger">
-          <joint type="slide" limited="true" range="0 0.04" armature="0.001" damping="10"/>
+          <joint type="slide" limited="true" range="0 0.04" armature="0.001" damping="200"/>
         </default>
         <!-- rubber pads: high sliding friction, torsional friction (condim 4) so a
              pinched cube does not swing about the grip axis, and stiffer contacts
