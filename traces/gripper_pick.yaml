@@ -1,6 +1,7 @@
-# gripper_pick: linear commandment at Fast (120 mm/s). Clap; jog +X 100 mm and down onto
-# the table guard around the box; left fist + right hand tilted up: grab; lift ~130 mm;
-# lower; left fist + right hand tilted down: release; jog up away; clap.
+# gripper_pick: linear commandment at Fast (120 mm/s). Clap; jog +X 100 mm over the cube and
+# down until the table wall holds the open fingertips beside it; left fist + right hand
+# tilted up: grab; lift ~120 mm; lower; left fist + right hand tilted down: release; jog up
+# away; clap.
 version: 1
 duration_s: 14
 seed: 81

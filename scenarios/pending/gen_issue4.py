@@ -251,12 +251,23 @@ tr.event('{t: 10.5, fist: left, until: 11.5}')
 tr.key(10.6); tr.key(10.8, rpy=[-40,0,0], rpy_side='right'); tr.key(11.2); tr.key(11.4, rpy=[0,0,0], rpy_side='right')
 tr.key(11.7); tr.key(12.0, off=[0,150,0]); tr.key(12.5); tr.key(12.8, off=[0,0,0])
 tr.event('{t: 13.2, clap: {}}')
-tr.write('gripper_pick','gripper_pick: linear commandment at Fast (120 mm/s). Clap; jog +X 100 mm and down onto\nthe table guard around the box; left fist + right hand tilted up: grab; lift ~130 mm;\nlower; left fist + right hand tilted down: release; jog up away; clap.')
+tr.write('gripper_pick','gripper_pick: linear commandment at Fast (120 mm/s). Clap; jog +X 100 mm over the cube and\ndown until the table wall holds the open fingertips beside it; left fist + right hand\ntilted up: grab; lift ~120 mm; lower; left fist + right hand tilted down: release; jog up\naway; clap.')
 scenario('gripper_pick','''the gripper picks the box from the table and puts it back (left fist + right tilt, ground truth box height)
-The box must be 60 mm above its start height throughout 7.0..8.2 s (held and lifted)
-and end at rest within 2 mm of its start height (back on the table, released).''','gripper_pick','linear',[
+The cube is graspable (models/cell_safety.yaml): the space between the open fingers may
+enclose it, the fingers keep the 2 mm stop from its sides. The +X push brings the TCP
+from x 0.450 to 0.550 m, over the cube's centre (y 0); the push down ends where the
+table wall (z 0.22 m) holds the fingertip spheres' centres 13 + 2 mm above it: TCP
+0.2525 m, pad tips 15 mm below the cube's top, so the pads close on its upper 15 mm.
+The lift runs at full speed from 6.5 s: by 7.0 s the TCP is at least 0.5 s x 120 mm/s
+= 60 mm up, so the box must be 60 mm above its start height throughout 7.0..8.2 s (a
+box that slipped or was never gripped stays on the table), and end at rest within 2 mm
+of its start height (put back and released). Only the pads may touch it; the robot
+touches no furniture and no point of it enters a wall or an obstacle.''','gripper_pick','linear',[
  'pick_and_place: {body: box, lift_mm: 60, held_from_s: 7.0, held_to_s: 8.2, rest_tolerance_mm: 2}',
- 'joint_range: {}','no_contact: {with: [table, floor, back_wall, cabinet]}'],[5.5, 7.8], options={'speed':'fast'})
+ 'joint_range: {}','no_contact: {with: [table, floor, back_wall, cabinet]}',
+ 'no_contact: {with: [box], allow: [[pad_left, box], [pad_right, box]]}',
+ 'zone_clearance: {max_penetration_mm: 0}','no_self_contact: {}',
+ 'joint_speed_max: {factor: 1.01}','tcp_speed_max: {max_mm_s: 255}'],[5.5, 7.8], options={'speed':'fast'})
 
 # ---------- dimension options ----------
 def dims(name, opts, segs, desc, tcomment, half=75):
