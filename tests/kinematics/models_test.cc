@@ -108,9 +108,11 @@ TEST_P(ModelFileTest, GripperOpensSymmetrically) {
   EXPECT_EQ(m->neq, 1);
   EXPECT_EQ(m->eq_type[0], mjEQ_JOINT);
 
-  // hold the arm still (gravity compensation by hand) and open to 0.03 m per finger
+  // hold the arm still (gravity compensation by hand) and open to 0.03 m per finger;
+  // the two coupled slides' damping (2 x 200 N s/m) against kp 800 N/m is a 0.5 s
+  // time constant, so 3 s settle within 0.03 x e^-6 = 0.07 mm
   d->ctrl[act] = 0.03;
-  for (int step = 0; step < 1000; ++step) {
+  for (int step = 0; step < 3000; ++step) {
     for (int i = 0; i < 6; ++i) d->qfrc_applied[i] = d->qfrc_bias[i];
     mj_step(m, d);
   }
