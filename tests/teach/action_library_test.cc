@@ -212,10 +212,9 @@ TEST(ActionLibraryCrash, KilledWhileSavingLeavesEveryEarlierActionLoadable) {
   const std::string dir = ScratchDir();
   std::mt19937 rng(7);
   const Action big = PickAndPlace(0.004, nullptr);   // ~1 MB of text per save
-  std::vector<std::string> saved;
   ActionLibrary lib(dir);
   lib.Save(Small("before"));
-  saved.push_back("before");
+  std::size_t saved = 1;
   int killed_mid_write = 0;
   // seeded kill times; keep going until kills have landed inside writes (how often
   // they do depends on the machine's speed, never on luck of the seed alone)
@@ -240,18 +239,20 @@ TEST(ActionLibraryCrash, KilledWhileSavingLeavesEveryEarlierActionLoadable) {
     // a temp file left behind means the kill hit a write in progress
     for (const auto& e : std::filesystem::directory_iterator(dir))
       if (e.path().filename().string()[0] == '.') ++killed_mid_write;
-    ExpectConsistent(lib, saved);
+    ExpectConsistent(lib, {"before"});
     for (const LibraryEntry& e : lib.List()) {
-      if (std::find(saved.begin(), saved.end(), e.name) == saved.end()) saved.push_back(e.name);
+      if (e.name == "before") continue;
       // a complete recording: every sample is there
-      if (e.name != "before") {
-        EXPECT_EQ(e.samples, big.samples.size()) << e.name;
-      }
+      EXPECT_EQ(e.samples, big.samples.size()) << e.name;
+      // checked: away with it, so every round opens and checks a library of the
+      // same size (kept, 60 rounds grew it to ~400 MB and 5 minutes of parsing)
+      lib.Delete(e.name);
+      ++saved;
     }
     lib.RemoveStaleTemps();
   }
   std::printf("[ figures ] %zu actions saved before SIGKILLs, %d kills inside a write\n",
-              saved.size(), killed_mid_write);
+              saved, killed_mid_write);
   EXPECT_GT(killed_mid_write, 0) << "no kill landed inside a write; the test proved nothing";
 }
 
