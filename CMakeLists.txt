@@ -122,7 +122,11 @@ if(HANDJOG_BUILD_TESTS)
     add_executable(${name}_tests ${_srcs})
     target_compile_options(${name}_tests PRIVATE ${HANDJOG_WARNINGS})
     target_link_libraries(${name}_tests PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
-    gtest_discover_tests(${name}_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+    set(_filter "")
+    if(DEFINED HANDJOG_TESTS_FILTER_${name})
+      set(_filter TEST_FILTER ${HANDJOG_TESTS_FILTER_${name}})
+    endif()
+    gtest_discover_tests(${name}_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} ${_filter}
                          DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
   endfunction()
   handjog_tests(core        handjog::core)
@@ -137,7 +141,18 @@ if(HANDJOG_BUILD_TESTS)
   handjog_tests(labcomm     handjog::labcomm)
   handjog_tests(backend     handjog::backend)
   handjog_tests(render      handjog::render)
+  # SuiteTest judges the suite the scenario.* tests below write into scenario-out
+  # (its cases share one SetUpTestSuite): one process, after all of them
+  set(HANDJOG_TESTS_FILTER_scenario "-SuiteTest.*")
   handjog_tests(scenario    handjog::scenario)
+  if(TARGET scenario_tests)
+    add_test(NAME SuiteTest.EveryScenarioInOneReport
+             COMMAND scenario_tests --gtest_filter=SuiteTest.*
+             WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(SuiteTest.EveryScenarioInOneReport PROPERTIES LABELS unit
+                         ENVIRONMENT HANDJOG_SUITE_DIR=${CMAKE_BINARY_DIR}/scenario-out
+                         FIXTURES_REQUIRED scenario_runs)
+  endif()
   handjog_tests(integration handjog::scenario)
   if(TARGET integration_tests)
     # the end-to-end tests run the real binary
@@ -149,10 +164,14 @@ if(HANDJOG_BUILD_TESTS)
   file(GLOB _scenarios CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
   foreach(_s ${_scenarios})
     get_filename_component(_n ${_s} NAME_WE)
+    set(_video "")
+    if(_n STREQUAL "wall_stop")
+      set(_video --video)   # the suite's one video (SuiteTest plays it)
+    endif()
     add_test(NAME scenario.${_n}
-             COMMAND handjog scenario ${_s} --out ${CMAKE_BINARY_DIR}/scenario-out
+             COMMAND handjog scenario ${_s} --out ${CMAKE_BINARY_DIR}/scenario-out ${_video}
              WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-    set_tests_properties(scenario.${_n} PROPERTIES LABELS scenario)
+    set_tests_properties(scenario.${_n} PROPERTIES LABELS scenario FIXTURES_SETUP scenario_runs)
   endforeach()
   # the safety layer's randomized property test: ~200 seeded random traces closed loop
   add_test(NAME fuzz.safety

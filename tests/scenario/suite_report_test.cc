@@ -46,24 +46,38 @@ bool OnPath(const char* tool) {
 
 class SuiteTest : public ::testing::Test {
  protected:
+  // Under CTest (HANDJOG_SUITE_DIR set) the scenario.* tests, one per file, have
+  // already run every scenario into that folder (wall_stop with --video): their
+  // reports are read back rather than every scenario run a second time. Run
+  // directly, the suite runs them all itself into a scratch folder.
   static void SetUpTestSuite() {
-    dir_ = new std::string((fs::temp_directory_path() /
-                            ("handjog-suite-" + std::to_string(getpid()))).string());
-    fs::remove_all(*dir_);
+    const char* shared = std::getenv("HANDJOG_SUITE_DIR");
+    owns_dir_ = shared == nullptr || *shared == '\0';
+    dir_ = new std::string(owns_dir_ ? (fs::temp_directory_path() /
+                                        ("handjog-suite-" + std::to_string(getpid()))).string()
+                                     : std::string(shared));
+    if (owns_dir_) fs::remove_all(*dir_);
     results_ = new std::vector<ScenarioResult>();
     for (const auto& e : fs::directory_iterator(fs::path(HANDJOG_SOURCE_DIR) / "scenarios")) {
       if (e.path().extension() != ".yaml") continue;
       const ScenarioSpec spec = LoadScenario(e.path().string());
+      names_.insert(spec.name);
+      if (!owns_dir_) {
+        const fs::path report = fs::path(*dir_) / spec.name / "report.json";
+        ScenarioResult r = LoadReportedResult(report.string());
+        if (r.name != spec.name) ADD_FAILURE() << "no report of scenario " << spec.name << " at " << report;
+        else results_->push_back(std::move(r));
+        continue;
+      }
       RunOptions o;
       o.out_dir = *dir_;
       o.video = spec.name == "wall_stop";
       results_->push_back(RunScenario(spec, o));
-      names_.insert(spec.name);
     }
     index_ = new std::string(WriteSuiteReport(*results_, *dir_));
   }
   static void TearDownTestSuite() {
-    fs::remove_all(*dir_);
+    if (owns_dir_) fs::remove_all(*dir_);
     delete dir_;
     delete results_;
     delete index_;
@@ -78,7 +92,9 @@ class SuiteTest : public ::testing::Test {
   static std::string* index_;
   static std::vector<ScenarioResult>* results_;
   static std::set<std::string> names_;
+  static bool owns_dir_;
 };
+bool SuiteTest::owns_dir_ = true;
 std::string* SuiteTest::dir_ = nullptr;
 std::string* SuiteTest::index_ = nullptr;
 std::vector<ScenarioResult>* SuiteTest::results_ = nullptr;
@@ -157,8 +173,11 @@ TEST_F(SuiteTest, IndexRendersInHeadlessChromium) {
   const char* browser = OnPath("chromium") ? "chromium" : OnPath("chromium-browser") ? "chromium-browser" : nullptr;
   if (browser == nullptr)
     GTEST_SKIP() << "chromium not installed here; `make test` installs it (scripts/install-deps.sh --test)";
-  const fs::path profile = fs::path(*dir_) / "chromium-profile";
-  const fs::path shot = fs::path(*dir_) / "index-screenshot.png";
+  // the browser's profile and the screenshot go to a scratch folder, not the report's
+  const fs::path scratch = fs::temp_directory_path() / ("handjog-chromium-" + std::to_string(getpid()));
+  const fs::path profile = scratch / "profile";
+  const fs::path shot = scratch / "index-screenshot.png";
+  fs::remove_all(scratch);
   fs::create_directories(profile);
   const std::string cmd = std::string("timeout 120 ") + browser +
                           " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
@@ -186,6 +205,7 @@ TEST_F(SuiteTest, IndexRendersInHeadlessChromium) {
   EXPECT_GT(header, 1000) << "no table header in the screenshot";
   EXPECT_GT(pass, 50) << "no PASS badge in the screenshot";
   EXPECT_GT(colours.size(), 500u) << "too few colours: thumbnails missing?";
+  fs::remove_all(scratch);
 }
 
 }  // namespace
