@@ -59,6 +59,13 @@ double RampedApproachSpeed(double distance, double stop, double margin, double c
   return v;
 }
 
+bool ClosesOn(const SafetyConfig& c, const KeepOutBox& b,
+              const kinematics::ChainFrames& frames) noexcept {
+  for (const ZoneSphere& s : c.spheres)
+    if (TakesHold(s, b, SphereCentre(s, frames))) return true;
+  return false;
+}
+
 double BoxDistance(const Vector3d& min, const Vector3d& max, const Vector3d& p,
                    Vector3d* normal) noexcept {
   const Vector3d c = p.cwiseMax(min).cwiseMin(max);

@@ -3,6 +3,7 @@
 // All noexcept and allocation-free.
 
 #include "core/types.h"
+#include "kinematics/kinematics.h"
 #include "safety/safety_config.h"
 
 namespace handjog::safety {
@@ -48,6 +49,16 @@ double LimitAcceleration(const Vector6d& qd_prev, double accel, double dt,
 // and never more than reaches `stop` within one cycle `dt`.
 double RampedApproachSpeed(double distance, double stop, double margin, double cap,
                            double dt) noexcept;
+
+// The centre of zone sphere s in the base frame at the chain pose `frames`.
+inline Vector3d SphereCentre(const ZoneSphere& s, const kinematics::ChainFrames& frames) noexcept {
+  return (s.link < 0 ? Isometry3d::Identity() : frames.joint[s.link]) * s.center;
+}
+
+// Whether a gripper closing at the pose `frames` takes hold of the object of box b:
+// TakesHold for one of the config's spheres (the grip rules of GripRole).
+bool ClosesOn(const SafetyConfig& c, const KeepOutBox& b,
+              const kinematics::ChainFrames& frames) noexcept;
 
 // Signed distance of p from an axis-aligned box (negative inside) and the unit
 // direction in which it grows fastest (outward; the nearest face's normal inside).

@@ -369,12 +369,8 @@ Vector6d SafetyFilter::CorrectionDirection(const Eigen::Matrix<double, 6, 3>& sh
 void SafetyFilter::UpdateHolding() noexcept {
   holding_.fill(false);
   if (gripper_ref_ < kGripperClosedAt) return;
-  for (std::size_t b = 0; b < config_.boxes.size(); ++b) {
-    for (const ZoneSphere& s : config_.spheres) {
-      const Vector3d p = (s.link < 0 ? Isometry3d::Identity() : frames_.joint[s.link]) * s.center;
-      if (TakesHold(s, config_.boxes[b], p)) holding_[b] = true;
-    }
-  }
+  for (std::size_t b = 0; b < config_.boxes.size(); ++b)
+    holding_[b] = ClosesOn(config_, config_.boxes[b], frames_);
 }
 
 void SafetyFilter::AddConstraint(const Vector6d& g, double allowed, bool self, bool tool,

@@ -7,6 +7,7 @@
 
 #include "core/errors.h"
 #include "kinematics/kinematics.h"
+#include "safety/limits.h"
 
 namespace handjog::teach {
 
@@ -265,7 +266,7 @@ std::vector<std::string> ValidateAction(const Action& action, const kinematics::
       const double d = w.normal.dot(tcp - w.point);
       if (d < 0.0) report(kWall, k, "the TCP is %.1f mm beyond wall %s", w.name, -d * 1e3);
       for (const safety::ZoneSphere& z : safety.spheres) {
-        const Vector3d c = (z.link < 0 ? Isometry3d::Identity() : f.joint[z.link]) * z.center;
+        const Vector3d c = safety::SphereCentre(z, f);
         const double dz = w.normal.dot(c - w.point) - z.radius;
         if (dz < 0.0) report(kWall, k, "sphere %s %.1f mm", z.name + " crosses wall " + w.name + " by", -dz * 1e3);
       }
@@ -273,19 +274,15 @@ std::vector<std::string> ValidateAction(const Action& action, const kinematics::
     // the grip rules of the live filter: an open gripper may enclose an object to be
     // gripped, and holds it once it closes around it (safety::GripRole)
     const bool open = s.gripper < safety::kGripperClosedAt;
-    if (k == 0 || open != was_open) {
-      holding.assign(safety.boxes.size(), false);
-      for (std::size_t bi = 0; bi < safety.boxes.size() && !open; ++bi)
-        for (const safety::ZoneSphere& z : safety.spheres)
-          if (safety::TakesHold(z, safety.boxes[bi], (z.link < 0 ? Isometry3d::Identity() : f.joint[z.link]) * z.center))
-            holding[bi] = true;
-    }
+    if (k == 0 || open != was_open)
+      for (std::size_t bi = 0; bi < safety.boxes.size(); ++bi)
+        holding[bi] = !open && safety::ClosesOn(safety, safety.boxes[bi], f);
     was_open = open;
     for (std::size_t bi = 0; bi < safety.boxes.size(); ++bi) {
       const safety::KeepOutBox& b = safety.boxes[bi];
       for (const safety::ZoneSphere& z : safety.spheres) {
         if (safety::ExemptFromBox(z, b, open, holding[bi])) continue;
-        const Vector3d c = (z.link < 0 ? Isometry3d::Identity() : f.joint[z.link]) * z.center;
+        const Vector3d c = safety::SphereCentre(z, f);
         const double dz = BoxDistance(b, c) - z.radius;
         if (dz < 0.0) report(kBox, k, "sphere %s %.1f mm", z.name + " enters keep-out box " + b.name + " by", -dz * 1e3);
       }
