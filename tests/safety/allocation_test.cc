@@ -47,6 +47,8 @@ TEST(SafetyAllocationTest, FilterDoesNotAllocate) {
       case 2: r.kind = MotionKind::kTwist; r.twist[1] = std::nan(""); break;
       default: break;  // hold
     }
+    // grab and release in turn: the grip rules' holding update runs too
+    r.gripper = (i / 8) % 2 == 0 ? GripperCommand::kGrab : GripperCommand::kRelease;
     StepStatus st;
     filter.Filter(r, (i % 7) / 6.0, i, &cmd, &st);
   }

@@ -2,6 +2,8 @@
 
 #include <array>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -112,17 +114,40 @@ TEST(Compose, RepeatAndRestMakeAValidActionWithBlends) {
   EXPECT_THROW(Compose(ParseBuildSpec("rest:1"), load, Robot(), lim, 0.004), InputError);
 }
 
-TEST(Validate, RefusesLimitsSpeedsAndWalls) {
-  Action a;
-  a.name = "bad";
-  a.period_s = 0.004;
+// A sample at joint angles q with the gripper at g (0 open .. 1 closed).
+ActionSample At(const Vector6d& q, double g = 0.0) {
   ActionSample s;
-  s.q = Home();
-  a.samples = {s, s};
+  s.q = q;
+  s.gripper = g;
+  return s;
+}
+
+// An action of these samples, 4 ms apart.
+Action Timed(const std::string& name, std::vector<ActionSample> samples) {
+  Action a;
+  a.name = name;
+  a.period_s = 0.004;
+  a.samples = std::move(samples);
+  for (std::size_t k = 0; k < a.samples.size(); ++k) a.samples[k].t = a.period_s * k;
+  return a;
+}
+
+// Of the IK solutions for a TCP pose, the one nearest to `near`.
+Vector6d NearestIk(const Isometry3d& pose, const Vector6d& near) {
+  std::array<Vector6d, 8> sol;
+  const int n = kinematics::AnalyticIk(Robot(), pose, &sol);
+  EXPECT_GT(n, 0);
+  Vector6d best = n > 0 ? sol[0] : near;
+  for (int i = 1; i < n; ++i)
+    if ((sol[i] - near).norm() < (best - near).norm()) best = sol[i];
+  return best;
+}
+
+TEST(Validate, RefusesLimitsSpeedsAndWalls) {
+  Action a = Timed("bad", {At(Home()), At(Home())});
   EXPECT_TRUE(ValidateAction(a, Robot(), Cell()).empty());
   // beyond joint 1's limit
   a.samples[1].q[0] = Robot().upper()[0] + 0.1;
-  a.samples[1].t = 0.004;
   std::vector<std::string> p = ValidateAction(a, Robot(), Cell());
   ASSERT_FALSE(p.empty());
   bool limit = false, speed = false;
@@ -149,14 +174,7 @@ TEST(Validate, RefusesLimitsSpeedsAndWalls) {
 Vector6d GraspPose() {
   Isometry3d pose = kinematics::TcpPose(Robot(), Deg(0, 15, -15, 0, 90, 0));
   pose.translation().z() = 0.2525;
-  std::array<Vector6d, 8> sol;
-  const int n = kinematics::AnalyticIk(Robot(), pose, &sol);
-  EXPECT_GT(n, 0);
-  Vector6d best = sol[0];
-  for (int i = 1; i < n; ++i)
-    if ((sol[i] - Deg(0, 15, -15, 0, 90, 0)).norm() < (best - Deg(0, 15, -15, 0, 90, 0)).norm())
-      best = sol[i];
-  return best;
+  return NearestIk(pose, Deg(0, 15, -15, 0, 90, 0));
 }
 
 bool MentionsTheCube(const std::vector<std::string>& p) {
@@ -166,36 +184,20 @@ bool MentionsTheCube(const std::vector<std::string>& p) {
 }
 
 TEST(Validate, FollowsTheGripRulesOverTheCube) {
-  Action a;
-  a.name = "grasp";
-  a.period_s = 0.004;
-  ActionSample s;
-  s.q = GraspPose();
-  a.samples = {s, s, s};
-  for (std::size_t k = 0; k < a.samples.size(); ++k) a.samples[k].t = 0.004 * k;
+  const Vector6d grasp = GraspPose();
   // open around the cube, then closed on it (holding): no problem
-  a.samples[2].gripper = 1.0;
-  EXPECT_TRUE(ValidateAction(a, Robot(), Cell()).empty());
+  EXPECT_TRUE(ValidateAction(Timed("grasp", {At(grasp), At(grasp), At(grasp, 1.0)}), Robot(),
+                             Cell()).empty());
   // a closed gripper that does not hold the cube may not reach that pose: closed
   // at a pose 50 mm up, then down (the 50 mm in one step also breaks the TCP cap)
-  ActionSample up = s;
-  Isometry3d above = kinematics::TcpPose(Robot(), s.q);
+  Isometry3d above = kinematics::TcpPose(Robot(), grasp);
   above.translation().z() += 0.05;
-  std::array<Vector6d, 8> sol;
-  ASSERT_GT(kinematics::AnalyticIk(Robot(), above, &sol), 0);
-  up.q = sol[0];
-  for (const Vector6d& q : sol)
-    if ((q - s.q).norm() < (up.q - s.q).norm()) up.q = q;
-  up.gripper = 1.0;
-  a.samples = {up, up, s};
-  a.samples[2].gripper = 1.0;
-  for (std::size_t k = 0; k < a.samples.size(); ++k) a.samples[k].t = 0.004 * k;
-  EXPECT_TRUE(MentionsTheCube(ValidateAction(a, Robot(), Cell())));
+  const Vector6d up = NearestIk(above, grasp);
+  EXPECT_TRUE(MentionsTheCube(ValidateAction(
+      Timed("grasp", {At(up, 1.0), At(up, 1.0), At(grasp, 1.0)}), Robot(), Cell())));
   // nor may it, opened there and closed again above the cube
-  a.samples = {s, up, up, s};
-  a.samples[1].gripper = a.samples[2].gripper = a.samples[3].gripper = 1.0;
-  for (std::size_t k = 0; k < a.samples.size(); ++k) a.samples[k].t = 0.004 * k;
-  EXPECT_TRUE(MentionsTheCube(ValidateAction(a, Robot(), Cell())));
+  EXPECT_TRUE(MentionsTheCube(ValidateAction(
+      Timed("grasp", {At(grasp), At(up, 1.0), At(up, 1.0), At(grasp, 1.0)}), Robot(), Cell())));
 }
 
 TEST(Segment, PickAndPlaceGivesItsFiveNaturalPieces) {
