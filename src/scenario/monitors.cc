@@ -131,9 +131,11 @@ class NoContact final : public Monitor {
     for (const auto& [robot, other] : e.allow) {
       const int a = mj_name2id(m, mjOBJ_GEOM, robot.c_str());
       const int b = mj_name2id(m, mjOBJ_GEOM, other.c_str());
-      if (a < 0 || !c.sim.IsRobotGeom(a))
+      if (a < 0 || b < 0)
+        throw InputError(c.file, e.line, "the cell has no geom '" + (a < 0 ? robot : other) + "'");
+      if (!c.sim.IsRobotGeom(a))
         throw InputError(c.file, e.line, "no_contact allow: '" + robot + "' is not a robot geom");
-      if (b < 0 || c.sim.IsRobotGeom(b))
+      if (c.sim.IsRobotGeom(b))
         throw InputError(c.file, e.line, "no_contact allow: '" + other + "' is not a cell geom");
       allowed_.emplace_back(a, b);
     }

@@ -149,6 +149,10 @@ TEST(HandjogCli, NoContactAllowNamesTheBadGeom) {
       d / "robot_pair.yaml", head + "  - no_contact: {allow: [[pad_left, pad_right]]}\n");
   ExpectBadInput(Handjog("scenario --no-render " + furniture),
                  furniture + ":4: no_contact allow: 'pad_right' is not a cell geom");
+  const std::string missing = WriteFile(
+      d / "missing.yaml", head + "  - no_contact: {allow: [[pad_left, crate]]}\n");
+  ExpectBadInput(Handjog("scenario --no-render " + missing),
+                 missing + ":4: the cell has no geom 'crate'");
 }
 
 TEST(HandjogCli, MissingTraceNamesFileAndLine) {
