@@ -33,10 +33,11 @@ Vector6d Deg(double a, double b, double c, double d, double e, double f) {
 }
 
 struct Fixture {
-  explicit Fixture(SafetyConfig c, const Vector6d& q) {
+  Fixture(SafetyConfig c, const Vector6d& q, double gripper = 0.0) {
     filter.Configure(Robot(), c, kPeriod);
     RobotState s;
     s.position = q;
+    s.gripper = gripper;
     filter.Reset(s);
   }
   StepStatus Step(const MotionRequest& r, double soft = 1.0) {
@@ -449,12 +450,7 @@ TEST(SafetyFilter, SelfCollisionOffLetsTheFoldReachTheJointLimit) {
 // down, TCP over the cube's centre line at 0.475 m; the fingers close along base y.
 struct OverTheCube : Fixture {
   explicit OverTheCube(double gripper, double joint1_deg = 0.0)
-      : Fixture(Cell(), Deg(joint1_deg, 15, -15, 0, 90, 0)) {
-    RobotState s;
-    s.position = Deg(joint1_deg, 15, -15, 0, 90, 0);
-    s.gripper = gripper;
-    filter.Reset(s);
-  }
+      : Fixture(Cell(), Deg(joint1_deg, 15, -15, 0, 90, 0), gripper) {}
   // 200 mm/s straight down for 6 s: far past every stop
   void JogDown() {
     for (int i = 0; i < 1500; ++i) Step(Twist(0.0, 0.0, -0.2));
