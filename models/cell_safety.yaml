@@ -32,24 +32,19 @@ singularity:
       - {joint: 3, angle_deg: -90, band_deg: 3, speed_radps: 0.4}
       - {joint: 5, angle_deg: 0, band_deg: 3, speed_radps: 0.8}
 # Keep-out boxes are the obstacles of lab_cell.xml exactly (axis-aligned, m; a test
-# checks them against the MJCF geoms); the spheres below keep wall_stop_m + box
-# clearance away from them. Spheres: points of the robot (link 0 = base, 1..6 =
-# link_1..link_6 frames, all aligned with the base at q = 0; in link_6's frame x
-# points out of the flange, tool z = link_6 x, tool y = link_6 y). A sphere rigid
-# with the tool (on link 6, or on joint 6's axis like the wrist centre) is kept out
-# by a TCP translation along the zone normal, so the tool's orientation and the
-# motion along a wall stay as asked; the others by the least change of the joint
-# velocity.
+# checks them against the MJCF geoms); the robot's shapes keep wall_stop_m + box
+# clearance away from them.
 # graspable: true marks an object to be gripped (the 50 mm cube), not furniture: the
-# open gripper may enclose it. A sphere with `grip: between` (the TCP and the closed
-# fingertips, the space between the open fingers) is exempt from it while the
-# gripper is commanded open, and while it holds the object (the gripper closed with
-# that sphere's centre inside the box) until it opens again; `grip: finger` spheres
-# (the open fingertips, +-42 mm) keep out of it by the 2 mm stop alone, so centred
-# over the cube they pass its sides with 42 - 13 - 25 = 4 mm to spare (2 mm beyond
-# the stop). Every other sphere keeps box_clearance from it like from any obstacle.
-# A closed gripper that does not hold it keeps out. The filter knows the object
-# only where this file puts it; once carried away, the box still guards that place.
+# open gripper may enclose it. A shape with `grip: between` (the inner half of each
+# finger's travel, y 0..29 mm from the centre line, where the fingers are only when
+# they close) is exempt from it while the gripper is commanded open, and while it
+# holds the object (the gripper closed with such a shape overlapping the box) until it
+# opens again; `grip: finger` shapes (the outer half, y 29..54 mm, where the open
+# fingers are) keep out of it by the 2 mm stop alone, so centred over the cube they
+# pass its sides with 29 - 25 = 4 mm to spare (2 mm beyond the stop). Every other
+# shape keeps box_clearance from it like from any obstacle. A closed gripper that
+# does not hold it keeps out. The filter knows the object only where this file puts
+# it; once carried away, the box still guards that place.
 zones:
   enabled: true
   box_clearance_m: 0.010
@@ -58,32 +53,44 @@ zones:
     - {name: cabinet,   min: [-0.25, 0.55, 0.0],    max: [0.25, 0.95, 1.0]}
     - {name: box,       min: [0.525, -0.025, 0.20], max: [0.575, 0.025, 0.25], graspable: true}
     - {name: back_wall, min: [-0.62, -1.2, 0.0],    max: [-0.58, 1.2, 2.0]}
-  spheres:
-    - {name: tcp,               link: 6, center: [0.16, 0, 0],      radius_m: 0.0,   grip: between}
-    - {name: fingertip_left,    link: 6, center: [0.1775, 0.042, 0],  radius_m: 0.013, grip: finger}
-    - {name: fingertip_right,   link: 6, center: [0.1775, -0.042, 0], radius_m: 0.013, grip: finger}
-    - {name: fingertips_closed, link: 6, center: [0.1775, 0, 0],      radius_m: 0.013, grip: between}
-    - {name: gripper_housing,   link: 6, center: [0.04, 0, 0],        radius_m: 0.080}
-    - {name: flange,            link: 6, center: [0, 0, 0],           radius_m: 0.040}
-    - {name: wrist,             link: 5, center: [0, 0, 0],           radius_m: 0.060}
-    - {name: forearm,           link: 3, center: [0.19, 0, 0],        radius_m: 0.060}
-    - {name: elbow,             link: 3, center: [0, 0, 0],           radius_m: 0.070}
-# Self-collision: capsules covering each link's geoms (segment a-b in the link's
-# frame, radius); every pair on links at least two apart is checked each cycle.
+# Self-collision: every pair of shapes on links at least two apart is checked each
+# cycle (MuJoCo's own contacts skip only a body and its parent).
 self_collision:
   enabled: true
   margin_m: 0.030        # approach speed ramps to zero across this band...
   stop_m: 0.005          # ...reaching zero at this clearance
   speed_mps: 0.25        # approach speed allowed at the band's outer edge
-  capsules:
-    - {name: link_1_column,   link: 1, a: [0, 0, 0.20],       b: [0, 0, 0.30],        radius_m: 0.125}
-    - {name: link_1_shoulder, link: 1, a: [0.07, -0.10, 0.352], b: [0.07, 0.10, 0.352], radius_m: 0.075}
-    - {name: link_2,          link: 2, a: [0, 0, 0.04],       b: [0, 0, 0.32],        radius_m: 0.079}
-    - {name: link_3,          link: 3, a: [-0.06, 0, 0],      b: [0.19, 0, 0],        radius_m: 0.055}
-    - {name: link_4,          link: 4, a: [0.01, 0, 0],       b: [0.09, 0, 0],        radius_m: 0.040}
-    - {name: link_5,          link: 5, a: [0, -0.02, 0],      b: [0, 0.02, 0],        radius_m: 0.045}
-    - {name: link_6,          link: 6, a: [-0.0075, 0, 0],    b: [-0.0075, 0, 0],     radius_m: 0.036}
-    - {name: gripper_base,    link: 6, a: [0.02, -0.06, 0],   b: [0.02, 0.06, 0],     radius_m: 0.041}
-    - {name: gripper_front,   link: 6, a: [0.06, -0.06, 0],   b: [0.06, 0.06, 0],     radius_m: 0.041}
-    - {name: finger_left,     link: 6, a: [0.08, 0.027, 0],   b: [0.1775, 0.027, 0],  radius_m: 0.030}
-    - {name: finger_right,    link: 6, a: [0.08, -0.027, 0],  b: [0.1775, -0.027, 0], radius_m: 0.030}
+# The robot's one safety geometry (src/safety/geometry.h), for the zones and for
+# self-collision alike: capsules (a sphere is a capsule of zero length), boxes, and
+# cylinders written as `boxes` boxes whose union holds them (a star: the points reach
+# 0.071 r beyond the cylinder with 4 boxes, 0.118 r with 3, 0.225 r with 2). Frames:
+# link 0 = base, 1..6 = link_1..link_6, all aligned with the base at q = 0, as the
+# MJCF bodies of the same names; in link 6's frame x points out of the flange (tool
+# z = link_6 x, tool y = link_6 y, tool x = -link_6 z). Each entry mirrors the MJCF
+# geom it covers (models/irb140_body.xml); the fingers' boxes cover each finger and
+# its pad over their whole travel (0..40 mm open), since the safety layer commands
+# the gripper but does not know where between open and closed the fingers are.
+# tests/safety/geometry_coverage_test.cc proves against the MJCF, at 10^4 random
+# poses, that every robot geom lies inside these shapes and that no shape reaches
+# more than 15 mm beyond the geoms it covers: edit the model and this list together.
+# A shape rigid with the tool (on link 6, or centred on joint 6's axis like link_5's)
+# is kept out by a TCP translation along the zone normal, so the tool's orientation
+# and the motion along a wall stay as asked; the others by the least change of the
+# joint velocity. `zones: false`: the robot's stand (the base and link_1's column,
+# coaxial with axis 1) cannot move toward a zone, and the table guard plane cuts it by
+# design; it still counts for self-collision.
+geometry:
+  shapes:
+    - {name: base,            link: 0, cylinder: {a: [0, 0, 0],      b: [0, 0, 0.2],     radius_m: 0.13},  boxes: 4, zones: false}
+    - {name: link_1,          link: 1, cylinder: {a: [0, 0, 0.2],    b: [0, 0, 0.3],     radius_m: 0.12},  boxes: 4, zones: false}
+    - {name: link_1_shoulder, link: 1, cylinder: {a: [0.07, -0.1, 0.352], b: [0.07, 0.1, 0.352], radius_m: 0.075}, boxes: 3}
+    - {name: link_2,          link: 2, box: {center: [0, 0, 0.18], half_m: [0.06, 0.05, 0.14]}}
+    - {name: link_3,          link: 3, capsule: {a: [-0.06, 0, 0], b: [0.19, 0, 0], radius_m: 0.055}}
+    - {name: link_4,          link: 4, capsule: {a: [0.01, 0, 0],  b: [0.09, 0, 0], radius_m: 0.040}}
+    - {name: link_5,          link: 5, cylinder: {a: [0, -0.04, 0], b: [0, 0.04, 0], radius_m: 0.04},  boxes: 2}
+    - {name: link_6,          link: 6, cylinder: {a: [-0.015, 0, 0], b: [0, 0, 0],   radius_m: 0.035}, boxes: 2}
+    - {name: gripper,         link: 6, box: {center: [0.04, 0, 0], half_m: [0.04, 0.06, 0.035]}}
+    - {name: finger_left_inner,  link: 6, box: {center: [0.12875, 0.0145, 0],  half_m: [0.04875, 0.0145, 0.012]}, grip: between}
+    - {name: finger_left_outer,  link: 6, box: {center: [0.12875, 0.0415, 0],  half_m: [0.04875, 0.0125, 0.012]}, grip: finger}
+    - {name: finger_right_inner, link: 6, box: {center: [0.12875, -0.0145, 0], half_m: [0.04875, 0.0145, 0.012]}, grip: between}
+    - {name: finger_right_outer, link: 6, box: {center: [0.12875, -0.0415, 0], half_m: [0.04875, 0.0125, 0.012]}, grip: finger}

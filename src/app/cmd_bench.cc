@@ -1,4 +1,4 @@
-// handjog bench [--json FILE] [--cycles N] [--quick]: runs handjog-bench, the
+// handjog bench [--json FILE] [--cycles N] [--quick] [--only PART]: runs handjog-bench, the
 // benchmark binary built beside this one (kept separate so handjog never links
 // Google Benchmark or Orocos KDL).
 

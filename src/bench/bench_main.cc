@@ -448,6 +448,7 @@ void BenchLabcomm(int samples, Figures* f) {
 int main(int argc, char** argv) {
   using namespace handjog::bench;
   std::string json_path;
+  std::string only;   // one part: cycle | kinematics | throughput | labcomm
   long cycles = 1000000;
   std::vector<char*> bench_args = {argv[0]};
   for (int i = 1; i < argc; ++i) {
@@ -460,12 +461,20 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "handjog bench: --cycles must be a positive number\n");
         return 2;
       }
+    } else if (a == "--only" && i + 1 < argc) {
+      only = argv[++i];
+      if (only != "cycle" && only != "kinematics" && only != "throughput" && only != "labcomm") {
+        std::fprintf(stderr, "handjog bench: --only takes cycle, kinematics, throughput or labcomm, not '%s'\n",
+                     only.c_str());
+        return 2;
+      }
     } else if (a == "--quick") {
       cycles = 20000;
       static char min_time[] = "--benchmark_min_time=0.05";
       bench_args.push_back(min_time);
     } else if (a == "-h" || a == "--help") {
-      std::printf("usage: handjog bench [--json FILE] [--cycles N] [--quick]\n");
+      std::printf("usage: handjog bench [--json FILE] [--cycles N] [--quick] [--only PART]\n"
+                  "  PART: cycle | kinematics | throughput | labcomm (default: all)\n");
       return 0;
     } else {
       std::fprintf(stderr, "handjog bench: unknown argument '%s' (see handjog bench --help)\n", a.c_str());
@@ -477,14 +486,23 @@ int main(int argc, char** argv) {
 
   Figures f;
   try {
-    std::printf("control cycle: %ld cycles...\n", cycles);
-    BenchControlCycle(cycles, &f);
-    std::printf("kinematics (Google Benchmark, ours vs Orocos KDL)...\n");
-    BenchKinematics(&f);
-    std::printf("closed-loop throughput and rendering...\n");
-    BenchThroughput(&f);
-    std::printf("LabComm codec and loopback round trip...\n");
-    BenchLabcomm(cycles >= 1000000 ? 20000 : 2000, &f);
+    auto part = [&](const char* name) { return only.empty() || only == name; };
+    if (part("cycle")) {
+      std::printf("control cycle: %ld cycles...\n", cycles);
+      BenchControlCycle(cycles, &f);
+    }
+    if (part("kinematics")) {
+      std::printf("kinematics (Google Benchmark, ours vs Orocos KDL)...\n");
+      BenchKinematics(&f);
+    }
+    if (part("throughput")) {
+      std::printf("closed-loop throughput and rendering...\n");
+      BenchThroughput(&f);
+    }
+    if (part("labcomm")) {
+      std::printf("LabComm codec and loopback round trip...\n");
+      BenchLabcomm(cycles >= 1000000 ? 20000 : 2000, &f);
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "handjog bench: %s\n", e.what());
     return 2;

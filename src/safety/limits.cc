@@ -1,6 +1,7 @@
 #include "safety/limits.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -61,64 +62,58 @@ double RampedApproachSpeed(double distance, double stop, double margin, double c
 
 bool ClosesOn(const SafetyConfig& c, const KeepOutBox& b,
               const kinematics::ChainFrames& frames) noexcept {
-  for (const ZoneSphere& s : c.spheres)
-    if (TakesHold(s, b, SphereCentre(s, frames))) return true;
+  if (!b.graspable) return false;
+  for (const Shape& s : c.shapes) {
+    if (s.grip != GripRole::kBetween) continue;
+    PlacedShape p;
+    PlaceShape(s, LinkFrame(frames, s.link), &p);
+    if (ShapeAabb(p, b.min, b.max).distance < 0.0) return true;
+  }
   return false;
 }
 
-double BoxDistance(const Vector3d& min, const Vector3d& max, const Vector3d& p,
-                   Vector3d* normal) noexcept {
-  const Vector3d c = p.cwiseMax(min).cwiseMin(max);
-  const Vector3d out = p - c;
-  const double d = out.norm();
-  if (d > 0.0) {
-    *normal = out / d;
-    return d;
-  }
-  // inside: the nearest face
-  double best = std::numeric_limits<double>::infinity();
-  for (int a = 0; a < 3; ++a) {
-    const double lo = p[a] - min[a], hi = max[a] - p[a];
-    if (lo < best) {
-      best = lo;
-      *normal = -Vector3d::Unit(a);
+ZoneReach MeasureReach(const SafetyConfig& c, const kinematics::ChainFrames& frames,
+                       bool gripper_open, const bool* holding) noexcept {
+  ZoneReach r;
+  r.zone = r.self = std::numeric_limits<double>::infinity();
+  std::array<PlacedShape, kMaxShapes> placed;
+  const std::size_t n = std::min(c.shapes.size(), kMaxShapes);
+  for (std::size_t k = 0; k < n; ++k)
+    PlaceShape(c.shapes[k], LinkFrame(frames, c.shapes[k].link), &placed[k]);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Shape& s = c.shapes[k];
+    if (s.zones) {
+      for (std::size_t w = 0; w < c.walls.size(); ++w) {
+        const double d = ShapePlane(placed[k], c.walls[w].point, c.walls[w].normal).distance;
+        if (d < r.zone) {
+          r.zone = d;
+          r.zone_shape = static_cast<int>(k);
+          r.wall = static_cast<int>(w);
+          r.box = -1;
+        }
+      }
+      for (std::size_t b = 0; b < c.boxes.size(); ++b) {
+        if (ExemptFromBox(s, c.boxes[b], gripper_open, holding[b])) continue;
+        const double d = ShapeAabb(placed[k], c.boxes[b].min, c.boxes[b].max).distance;
+        if (d < r.zone) {
+          r.zone = d;
+          r.zone_shape = static_cast<int>(k);
+          r.box = static_cast<int>(b);
+          r.wall = -1;
+        }
+      }
     }
-    if (hi < best) {
-      best = hi;
-      *normal = Vector3d::Unit(a);
-    }
-  }
-  return -best;
-}
-
-double SegmentDistance(const Vector3d& p0, const Vector3d& p1, const Vector3d& q0,
-                       const Vector3d& q1, Vector3d* on_p, Vector3d* on_q) noexcept {
-  // minimise |p0 + s u - q0 - t v|^2 over s, t in [0, 1]
-  const Vector3d u = p1 - p0, v = q1 - q0, w = p0 - q0;
-  const double a = u.dot(u), b = u.dot(v), c = v.dot(v), d = u.dot(w), e = v.dot(w);
-  constexpr double kTiny = 1e-12;
-  double s = 0.0, t = 0.0;
-  if (a <= kTiny && c <= kTiny) {
-    s = t = 0.0;
-  } else if (a <= kTiny) {
-    t = std::clamp(e / c, 0.0, 1.0);
-  } else if (c <= kTiny) {
-    s = std::clamp(-d / a, 0.0, 1.0);
-  } else {
-    const double den = a * c - b * b;
-    s = den > kTiny ? std::clamp((b * e - c * d) / den, 0.0, 1.0) : 0.0;
-    t = (b * s + e) / c;
-    if (t < 0.0) {
-      t = 0.0;
-      s = std::clamp(-d / a, 0.0, 1.0);
-    } else if (t > 1.0) {
-      t = 1.0;
-      s = std::clamp((b - d) / a, 0.0, 1.0);
+    for (std::size_t m = k + 1; m < n; ++m) {
+      if (std::abs(c.shapes[m].link - s.link) < 2) continue;
+      const double d = ShapeShape(placed[k], placed[m]).distance;
+      if (d < r.self) {
+        r.self = d;
+        r.self_a = static_cast<int>(k);
+        r.self_b = static_cast<int>(m);
+      }
     }
   }
-  *on_p = p0 + s * u;
-  *on_q = q0 + t * v;
-  return (*on_p - *on_q).norm();
+  return r;
 }
 
 bool ProjectOntoConstraints(const JointConstraint* c, int n, int passes, Vector6d* qd) noexcept {

@@ -44,31 +44,37 @@ double LimitAcceleration(const Vector6d& qd_prev, double accel, double dt,
                          Vector6d* qd) noexcept;
 
 // Largest approach speed (>= 0) toward an obstacle at clearance `distance` for the
-// joint-space constraints (zone spheres, self-collision): 0 at or inside `stop`, then
+// joint-space constraints (zones, self-collision): 0 at or inside `stop`, then
 // growing linearly by cap / margin per metre of room (so `cap` at the band's edge),
 // and never more than reaches `stop` within one cycle `dt`.
 double RampedApproachSpeed(double distance, double stop, double margin, double cap,
                            double dt) noexcept;
 
-// The centre of zone sphere s in the base frame at the chain pose `frames`.
-inline Vector3d SphereCentre(const ZoneSphere& s, const kinematics::ChainFrames& frames) noexcept {
-  return (s.link < 0 ? Isometry3d::Identity() : frames.joint[s.link]) * s.center;
+// The frame of link `link` (-1 = the base) at the chain pose `frames`.
+inline Isometry3d LinkFrame(const kinematics::ChainFrames& frames, int link) noexcept {
+  return link < 0 ? Isometry3d::Identity() : frames.joint[link];
 }
 
 // Whether a gripper closing at the pose `frames` takes hold of the object of box b:
-// TakesHold for one of the config's spheres (the grip rules of GripRole).
+// b is graspable and a kBetween shape (the inner finger travel) overlaps it, so the
+// closing fingers meet the object (the grip rules of GripRole).
 bool ClosesOn(const SafetyConfig& c, const KeepOutBox& b,
               const kinematics::ChainFrames& frames) noexcept;
 
-// Signed distance of p from an axis-aligned box (negative inside) and the unit
-// direction in which it grows fastest (outward; the nearest face's normal inside).
-double BoxDistance(const Vector3d& min, const Vector3d& max, const Vector3d& p,
-                   Vector3d* normal) noexcept;
-
-// Closest points of segments p0-p1 and q0-q1 (either may be degenerate); returns
-// their distance.
-double SegmentDistance(const Vector3d& p0, const Vector3d& p1, const Vector3d& q0,
-                       const Vector3d& q1, Vector3d* on_p, Vector3d* on_q) noexcept;
+// Where the robot's shapes (geometry.h) come nearest to the zones and to each other
+// at the pose `frames`, the grip rules applied for a gripper `gripper_open` and
+// `holding[b]` per keep-out box (config order). Distances are geometric (m, < 0:
+// overlap), without the stops and the box clearance. Every pair, no culling.
+struct ZoneReach {
+  double zone = 0.0;        // least distance of a shape to a wall or keep-out box
+  int zone_shape = -1;      // which shape (config order), -1: there is none
+  int wall = -1;            // which wall (config order), or
+  int box = -1;             // which keep-out box
+  double self = 0.0;        // least distance between shapes of links >= 2 apart
+  int self_a = -1, self_b = -1;
+};
+ZoneReach MeasureReach(const SafetyConfig& c, const kinematics::ChainFrames& frames,
+                       bool gripper_open, const bool* holding) noexcept;
 
 // One linear constraint on the joint velocity: g . qd >= -allowed (allowed >= 0).
 struct JointConstraint {

@@ -29,6 +29,80 @@ std::string UniqueName(const YamlReader& r, const YamlFields& f, std::set<std::s
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
+// One entry of geometry.shapes: a capsule, a sphere, a box or a cylinder (written as
+// `boxes` boxes whose union holds it, geometry.h CylinderToBoxes), on link 0..6.
+void ParseShape(const YamlReader& r, const YAML::Node& n, std::set<std::string>* names,
+                SafetyConfig* c) {
+  const YamlFields f(r, n, "a shape",
+                     {"name", "link", "capsule", "sphere", "box", "cylinder", "boxes", "grip",
+                      "zones"});
+  Shape s;
+  s.name = UniqueName(r, f, names);
+  s.link = r.Integer(f.Require("link"), "link", 0, kNumJoints) - 1;
+  if (const YAML::Node* g = f.Find("grip")) {
+    const std::string role = r.OneOf(*g, "grip", {"between", "finger"});
+    s.grip = role == "between" ? GripRole::kBetween : GripRole::kFinger;
+  }
+  if (const YAML::Node* z = f.Find("zones")) s.zones = r.Bool(*z, "zones");
+  const char* kinds[] = {"capsule", "sphere", "box", "cylinder"};
+  const YAML::Node* body = nullptr;
+  std::string kind;
+  for (const char* k : kinds) {
+    if (const YAML::Node* b = f.Find(k)) {
+      if (body) r.Fail(*b, "shape '" + s.name + "' is both a " + kind + " and a " + k);
+      body = b;
+      kind = k;
+    }
+  }
+  if (!body) r.Fail(n, "shape '" + s.name + "' needs one of capsule, sphere, box, cylinder");
+  if (f.Find("boxes") && kind != "cylinder")
+    r.Fail(*f.Find("boxes"), "boxes: only a cylinder is written as boxes");
+  if (kind == "capsule") {
+    const YamlFields b(r, *body, "a capsule", {"a", "b", "radius_m"});
+    s.kind = ShapeKind::kCapsule;
+    s.a = r.Vec3(b.Require("a"), "a");
+    s.b = r.Vec3(b.Require("b"), "b");
+    s.radius = r.InRange(b.Require("radius_m"), "radius_m", 0.0, 0.5);
+  } else if (kind == "sphere") {
+    const YamlFields b(r, *body, "a sphere", {"center", "radius_m"});
+    s.kind = ShapeKind::kCapsule;
+    s.a = s.b = r.Vec3(b.Require("center"), "center");
+    s.radius = r.InRange(b.Require("radius_m"), "radius_m", 0.0, 0.5);
+  } else if (kind == "box") {
+    const YamlFields b(r, *body, "a box", {"center", "half_m", "rpy_deg"});
+    s.kind = ShapeKind::kBox;
+    s.center = r.Vec3(b.Require("center"), "center");
+    s.half = r.Vec3(b.Require("half_m"), "half_m");
+    if (!(s.half.array() > 0.0).all() || s.half.maxCoeff() > 1.0)
+      r.Fail(b.Require("half_m"), "box '" + s.name + "': every half extent must be in (0, 1] m");
+    if (const YAML::Node* a = b.Find("rpy_deg")) {
+      const Vector3d rpy = r.Vec3(*a, "rpy_deg") * kDegToRad;
+      s.axes = (Eigen::AngleAxisd(rpy.z(), Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(rpy.y(), Vector3d::UnitY()) *
+                Eigen::AngleAxisd(rpy.x(), Vector3d::UnitX()))
+                   .toRotationMatrix();
+    }
+  } else {
+    const YamlFields b(r, *body, "a cylinder", {"a", "b", "radius_m"});
+    const Vector3d a = r.Vec3(b.Require("a"), "a");
+    const Vector3d e = r.Vec3(b.Require("b"), "b");
+    const double radius = r.InRange(b.Require("radius_m"), "radius_m", 0.001, 0.5);
+    if ((e - a).norm() < 1e-6) r.Fail(b.Require("b"), "cylinder '" + s.name + "': a and b coincide");
+    const int k = f.Find("boxes") ? r.Integer(*f.Find("boxes"), "boxes", 1, 8) : 4;
+    Shape boxes[8];
+    CylinderToBoxes(s.name, s.link, a, e, radius, k, boxes);
+    for (int i = 0; i < k; ++i) {
+      boxes[i].grip = s.grip;
+      boxes[i].zones = s.zones;
+      if (!names->insert(boxes[i].name).second)
+        r.Fail(f.Require("name"), "duplicate name '" + boxes[i].name + "'");
+      c->shapes.push_back(boxes[i]);
+    }
+    return;
+  }
+  c->shapes.push_back(s);
+}
+
 }  // namespace
 
 SafetyConfig ParseSafetyConfig(const std::string& yaml, const std::string& origin) {
@@ -36,7 +110,7 @@ SafetyConfig ParseSafetyConfig(const std::string& yaml, const std::string& origi
   const YAML::Node root = config::ParseYaml(yaml, origin);
   const YamlFields top(r, root, "the safety config",
                        {"version", "walls", "margins", "speeds", "singularity", "zones",
-                        "self_collision"});
+                        "self_collision", "geometry"});
   if (r.Integer(top.Require("version"), "version", 1, 1) != 1) r.Fail(root, "version must be 1");
 
   SafetyConfig c;
@@ -94,7 +168,7 @@ SafetyConfig ParseSafetyConfig(const std::string& yaml, const std::string& origi
   }
   std::set<std::string> names;
   if (const YAML::Node* z = top.Find("zones")) {
-    const YamlFields f(r, *z, "zones", {"enabled", "box_clearance_m", "boxes", "spheres"});
+    const YamlFields f(r, *z, "zones", {"enabled", "box_clearance_m", "boxes"});
     if (const YAML::Node* e = f.Find("enabled")) c.zones_enabled = r.Bool(*e, "enabled");
     Optional(r, f, "box_clearance_m", 0.0, 0.5, &c.box_clearance);
     if (const YAML::Node* bs = f.Find("boxes")) {
@@ -110,44 +184,21 @@ SafetyConfig ParseSafetyConfig(const std::string& yaml, const std::string& origi
         c.boxes.push_back(box);
       }
     }
-    if (const YAML::Node* ss = f.Find("spheres")) {
-      for (const YAML::Node& n : List(r, *ss, "spheres")) {
-        const YamlFields sf(r, n, "a zone sphere", {"name", "link", "center", "radius_m", "grip"});
-        ZoneSphere sp;
-        sp.name = UniqueName(r, sf, &names);
-        sp.link = r.Integer(sf.Require("link"), "link", 0, kNumJoints) - 1;
-        sp.center = r.Vec3(sf.Require("center"), "center");
-        sp.radius = r.InRange(sf.Require("radius_m"), "radius_m", 0.0, 0.5);
-        if (const YAML::Node* g = sf.Find("grip")) {
-          const std::string role = r.OneOf(*g, "grip", {"between", "finger"});
-          sp.grip = role == "between" ? GripRole::kBetween : GripRole::kFinger;
-        }
-        c.spheres.push_back(sp);
-      }
-    }
   }
   if (const YAML::Node* sc = top.Find("self_collision")) {
     const YamlFields f(r, *sc, "self_collision",
-                       {"enabled", "margin_m", "stop_m", "speed_mps", "capsules"});
+                       {"enabled", "margin_m", "stop_m", "speed_mps"});
     if (const YAML::Node* e = f.Find("enabled")) c.self_collision_enabled = r.Bool(*e, "enabled");
     Optional(r, f, "margin_m", 0.0, 0.5, &c.self_margin);
     Optional(r, f, "stop_m", 0.0, 0.1, &c.self_stop);
     Optional(r, f, "speed_mps", 0.01, 2.5, &c.self_speed);
-    if (const YAML::Node* cs = f.Find("capsules")) {
-      for (const YAML::Node& n : List(r, *cs, "capsules")) {
-        const YamlFields cf(r, n, "a capsule", {"name", "link", "a", "b", "radius_m"});
-        Capsule cap;
-        cap.name = UniqueName(r, cf, &names);
-        cap.link = r.Integer(cf.Require("link"), "link", 0, kNumJoints) - 1;
-        cap.a = r.Vec3(cf.Require("a"), "a");
-        cap.b = r.Vec3(cf.Require("b"), "b");
-        cap.radius = r.InRange(cf.Require("radius_m"), "radius_m", 0.0, 0.5);
-        c.capsules.push_back(cap);
-      }
-    }
   }
-  if (c.capsules.size() > kMaxCapsules) r.Fail(root, "at most " + std::to_string(kMaxCapsules) + " capsules");
-  if (c.spheres.size() > kMaxSpheres) r.Fail(root, "at most " + std::to_string(kMaxSpheres) + " zone spheres");
+  if (const YAML::Node* g = top.Find("geometry")) {
+    const YamlFields f(r, *g, "geometry", {"shapes"});
+    for (const YAML::Node& n : List(r, f.Require("shapes"), "shapes")) ParseShape(r, n, &names, &c);
+  }
+  if (c.shapes.size() > kMaxShapes)
+    r.Fail(root, "at most " + std::to_string(kMaxShapes) + " shapes (a cylinder counts its boxes)");
   if (c.boxes.size() + c.walls.size() > kMaxZones)
     r.Fail(root, "at most " + std::to_string(kMaxZones) + " walls and boxes together");
   return c;

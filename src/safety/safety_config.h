@@ -6,12 +6,12 @@
 #include <vector>
 
 #include "core/types.h"
+#include "safety/geometry.h"
 
 namespace handjog::safety {
 
 // Fixed capacities, so the cycle never allocates (checked at load time).
-inline constexpr std::size_t kMaxCapsules = 24;
-inline constexpr std::size_t kMaxSpheres = 16;
+inline constexpr std::size_t kMaxShapes = 32;
 inline constexpr std::size_t kMaxZones = 24;   // walls + keep-out boxes
 
 struct Wall {
@@ -21,45 +21,17 @@ struct Wall {
 };
 
 // A keep-out box around an obstacle: axis-aligned, base frame (m). The box is the
-// obstacle itself; the zone margins keep robot spheres away from it.
+// obstacle itself; the zone margins keep the robot's shapes away from it.
 struct KeepOutBox {
   std::string name;
   Vector3d min = Vector3d::Zero();
   Vector3d max = Vector3d::Zero();
   // An object to be gripped (the cube), not furniture: the open gripper may enclose
-  // it. Spheres with a grip role (ZoneSphere::grip) treat it as below; every other
-  // sphere keeps out of it like from any obstacle. The filter knows the object at
+  // it. Shapes with a grip role (Shape::grip) treat it as GripRole says; every other
+  // shape keeps out of it like from any obstacle. The filter knows the object at
   // this box, where the cell file puts it: it has no perception of where the object
   // is after it was carried away.
   bool graspable = false;
-};
-
-// What a zone sphere is to the gripper, for graspable boxes only:
-//   kBetween: the space between the fingers (the TCP, the closed fingertips). Exempt
-//     from a graspable box while the gripper is commanded open, and while it holds
-//     the object (it closed with the sphere inside the box's zone), until it opens.
-//   kFinger: a finger of the open gripper. Keeps out of a graspable box, by the
-//     wall stop only (not box_clearance): the fingers pass right beside the object.
-enum class GripRole { kNone, kBetween, kFinger };
-
-// A sphere of the robot that must stay out of every zone: centre fixed in the frame
-// of link `link` (0..5 = the frame after joint link+1, as kinematics::ChainFrames).
-struct ZoneSphere {
-  std::string name;
-  int link = 5;
-  Vector3d center = Vector3d::Zero();  // m, link frame
-  double radius = 0.0;                 // m
-  GripRole grip = GripRole::kNone;
-};
-
-// A capsule of the robot's self-collision model: segment a-b in link `link`'s frame
-// (as ZoneSphere) swept by `radius`.
-struct Capsule {
-  std::string name;
-  int link = 0;
-  Vector3d a = Vector3d::Zero();
-  Vector3d b = Vector3d::Zero();
-  double radius = 0.0;
 };
 
 // A joint whose singular angle must be crossed, never rested in (control guide:
@@ -74,10 +46,11 @@ struct CrossingJoint {
 struct SafetyConfig {
   std::vector<Wall> walls;
   std::vector<KeepOutBox> boxes;
-  std::vector<ZoneSphere> spheres;   // besides the TCP, which the Cartesian stage guards
+  // the robot's safety geometry, for zones and self-collision alike (geometry.h);
+  // self-collision checks every pair of shapes on links at least two apart
+  std::vector<Shape> shapes;
   bool zones_enabled = true;         // off only in test fixtures (proof checks can fail)
-  double box_clearance = 0.010;      // m: spheres keep this much more from keep-out boxes
-  std::vector<Capsule> capsules;
+  double box_clearance = 0.010;      // m: shapes keep this much more from keep-out boxes
   bool self_collision_enabled = true;
   double self_margin = 0.030;        // m: approach speed ramps to zero across this band
   double self_stop = 0.005;          // m: ...reaching zero at this clearance
@@ -96,22 +69,16 @@ struct SafetyConfig {
   double singularity_lambda = 0.05; // DLS damping at a singularity
 };
 
-// The grip rules of GripRole: whether sphere s is exempt from box b (the gripper
+// The grip rules of GripRole: whether shape s is exempt from box b (the gripper
 // commanded open, or closed holding the object of b), and the clearance beyond its
-// radius it keeps from b otherwise.
-inline bool ExemptFromBox(const ZoneSphere& s, const KeepOutBox& b, bool gripper_open,
+// surface it keeps from b otherwise.
+inline bool ExemptFromBox(const Shape& s, const KeepOutBox& b, bool gripper_open,
                           bool holding) noexcept {
   return b.graspable && s.grip == GripRole::kBetween && (gripper_open || holding);
 }
-inline double BoxClearanceOf(const ZoneSphere& s, const KeepOutBox& b,
+inline double BoxClearanceOf(const Shape& s, const KeepOutBox& b,
                              double box_clearance) noexcept {
   return b.graspable && s.grip == GripRole::kFinger ? 0.0 : box_clearance;
-}
-// The gripper, closing, takes hold of the object of a graspable box when the centre
-// of a kBetween sphere is inside the box (the fingers close on its sides).
-inline bool TakesHold(const ZoneSphere& s, const KeepOutBox& b, const Vector3d& centre) noexcept {
-  return b.graspable && s.grip == GripRole::kBetween &&
-         (centre.array() > b.min.array()).all() && (centre.array() < b.max.array()).all();
 }
 // The gripper reference (0 open .. 1 closed) counts as open below this.
 inline constexpr double kGripperClosedAt = 0.5;

@@ -5,14 +5,15 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/check.h"
 #include "safety/limits.h"
 
 namespace handjog::safety {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// constraints whose clearance exceeds this are left out of the cycle (m)
-constexpr double kFarAway = 0.30;
+// m/s: slack on the per-link speed bounds (rounding, the Jacobian's change in a cycle)
+constexpr double kSpeedBoundSlack = 1e-3;
 // standstill: joint speeds under 1e-4 rad/s (issue 5's definition)
 constexpr double kStandstillRadps = 1e-4;
 // a crossing reversed within this many cycles means the motion turns at the
@@ -34,12 +35,18 @@ constexpr double kCapApproach = 0.5;
 // the drives' standstill tracking error (~1e-5 rad) must not leave the joint
 // resting on the band's edge, i.e. numerically inside it.
 constexpr double kBandStopMargin = 0.5 * M_PI / 180.0;
-// A tool sphere's constraint is met by a TCP translation only while a unit
-// translation along the normal still moves the sphere at least this much outward
+// A tool shape's constraint is met by a TCP translation only while a unit
+// translation along the normal still moves its point at least this much outward
 // (1 away from singularities; the damping shrinks it near one).
 constexpr double kMinTranslationGain = 0.2;
 // m: a point this close to a joint's axis turns with it but does not move
 constexpr double kOnAxisTolerance = 1e-9;
+// Points of a shape within this of its deepest point toward a wall or box (the other
+// end of a capsule along it, the other corners of a box face parallel to it) get a
+// constraint of their own, at most kMaxTiePoints of them: a rotation about the
+// deepest point would otherwise bring them in unchecked for a cycle.
+constexpr double kTie = 0.005;
+constexpr int kMaxTiePoints = 3;
 
 bool AllFinite(const Vector6d& v) noexcept { return v.allFinite(); }
 
@@ -86,8 +93,7 @@ int Sign(double v) noexcept { return v > 1e-9 ? 1 : (v < -1e-9 ? -1 : 0); }
 void SafetyFilter::Configure(const kinematics::RobotModel& model, const SafetyConfig& config,
                              double period_s) {
   if (!(period_s > 0.0)) throw std::invalid_argument("control period must be positive");
-  if (config.capsules.size() > kMaxCapsules || config.spheres.size() > kMaxSpheres ||
-      config.walls.size() + config.boxes.size() > kMaxZones)
+  if (config.shapes.size() > kMaxShapes || config.walls.size() + config.boxes.size() > kMaxZones)
     throw std::invalid_argument("safety config exceeds the filter's fixed capacities");
   for (const CrossingJoint& c : config.crossings)
     if (c.joint < 0 || c.joint >= kNumJoints || !(c.band > 0.0) || !(c.speed > 0.0))
@@ -99,24 +105,60 @@ void SafetyFilter::Configure(const kinematics::RobotModel& model, const SafetyCo
   for (const CrossingJoint& c : config.crossings)
     if (c.speed > joint_speed_limit_[c.joint])
       throw std::invalid_argument("singularity crossing speed exceeds the joint's speed limit");
-  // spheres rigid with the tool: on link 6, or on every later joint's axis (the
-  // wrist centre on link 5), checked at q = 0 (rotating a joint moves the later
-  // axes and a point on its own axis alike, so the relation holds at every q)
+  // shapes rigid with the tool: on link 6, or centred on every later joint's axis
+  // (link 5's, about the wrist centre), checked at q = 0 (rotating a joint moves the
+  // later axes and a point on its own axis alike, so the relation holds at every q)
   kinematics::ChainFrames home;
   kinematics::ComputeFrames(model_, Vector6d::Zero(), &home);
-  sphere_tool_.fill(false);
-  for (std::size_t k = 0; k < config_.spheres.size(); ++k) {
-    const ZoneSphere& s = config_.spheres[k];
+  shape_tool_.fill(false);
+  self_pairs_.clear();
+  int zone_shapes = 0;
+  for (std::size_t k = 0; k < config_.shapes.size(); ++k) {
+    const Shape& s = config_.shapes[k];
+    if (s.zones) ++zone_shapes;
     if (s.link < 0) continue;
-    const Vector3d p = home.joint[s.link] * s.center;
+    const Vector3d centre =
+        s.kind == ShapeKind::kCapsule ? Vector3d(0.5 * (s.a + s.b)) : s.center;
+    const Vector3d p = home.joint[s.link] * centre;
     bool rigid = true;
     for (int j = s.link + 1; j < kNumJoints; ++j) {
       const Vector3d axis = home.joint[j].linear() * model_.joints()[j].axis;
       const Vector3d off = p - home.joint[j].translation();
       if (off.cross(axis).norm() > kOnAxisTolerance) rigid = false;
     }
-    sphere_tool_[k] = rigid;
+    shape_tool_[k] = rigid;
+    for (std::size_t m = k + 1; m < config_.shapes.size(); ++m)
+      if (std::abs(config_.shapes[m].link - s.link) >= 2)
+        self_pairs_.push_back({static_cast<int>(k), static_cast<int>(m)});
   }
+  // each link's bounding sphere (link frame): about the mean of its shapes' centres
+  link_centre_.fill(Vector3d::Zero());
+  link_radius_.fill(0.0);
+  for (int link = -1; link < kNumJoints; ++link) {
+    const auto l = static_cast<std::size_t>(link + 1);
+    int count = 0;
+    for (const Shape& s : config_.shapes)
+      if (s.link == link) {
+        link_centre_[l] += s.kind == ShapeKind::kCapsule ? Vector3d(0.5 * (s.a + s.b)) : s.center;
+        ++count;
+      }
+    if (count == 0) continue;
+    link_centre_[l] /= count;
+    for (const Shape& s : config_.shapes)
+      if (s.link == link) {
+        const Vector3d c = s.kind == ShapeKind::kCapsule ? Vector3d(0.5 * (s.a + s.b)) : s.center;
+        link_radius_[l] = std::max(link_radius_[l], (c - link_centre_[l]).norm() + BoundingRadius(s));
+      }
+  }
+  // room for every pair's constraint and a zone pair's tie points
+  const std::size_t capacity =
+      static_cast<std::size_t>(zone_shapes) * (config_.walls.size() + config_.boxes.size()) *
+          (1 + kMaxTiePoints) +
+      self_pairs_.size();
+  constraints_.assign(capacity, JointConstraint{});
+  constraint_self_.assign(capacity, 0);
+  constraint_tool_.assign(capacity, 0);
+  constraint_normal_.assign(capacity, Vector3d::Zero());
   configured_ = true;
   RobotState zero;
   zero.position = Vector6d::Zero();
@@ -202,10 +244,10 @@ void SafetyFilter::Filter(const MotionRequest& request, double softener, TimeNs 
       qd = kinematics::DampedLeastSquares(jac, twist, lambda);
       Cross(jac, twist, lambda, &qd, status);
       // zones and self-collision, so that motion along a wall or past a link stays
-      // free: a sphere rigid with the tool gives up its approach by a TCP
+      // free: a shape rigid with the tool gives up its approach by a TCP
       // translation along the zone normal (the tool's orientation and the
       // tangential motion are what was asked for), any other point by the least
-      // change of qd (the translation columns only once a tool sphere needs them)
+      // change of qd (the translation columns only once a tool shape needs them)
       Eigen::Matrix<double, 6, 3> shift = Eigen::Matrix<double, 6, 3>::Zero();
       bool have_shift = false;
       for (int pass = 0; pass < 3; ++pass) {
@@ -353,15 +395,15 @@ Eigen::Matrix<double, 6, 3> SafetyFilter::TranslationColumns(const Matrix6d& jac
 Vector6d SafetyFilter::CorrectionDirection(const Eigen::Matrix<double, 6, 3>& shift,
                                            int i) const noexcept {
   const JointConstraint& c = constraints_[i];
-  // a tool sphere: the joint velocity of a unit TCP translation along the normal,
+  // a tool shape: the joint velocity of a unit TCP translation along the normal,
   // scaled so that one unit of it removes one unit of approach (g.u = 1 away from
-  // singularities, where the damped translation still moves the sphere outward)
+  // singularities, where the damped translation still moves the point outward)
   if (constraint_tool_[i]) {
     const Vector6d u = shift * constraint_normal_[i];
     const double gu = c.g.dot(u);
     if (gu > kMinTranslationGain) return u / gu;
   }
-  // anything else, or a tool sphere the damped translation barely moves: the least
+  // anything else, or a tool point the damped translation barely moves: the least
   // change of qd
   return c.g / c.g.squaredNorm();
 }
@@ -375,77 +417,115 @@ void SafetyFilter::UpdateHolding() noexcept {
 
 void SafetyFilter::AddConstraint(const Vector6d& g, double allowed, bool self, bool tool,
                                  const Vector3d& normal) noexcept {
-  if (num_constraints_ >= kMaxConstraints) return;
-  constraints_[num_constraints_].g = g;
-  constraints_[num_constraints_].allowed = allowed;
-  constraint_self_[num_constraints_] = self;
-  constraint_tool_[num_constraints_] = tool;
-  constraint_normal_[num_constraints_] = normal;
+  HANDJOG_CHECK(num_constraints_ < static_cast<int>(constraints_.size()),
+                "more constraints than Configure made room for");
+  const auto i = static_cast<std::size_t>(num_constraints_);
+  constraints_[i].g = g;
+  constraints_[i].allowed = allowed;
+  constraint_self_[i] = self;
+  constraint_tool_[i] = tool;
+  constraint_normal_[i] = normal;
   ++num_constraints_;
+}
+
+void SafetyFilter::AddZoneConstraint(int k, const Vector3d& p, const Vector3d& normal,
+                                     double distance) noexcept {
+  const Shape& s = config_.shapes[static_cast<std::size_t>(k)];
+  const Eigen::Matrix<double, 3, 6> jp = kinematics::PointJacobian(model_, frames_, s.link, p);
+  const double allowed = RampedApproachSpeed(distance, config_.wall_stop, config_.wall_margin,
+                                             config_.cartesian_speed, period_s_);
+  AddConstraint(jp.transpose() * normal, allowed, false, shape_tool_[static_cast<std::size_t>(k)],
+                normal);
 }
 
 int SafetyFilter::BuildConstraints() noexcept {
   num_constraints_ = 0;
   zone_clearance_ = kInf;
   self_clearance_ = kInf;
-  auto frame = [this](int link) -> Isometry3d {
-    return link < 0 ? Isometry3d::Identity() : frames_.joint[link];
-  };
+  const int ns = static_cast<int>(config_.shapes.size());
+  for (int k = 0; k < ns; ++k) {
+    const Shape& s = config_.shapes[static_cast<std::size_t>(k)];
+    PlaceShape(s, LinkFrame(frames_, s.link), &placed_[static_cast<std::size_t>(k)]);
+  }
+  // A pair needs a constraint only if the ramp could bind it this cycle: no joint
+  // moves faster than |qd_prev| + accel dt after this cycle's stages (the
+  // acceleration bound, and later stages only slow), so no point of link k moves
+  // faster than V_k = sum_i (|qd_prev_i| + accel dt) (|c_k - o_i| + r_k) over the
+  // joints i before it (c_k, r_k: the link's bounding sphere, o_i: joint i's
+  // origin); the ramp allows at least V at room V max(margin / cap, dt) past the
+  // stop. Pairs farther apart (by their bounding spheres) than that are left out:
+  // exactly the ones whose constraint could not bind.
+  std::array<double, kNumJoints + 1> link_speed{};   // index link + 1 (0: the base)
+  for (int k = 0; k < kNumJoints; ++k) {
+    const Vector3d c = frames_.joint[k] * link_centre_[static_cast<std::size_t>(k + 1)];
+    double v = kSpeedBoundSlack;
+    for (int i = 0; i <= k; ++i)
+      v += (std::abs(qd_prev_[i]) + config_.joint_accel * period_s_) *
+           ((c - frames_.joint[i].translation()).norm() + link_radius_[static_cast<std::size_t>(k + 1)]);
+    link_speed[static_cast<std::size_t>(k + 1)] = v;
+  }
+  auto speed_of = [&](int link) { return link_speed[static_cast<std::size_t>(link + 1)]; };
+  const double zone_time = std::max(config_.wall_margin / config_.cartesian_speed, period_s_);
+  const double self_time = std::max(config_.self_margin / config_.self_speed, period_s_);
   // clearances are measured even with a stage off (tests and overlays see them)
-  {
-    for (std::size_t k = 0; k < config_.spheres.size(); ++k) {
-      const ZoneSphere& s = config_.spheres[k];
-      const Vector3d p = frame(s.link) * s.center;
-      // the sphere's Jacobian only once a zone is near enough to need it
-      Eigen::Matrix<double, 3, 6> jp;
-      bool have_jp = false;
-      auto add = [&](double d, const Vector3d& normal) {
-        zone_clearance_ = std::min(zone_clearance_, d);
-        if (d > kFarAway || !config_.zones_enabled) return;
-        if (!have_jp) {
-          jp = kinematics::PointJacobian(model_, frames_, s.link, p);
-          have_jp = true;
-        }
-        const double allowed = RampedApproachSpeed(d, config_.wall_stop, config_.wall_margin,
-                                                   config_.cartesian_speed, period_s_);
-        AddConstraint(jp.transpose() * normal, allowed, false, sphere_tool_[k], normal);
-      };
-      for (const Wall& w : config_.walls) add(WallDistance(w, p) - s.radius, w.normal);
-      // an object to be gripped: the open gripper may enclose it (GripRole)
-      const bool open = gripper_ref_ < kGripperClosedAt;
-      for (std::size_t bi = 0; bi < config_.boxes.size(); ++bi) {
-        const KeepOutBox& b = config_.boxes[bi];
-        if (ExemptFromBox(s, b, open, holding_[bi])) continue;
-        Vector3d normal;
-        const double d = BoxDistance(b.min, b.max, p, &normal) - s.radius -
-                         BoxClearanceOf(s, b, config_.box_clearance);
-        add(d, normal);
+  const bool open = gripper_ref_ < kGripperClosedAt;
+  Vector3d tied[kMaxTiePoints];
+  // the constraint at the closest point, and at the points tied with it
+  auto constrain = [&](int k, const Proximity& p, double distance) {
+    zone_clearance_ = std::min(zone_clearance_, distance);
+    if (!config_.zones_enabled) return;
+    AddZoneConstraint(k, p.on_a, p.normal, distance);
+    const PlacedShape& ps = placed_[static_cast<std::size_t>(k)];
+    const int n = TiedPlanePoints(ps, p.normal, p.on_a, kTie, tied);
+    for (int i = 0; i < n; ++i)
+      AddZoneConstraint(k, tied[i], p.normal, distance + p.normal.dot(tied[i] - p.on_a));
+  };
+  for (int k = 0; k < ns; ++k) {
+    const Shape& s = config_.shapes[static_cast<std::size_t>(k)];
+    if (!s.zones) continue;
+    const PlacedShape& ps = placed_[static_cast<std::size_t>(k)];
+    const double far = config_.wall_stop + speed_of(s.link) * zone_time;
+    for (const Wall& w : config_.walls) {
+      const double bound = BoundPlane(ps, w.point, w.normal);
+      if (bound > far) {
+        zone_clearance_ = std::min(zone_clearance_, bound);
+        continue;
       }
+      const Proximity p = ShapePlane(ps, w.point, w.normal);
+      constrain(k, p, p.distance);
+    }
+    // an object to be gripped: the open gripper may enclose it (GripRole)
+    for (std::size_t bi = 0; bi < config_.boxes.size(); ++bi) {
+      const KeepOutBox& b = config_.boxes[bi];
+      if (ExemptFromBox(s, b, open, holding_[bi])) continue;
+      const double clearance = BoxClearanceOf(s, b, config_.box_clearance);
+      const double bound = BoundAabb(ps, b.min, b.max) - clearance;
+      if (bound > far) {
+        zone_clearance_ = std::min(zone_clearance_, bound);
+        continue;
+      }
+      const Proximity p = ShapeAabb(ps, b.min, b.max);
+      constrain(k, p, p.distance - clearance);
     }
   }
-  {
-    const int nc = static_cast<int>(config_.capsules.size());
-    for (int i = 0; i < nc; ++i) {
-      const Capsule& a = config_.capsules[i];
-      const Isometry3d fa = frame(a.link);
-      const Vector3d a0 = fa * a.a, a1 = fa * a.b;
-      for (int j = i + 1; j < nc; ++j) {
-        const Capsule& b = config_.capsules[j];
-        if (std::abs(a.link - b.link) < 2) continue;  // same or adjacent links
-        const Isometry3d fb = frame(b.link);
-        Vector3d pa, pb;
-        const double dist = SegmentDistance(a0, a1, fb * b.a, fb * b.b, &pa, &pb);
-        const double d = dist - a.radius - b.radius;
-        self_clearance_ = std::min(self_clearance_, d);
-        if (d > kFarAway || dist < 1e-9 || !config_.self_collision_enabled) continue;
-        const Vector3d normal = (pa - pb) / dist;  // from b toward a
-        const Eigen::Matrix<double, 3, 6> ja = kinematics::PointJacobian(model_, frames_, a.link, pa);
-        const Eigen::Matrix<double, 3, 6> jb = kinematics::PointJacobian(model_, frames_, b.link, pb);
-        const double allowed = RampedApproachSpeed(d, config_.self_stop, config_.self_margin,
-                                                   config_.self_speed, period_s_);
-        AddConstraint((ja - jb).transpose() * normal, allowed, true, false, normal);
-      }
+  for (const std::array<int, 2>& pair : self_pairs_) {
+    const PlacedShape& a = placed_[static_cast<std::size_t>(pair[0])];
+    const PlacedShape& b = placed_[static_cast<std::size_t>(pair[1])];
+    const int la = config_.shapes[static_cast<std::size_t>(pair[0])].link;
+    const int lb = config_.shapes[static_cast<std::size_t>(pair[1])].link;
+    const double bound = BoundShape(a, b);
+    if (bound > config_.self_stop + (speed_of(la) + speed_of(lb)) * self_time) {
+      self_clearance_ = std::min(self_clearance_, bound);
+      continue;
     }
+    const Proximity p = ShapeShape(a, b);
+    self_clearance_ = std::min(self_clearance_, p.distance);
+    if (!config_.self_collision_enabled) continue;
+    const Eigen::Matrix<double, 3, 6> ja = kinematics::PointJacobian(model_, frames_, la, p.on_a);
+    const Eigen::Matrix<double, 3, 6> jb = kinematics::PointJacobian(model_, frames_, lb, p.on_b);
+    const double allowed = RampedApproachSpeed(p.distance, config_.self_stop, config_.self_margin,
+                                               config_.self_speed, period_s_);
+    AddConstraint((ja - jb).transpose() * p.normal, allowed, true, false, p.normal);
   }
   return num_constraints_;
 }
@@ -463,19 +543,30 @@ void SafetyFilter::LimitJoints(Vector6d* qd, StepStatus* status) const noexcept 
 
 void SafetyFilter::RecheckCartesian(const Matrix6d& jac, Vector6d* qd,
                                     StepStatus* status) const noexcept {
-  // what the joint motion really does at the TCP, after IK and joint limits
+  // what the joint motion really does at the TCP and the flange, after IK and joint
+  // limits: v_flange = v_tcp + w x (p_flange - p_tcp)
   const Vector3d v = jac.topRows<3>() * *qd;
+  const Vector3d w = jac.bottomRows<3>() * *qd;
   const Vector3d p = frames_.tcp.translation();
+  const Vector3d lever = frames_.tool0.translation() - p;
+  const Vector3d v_prev = jac.topRows<3>() * qd_prev_;
+  const Vector3d w_prev = jac.bottomRows<3>() * qd_prev_;
+  // each cap approached by halving the headroom left by last cycle's speed
+  auto ramp = [](double prev, double cap) {
+    return prev >= cap ? cap : prev + kCapApproach * (cap - prev);
+  };
   double scale = 1.0;
-  const double vn = v.norm();
-  // the cap, approached by halving the headroom left by last cycle's TCP speed
-  const double cap = config_.cartesian_speed;
-  const double prev = (jac.topRows<3>() * qd_prev_).norm();
-  const double cap_now = prev >= cap ? cap : prev + kCapApproach * (cap - prev);
-  if (vn > cap_now) {
-    scale = cap_now / vn;
-    status->Raise(SafetyCode::kScaledForSpeed);
-  }
+  auto cap_at = [&](double speed, double prev, double cap) {
+    const double now = ramp(prev, cap);
+    if (speed > now) {
+      scale = std::min(scale, now / speed);
+      status->Raise(SafetyCode::kScaledForSpeed);
+    }
+  };
+  cap_at(v.norm(), v_prev.norm(), config_.cartesian_speed);
+  cap_at((v + w.cross(lever)).norm(), (v_prev + w_prev.cross(lever)).norm(),
+         config_.cartesian_speed);
+  cap_at(w.norm(), w_prev.norm(), config_.angular_speed);
   const double speed_scale = scale;
   if (config_.zones_enabled) {
     for (const Wall& wall : config_.walls) {

@@ -4,20 +4,22 @@
 //   input check -> softener -> Cartesian speed cap -> walls (TCP, with one-cycle
 //   prediction) -> damped least squares IK (damping grows near a singularity) ->
 //   singularity crossing (joints 3 and 5 never rest in their singular band) ->
-//   zones (robot spheres vs walls and keep-out boxes) and self-collision (capsules
-//   of non-adjacent links), so that sliding stays free: a sphere rigid with the
-//   tool gives up its approach by a TCP translation along the zone normal (tool
-//   orientation and tangential motion kept), any other point by the least change
-//   of the joint velocity -> joint position
+//   zones (every shape of the robot's safety geometry vs every wall and keep-out
+//   box, geometry.h) and self-collision (the same shapes, on links at least two
+//   apart), each acting at the closest point through that point's Jacobian, so that
+//   sliding stays free: a shape rigid with the tool gives up its approach by a TCP
+//   translation along the zone normal (tool orientation and tangential motion
+//   kept), any other by the least change of the joint velocity -> joint position
 //   limits -> common joint speed scale -> acceleration bound -> final re-check of
-//   the Cartesian cap (approached, never stepped onto), walls, zones and
-//   self-collision by one common factor (safety wins over smoothness) ->
-//   integration to a position reference.
+//   the Cartesian caps (TCP and flange speed, tool angular speed; approached, never
+//   stepped onto), walls, zones and self-collision by one common factor (safety
+//   wins over smoothness) -> integration to a position reference.
 // Frames and the TCP Jacobian are computed once per cycle and shared by the stages.
 // The filter always produces a command, "hold" when nothing else is safe.
 // Configure may allocate and throw; Filter is noexcept and allocation-free.
 
 #include <array>
+#include <vector>
 
 #include "core/motion.h"
 #include "core/status.h"
@@ -50,8 +52,10 @@ class SafetyFilter {
   // The TCP position of the reference (m, base frame), from the last cycle.
   Vector3d tcp_position() const { return frames_.tcp.translation(); }
   bool configured() const { return configured_; }
-  // Smallest clearance (m) of the last cycle between zone spheres and walls/boxes,
-  // and between self-collision capsules (+inf when there are none).
+  // Smallest clearance (m) of the last cycle between the robot's shapes and the
+  // walls/boxes, and between shapes of links at least two apart (+inf when there are
+  // none). Pairs too far apart for their constraint to bind this cycle count with
+  // their bounding spheres' distance, a lower bound of their clearance.
   double zone_clearance() const { return zone_clearance_; }
   double self_clearance() const { return self_clearance_; }
   // Whether the gripper holds the object of graspable box b (config order): it
@@ -68,9 +72,12 @@ class SafetyFilter {
   // returns how many.
   int BuildConstraints() noexcept;
   const JointConstraint* constraints() const { return constraints_.data(); }
-  // Whether zone sphere k (config order) is rigid with the tool, so that its zone
+  int num_constraints() const { return num_constraints_; }
+  // Whether shape k (config order) is rigid with the tool, so that its zone
   // constraints are met by a TCP translation rather than a joint-space projection.
-  bool sphere_rigid_with_tool(int k) const { return sphere_tool_[static_cast<std::size_t>(k)]; }
+  bool shape_rigid_with_tool(int k) const { return shape_tool_[static_cast<std::size_t>(k)]; }
+  // Shape k placed at the last cycle's reference (base frame).
+  const PlacedShape& placed(int k) const { return placed_[static_cast<std::size_t>(k)]; }
  private:
   // Joint-space stages shared by twist and joint requests.
   void LimitJoints(Vector6d* qd, StepStatus* status) const noexcept;
@@ -82,6 +89,8 @@ class SafetyFilter {
   void UpdateHolding() noexcept;
   void AddConstraint(const Vector6d& g, double allowed, bool self, bool tool,
                      const Vector3d& normal) noexcept;
+  // The zone constraint of shape k at point p (base frame) along the zone normal.
+  void AddZoneConstraint(int k, const Vector3d& p, const Vector3d& normal, double distance) noexcept;
   // Joint velocities of unit TCP translations along base x, y, z with the tool's
   // orientation kept (damped least squares; joints crossing a singular band held).
   Eigen::Matrix<double, 6, 3> TranslationColumns(const Matrix6d& jac, double lambda) const noexcept;
@@ -98,13 +107,17 @@ class SafetyFilter {
   std::array<bool, kMaxZones> holding_{};   // per keep-out box (graspable ones only)
   kinematics::ChainFrames frames_{};
   bool configured_ = false;
-  static constexpr int kMaxConstraints =
-      static_cast<int>(kMaxSpheres * kMaxZones + kMaxCapsules * kMaxCapsules / 2);
-  std::array<JointConstraint, kMaxConstraints> constraints_{};
-  std::array<bool, kMaxConstraints> constraint_self_{};
-  std::array<bool, kMaxConstraints> constraint_tool_{};     // a sphere rigid with the tool
-  std::array<Vector3d, kMaxConstraints> constraint_normal_{};  // the zone normal (unit)
-  std::array<bool, kMaxSpheres> sphere_tool_{};            // per sphere, from Configure
+  // the constraints of one cycle, sized at Configure for every pair and tie point
+  std::vector<JointConstraint> constraints_;
+  std::vector<char> constraint_self_;
+  std::vector<char> constraint_tool_;        // a shape rigid with the tool
+  std::vector<Vector3d> constraint_normal_;  // the zone normal (unit)
+  std::array<bool, kMaxShapes> shape_tool_{};              // per shape, from Configure
+  std::array<PlacedShape, kMaxShapes> placed_{};           // per shape, this cycle
+  std::vector<std::array<int, 2>> self_pairs_;             // shapes on links >= 2 apart
+  // per link (index link + 1, 0: the base) a sphere holding its shapes, link frame
+  std::array<Vector3d, kNumJoints + 1> link_centre_{};
+  std::array<double, kNumJoints + 1> link_radius_{};
   int num_constraints_ = 0;
   std::array<int, kNumJoints> cross_dir_{};   // direction of a crossing under way (0: none)
   std::array<bool, kNumJoints> blocked_{};    // turnaround: the band acts as a limit

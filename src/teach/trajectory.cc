@@ -1,6 +1,7 @@
 #include "teach/trajectory.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -211,19 +212,10 @@ Action Compose(const std::vector<BuildItem>& items,
   return out;
 }
 
-namespace {
-
-double BoxDistance(const safety::KeepOutBox& b, const Vector3d& p) {
-  const Vector3d d = (b.min - p).cwiseMax(p - b.max).cwiseMax(Vector3d::Zero());
-  return d.norm();
-}
-
-}  // namespace
-
 std::vector<std::string> ValidateAction(const Action& action, const kinematics::RobotModel& model,
                                         const safety::SafetyConfig& safety) {
   std::vector<std::string> problems;
-  enum { kLimit, kSpeed, kTcpSpeed, kWall, kBox, kGripper, kKinds };
+  enum { kLimit, kSpeed, kTcpSpeed, kWall, kBox, kSelf, kGripper, kKinds };
   bool seen[kKinds] = {};
   char buf[256];
   auto report = [&](int kind, std::size_t k, const char* fmt, const std::string& what, double v) {
@@ -239,7 +231,7 @@ std::vector<std::string> ValidateAction(const Action& action, const kinematics::
   const double dt = action.period_s;
   kinematics::ChainFrames f;
   Vector3d prev_tcp = Vector3d::Zero();
-  std::vector<bool> holding(safety.boxes.size(), false);
+  std::array<bool, safety::kMaxZones> holding{};
   bool was_open = true;
   for (std::size_t k = 0; k < action.samples.size(); ++k) {
     const ActionSample& s = action.samples[k];
@@ -265,11 +257,6 @@ std::vector<std::string> ValidateAction(const Action& action, const kinematics::
     for (const safety::Wall& w : safety.walls) {
       const double d = w.normal.dot(tcp - w.point);
       if (d < 0.0) report(kWall, k, "the TCP is %.1f mm beyond wall %s", w.name, -d * 1e3);
-      for (const safety::ZoneSphere& z : safety.spheres) {
-        const Vector3d c = safety::SphereCentre(z, f);
-        const double dz = w.normal.dot(c - w.point) - z.radius;
-        if (dz < 0.0) report(kWall, k, "sphere %s %.1f mm", z.name + " crosses wall " + w.name + " by", -dz * 1e3);
-      }
     }
     // the grip rules of the live filter: an open gripper may enclose an object to be
     // gripped, and holds it once it closes around it (safety::GripRole)
@@ -278,15 +265,24 @@ std::vector<std::string> ValidateAction(const Action& action, const kinematics::
       for (std::size_t bi = 0; bi < safety.boxes.size(); ++bi)
         holding[bi] = !open && safety::ClosesOn(safety, safety.boxes[bi], f);
     was_open = open;
-    for (std::size_t bi = 0; bi < safety.boxes.size(); ++bi) {
-      const safety::KeepOutBox& b = safety.boxes[bi];
-      for (const safety::ZoneSphere& z : safety.spheres) {
-        if (safety::ExemptFromBox(z, b, open, holding[bi])) continue;
-        const Vector3d c = safety::SphereCentre(z, f);
-        const double dz = BoxDistance(b, c) - z.radius;
-        if (dz < 0.0) report(kBox, k, "sphere %s %.1f mm", z.name + " enters keep-out box " + b.name + " by", -dz * 1e3);
-      }
+    // every shape of the robot against every zone, and the shapes against each other
+    const safety::ZoneReach reach = safety::MeasureReach(safety, f, open, holding.data());
+    if (reach.zone < 0.0) {
+      const std::string& shape = safety.shapes[static_cast<std::size_t>(reach.zone_shape)].name;
+      if (reach.wall >= 0)
+        report(kWall, k, "shape %s %.1f mm",
+               shape + " crosses wall " + safety.walls[static_cast<std::size_t>(reach.wall)].name + " by",
+               -reach.zone * 1e3);
+      else
+        report(kBox, k, "shape %s %.1f mm",
+               shape + " enters keep-out box " + safety.boxes[static_cast<std::size_t>(reach.box)].name + " by",
+               -reach.zone * 1e3);
     }
+    if (reach.self < 0.0)
+      report(kSelf, k, "shapes %s by %.1f mm",
+             safety.shapes[static_cast<std::size_t>(reach.self_a)].name + " and " +
+                 safety.shapes[static_cast<std::size_t>(reach.self_b)].name + " overlap",
+             -reach.self * 1e3);
   }
   return problems;
 }

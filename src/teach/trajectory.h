@@ -62,7 +62,9 @@ Action Compose(const std::vector<BuildItem>& items,
 // Checks every sample: joint position limits (inside the safety stop band), joint
 // speeds (from qd and from the positions' differences) against the URDF limit x
 // joint_speed_scale, the TCP speed against the Cartesian cap, and by FK the TCP and
-// every zone sphere against each wall and keep-out box. Returns one line per kind
+// every shape of the robot's safety geometry against each wall and keep-out box
+// (the grip rules applied) and against each other (links at least two apart).
+// Returns one line per kind
 // of violation found (empty: valid), each naming the first sample and time.
 std::vector<std::string> ValidateAction(const Action& action, const kinematics::RobotModel& model,
                                         const safety::SafetyConfig& safety);

@@ -73,45 +73,6 @@ TEST(LimitAcceleration, BoundsTheChangeAlongAStraightLine) {
   EXPECT_DOUBLE_EQ(qd[4], -0.032);
 }
 
-TEST(BoxDistance, OutsideInsideAndAtACorner) {
-  const Vector3d lo(0, 0, 0), hi(1, 1, 1);
-  Vector3d n;
-  EXPECT_DOUBLE_EQ(BoxDistance(lo, hi, Vector3d(2, 0.5, 0.5), &n), 1.0);
-  EXPECT_EQ(n, Vector3d(1, 0, 0));
-  EXPECT_DOUBLE_EQ(BoxDistance(lo, hi, Vector3d(2, 2, 0.5), &n), std::sqrt(2.0));
-  EXPECT_NEAR(n.x(), std::sqrt(0.5), 1e-15);
-  EXPECT_NEAR(n.y(), std::sqrt(0.5), 1e-15);
-  EXPECT_DOUBLE_EQ(BoxDistance(lo, hi, Vector3d(0.1, 0.5, 0.7), &n), -0.1);
-  EXPECT_EQ(n, Vector3d(-1, 0, 0));
-  EXPECT_DOUBLE_EQ(BoxDistance(lo, hi, Vector3d(0.5, 0.5, 0.95), &n), -(1.0 - 0.95));
-  EXPECT_EQ(n, Vector3d(0, 0, 1));
-}
-
-TEST(SegmentDistance, CrossingParallelAndEndpointCases) {
-  Vector3d a, b;
-  // skew segments crossing at x = y = 0, 1 apart in z
-  EXPECT_DOUBLE_EQ(SegmentDistance(Vector3d(-1, 0, 0), Vector3d(1, 0, 0), Vector3d(0, -1, 1),
-                                   Vector3d(0, 1, 1), &a, &b),
-                   1.0);
-  EXPECT_EQ(a, Vector3d(0, 0, 0));
-  EXPECT_EQ(b, Vector3d(0, 0, 1));
-  // parallel, overlapping: distance 0.5
-  EXPECT_DOUBLE_EQ(SegmentDistance(Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0.5, 0.5, 0),
-                                   Vector3d(2, 0.5, 0), &a, &b),
-                   0.5);
-  // closest at two endpoints: (1,0,0) and (2,1,0)
-  EXPECT_DOUBLE_EQ(SegmentDistance(Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(2, 1, 0),
-                                   Vector3d(3, 1, 0), &a, &b),
-                   std::sqrt(2.0));
-  EXPECT_EQ(a, Vector3d(1, 0, 0));
-  EXPECT_EQ(b, Vector3d(2, 1, 0));
-  // a point and a segment
-  EXPECT_DOUBLE_EQ(SegmentDistance(Vector3d(0.3, 2, 0), Vector3d(0.3, 2, 0), Vector3d(0, 0, 0),
-                                   Vector3d(1, 0, 0), &a, &b),
-                   2.0);
-  EXPECT_EQ(b, Vector3d(0.3, 0, 0));
-}
-
 TEST(Constraints, ProjectionKeepsTheFreeDirectionAndScaleIsCommon) {
   JointConstraint c;
   c.g << 1, 0, 0, 0, 0, 0;   // qd_1 >= -0.1

@@ -1,6 +1,6 @@
 // The cell's safety config: parsing, errors with file:line, and agreement with the
-// MJCF cell (walls, keep-out boxes) and the robot's geoms (the capsule model covers
-// every robot geom at any pose).
+// MJCF cell (walls, keep-out boxes). That the shapes cover the robot's geoms is
+// geometry_coverage_test.cc's proof.
 
 #include "safety/safety_config.h"
 
@@ -37,8 +37,18 @@ TEST(SafetyConfig, LoadsTheCell) {
   const SafetyConfig c = Cell();
   EXPECT_EQ(c.walls.size(), 6u);
   EXPECT_EQ(c.boxes.size(), 4u);
-  EXPECT_GE(c.spheres.size(), 8u);
-  EXPECT_GE(c.capsules.size(), 10u);
+  // base 4 + link_1 4 + shoulder 3 + link_2 + link_3 + link_4 + link_5 2 + link_6 2 +
+  // gripper + 4 finger boxes: the cylinders are written as boxes
+  ASSERT_EQ(c.shapes.size(), 23u);
+  EXPECT_EQ(c.shapes[0].name, "base#1");
+  EXPECT_EQ(c.shapes[0].link, -1);
+  EXPECT_FALSE(c.shapes[0].zones);
+  EXPECT_EQ(c.shapes[12].name, "link_3");
+  EXPECT_EQ(c.shapes[12].kind, ShapeKind::kCapsule);
+  EXPECT_DOUBLE_EQ(c.shapes[12].radius, 0.055);
+  EXPECT_EQ(c.shapes[11].name, "link_2");
+  EXPECT_EQ(c.shapes[11].kind, ShapeKind::kBox);
+  EXPECT_EQ(c.shapes[11].half, Vector3d(0.06, 0.05, 0.14));
   ASSERT_EQ(c.crossings.size(), 2u);
   EXPECT_EQ(c.crossings[0].joint, 2);
   EXPECT_DOUBLE_EQ(c.crossings[0].angle, -M_PI / 2);
@@ -51,30 +61,45 @@ TEST(SafetyConfig, LoadsTheCell) {
 TEST(SafetyConfig, ErrorsNameTheLine) {
   EXPECT_EQ(ErrorOf("version: 1\nzones:\n  boxes:\n    - {name: a, min: [0, 0, 0], max: [1, 0, 1]}\n"),
             "x.yaml:4: keep-out box 'a': max must exceed min on every axis");
-  EXPECT_EQ(ErrorOf("version: 1\nzones:\n  spheres:\n    - {name: s, link: 7, center: [0, 0, 0], radius_m: 0.1}\n"),
+  EXPECT_EQ(ErrorOf("version: 1\ngeometry:\n  shapes:\n    - {name: s, link: 7, sphere: {center: [0, 0, 0], radius_m: 0.1}}\n"),
             "x.yaml:4: link 7.0 is outside [0, 6]");
-  EXPECT_NE(ErrorOf("version: 1\nself_collision:\n  capsules:\n    - {name: c, link: 1, a: [0, 0, 0], b: [0, 0, 1], radius_m: 0.1}\n"
-                    "    - {name: c, link: 2, a: [0, 0, 0], b: [0, 0, 1], radius_m: 0.1}\n")
+  EXPECT_NE(ErrorOf("version: 1\ngeometry:\n  shapes:\n"
+                    "    - {name: c, link: 1, capsule: {a: [0, 0, 0], b: [0, 0, 1], radius_m: 0.1}}\n"
+                    "    - {name: c, link: 2, capsule: {a: [0, 0, 0], b: [0, 0, 1], radius_m: 0.1}}\n")
                 .find("x.yaml:5: duplicate name 'c'"),
             std::string::npos);
+  EXPECT_EQ(ErrorOf("version: 1\ngeometry:\n  shapes:\n    - {name: s, link: 2}\n"),
+            "x.yaml:4: shape 's' needs one of capsule, sphere, box, cylinder");
+  EXPECT_EQ(ErrorOf("version: 1\ngeometry:\n  shapes:\n"
+                    "    - {name: s, link: 2, sphere: {center: [0, 0, 0], radius_m: 0.1}, "
+                    "box: {center: [0, 0, 0], half_m: [1, 1, 1]}}\n"),
+            "x.yaml:4: shape 's' is both a sphere and a box");
+  EXPECT_EQ(ErrorOf("version: 1\ngeometry:\n  shapes:\n"
+                    "    - {name: s, link: 2, box: {center: [0, 0, 0], half_m: [0.1, 0, 0.1]}}\n"),
+            "x.yaml:4: box 's': every half extent must be in (0, 1] m");
+  EXPECT_EQ(ErrorOf("version: 1\ngeometry:\n  shapes:\n"
+                    "    - {name: s, link: 2, sphere: {center: [0, 0, 0], radius_m: 0.1}, boxes: 2}\n"),
+            "x.yaml:4: boxes: only a cylinder is written as boxes");
+  EXPECT_EQ(ErrorOf("version: 1\ngeometry:\n  shapes:\n"
+                    "    - {name: s, link: 2, cylinder: {a: [0, 0, 0], b: [0, 0, 0], radius_m: 0.1}}\n"),
+            "x.yaml:4: cylinder 's': a and b coincide");
   EXPECT_NE(ErrorOf("version: 1\nsingularity:\n  crossing: {joints: [{joint: 5, angle_deg: 0}]}\n")
                 .find("x.yaml:3"),
             std::string::npos);
   EXPECT_NE(ErrorOf("version: 1\nzones: {enabled: maybe}\n").find("x.yaml:2"), std::string::npos);
 }
 
-TEST(SafetyConfig, TheCubeIsGraspableAndTheSpheresCarryGripRoles) {
+TEST(SafetyConfig, TheCubeIsGraspableAndTheFingerShapesCarryGripRoles) {
   const SafetyConfig c = Cell();
   for (const KeepOutBox& b : c.boxes) EXPECT_EQ(b.graspable, b.name == "box") << b.name;
-  for (const ZoneSphere& s : c.spheres) {
-    const GripRole want = s.name == "tcp" || s.name == "fingertips_closed" ? GripRole::kBetween
-                          : s.name == "fingertip_left" || s.name == "fingertip_right"
-                              ? GripRole::kFinger
-                              : GripRole::kNone;
-    EXPECT_EQ(s.grip, want) << s.name;
+  for (const Shape& s : c.shapes) {
+    const bool inner = s.name.find("_inner") != std::string::npos;
+    const bool outer = s.name.find("_outer") != std::string::npos;
+    EXPECT_EQ(s.grip, inner ? GripRole::kBetween : outer ? GripRole::kFinger : GripRole::kNone)
+        << s.name;
   }
-  EXPECT_EQ(ErrorOf("version: 1\nzones:\n  spheres:\n"
-                    "    - {name: s, link: 6, center: [0, 0, 0], radius_m: 0.1, grip: palm}\n"),
+  EXPECT_EQ(ErrorOf("version: 1\ngeometry:\n  shapes:\n"
+                    "    - {name: s, link: 6, sphere: {center: [0, 0, 0], radius_m: 0.1}, grip: palm}\n"),
             "x.yaml:4: unknown grip 'palm' (expected one of: between, finger)");
   EXPECT_NE(ErrorOf("version: 1\nzones:\n  boxes:\n"
                     "    - {name: a, min: [0, 0, 0], max: [1, 1, 1], graspable: often}\n")
@@ -82,12 +107,34 @@ TEST(SafetyConfig, TheCubeIsGraspableAndTheSpheresCarryGripRoles) {
             std::string::npos);
 }
 
+TEST(SafetyConfig, CylindersAreWrittenAsTheirBoxes) {
+  const SafetyConfig c = ParseSafetyConfig(
+      "version: 1\ngeometry:\n  shapes:\n"
+      "    - {name: c, link: 1, cylinder: {a: [0, 0, 0.2], b: [0, 0, 0.3], radius_m: 0.12}, "
+      "boxes: 3, zones: false, grip: finger}\n",
+      "x.yaml");
+  ASSERT_EQ(c.shapes.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    const Shape& s = c.shapes[static_cast<std::size_t>(i)];
+    EXPECT_EQ(s.name, "c#" + std::to_string(i + 1));
+    EXPECT_EQ(s.link, 0);
+    EXPECT_EQ(s.kind, ShapeKind::kBox);
+    EXPECT_FALSE(s.zones);
+    EXPECT_EQ(s.grip, GripRole::kFinger);
+    EXPECT_NEAR((s.center - Vector3d(0, 0, 0.25)).norm(), 0.0, 1e-15);
+    // full length and diameter, 2 r sin(30 deg) wide
+    EXPECT_NEAR(s.half[0], 0.05, 1e-15);
+    EXPECT_NEAR(s.half[1], 0.12, 1e-15);
+    EXPECT_NEAR(s.half[2], 0.06, 1e-15);
+  }
+}
+
 TEST(SafetyConfig, GripRulesExemptOnlyTheSpaceBetweenTheFingers) {
   KeepOutBox cube{"cube", Vector3d(0, 0, 0), Vector3d(0.05, 0.05, 0.05), true};
   KeepOutBox table{"table", Vector3d(0, 0, -1), Vector3d(1, 1, 0), false};
-  ZoneSphere between{"b", 5, Vector3d::Zero(), 0.0, GripRole::kBetween};
-  ZoneSphere finger{"f", 5, Vector3d::Zero(), 0.013, GripRole::kFinger};
-  ZoneSphere housing{"h", 5, Vector3d::Zero(), 0.08, GripRole::kNone};
+  Shape between, finger, housing;
+  between.grip = GripRole::kBetween;
+  finger.grip = GripRole::kFinger;
   // open: the space between the fingers may enter the cube, nothing else
   EXPECT_TRUE(ExemptFromBox(between, cube, /*gripper_open=*/true, /*holding=*/false));
   EXPECT_FALSE(ExemptFromBox(finger, cube, true, false));
@@ -102,11 +149,29 @@ TEST(SafetyConfig, GripRulesExemptOnlyTheSpaceBetweenTheFingers) {
   EXPECT_EQ(BoxClearanceOf(finger, table, 0.010), 0.010);
   EXPECT_EQ(BoxClearanceOf(housing, cube, 0.010), 0.010);
   EXPECT_EQ(BoxClearanceOf(between, cube, 0.010), 0.010);
-  // taking hold: the centre strictly inside the cube
-  EXPECT_TRUE(TakesHold(between, cube, Vector3d(0.025, 0.025, 0.049)));
-  EXPECT_FALSE(TakesHold(between, cube, Vector3d(0.025, 0.025, 0.051)));
-  EXPECT_FALSE(TakesHold(finger, cube, Vector3d(0.025, 0.025, 0.025)));
-  EXPECT_FALSE(TakesHold(between, table, Vector3d(0.5, 0.5, -0.5)));
+}
+
+TEST(SafetyConfig, TheGripperTakesHoldWhenTheInnerFingerTravelOverlapsTheObject) {
+  // one between-the-fingers box on the base (link -1): 10 mm cube at the origin
+  SafetyConfig c;
+  Shape inner;
+  inner.name = "inner";
+  inner.link = -1;
+  inner.kind = ShapeKind::kBox;
+  inner.half = Vector3d(0.005, 0.005, 0.005);
+  inner.grip = GripRole::kBetween;
+  c.shapes.push_back(inner);
+  kinematics::ChainFrames frames;
+  KeepOutBox cube{"cube", Vector3d(0.004, -1, -1), Vector3d(1, 1, 1), true};
+  EXPECT_TRUE(ClosesOn(c, cube, frames));    // 1 mm of overlap
+  cube.min.x() = 0.006;
+  EXPECT_FALSE(ClosesOn(c, cube, frames));   // 1 mm apart
+  cube.min.x() = 0.004;
+  cube.graspable = false;
+  EXPECT_FALSE(ClosesOn(c, cube, frames));   // furniture is never held
+  c.shapes[0].grip = GripRole::kFinger;
+  cube.graspable = true;
+  EXPECT_FALSE(ClosesOn(c, cube, frames));   // the outer finger travel does not grip
 }
 
 class CellModel : public ::testing::Test {
@@ -168,80 +233,6 @@ TEST_F(CellModel, KeepOutBoxesAreTheObstacleGeomsExactly) {
       EXPECT_NEAR(b.max[a], c + h, 1e-9) << b.name << " axis " << a;
     }
   }
-}
-
-// Points on the surface of a geom, world frame: box corners and edge midpoints,
-// capsule / cylinder rims.
-std::vector<Vector3d> GeomPoints(const mjModel* m, const mjData* d, int g) {
-  std::vector<Vector3d> local;
-  const double* s = m->geom_size + 3 * g;
-  if (m->geom_type[g] == mjGEOM_BOX) {
-    for (double x : {-1.0, 0.0, 1.0})
-      for (double y : {-1.0, 0.0, 1.0})
-        for (double z : {-1.0, 0.0, 1.0}) local.emplace_back(x * s[0], y * s[1], z * s[2]);
-  } else {
-    const bool cap = m->geom_type[g] == mjGEOM_CAPSULE;
-    for (int k = 0; k < 16; ++k) {
-      const double a = 2 * M_PI * k / 16;
-      for (double z : {-1.0, 0.0, 1.0}) {
-        local.emplace_back(s[0] * std::cos(a), s[0] * std::sin(a), z * s[1]);
-        if (cap && z != 0.0) local.emplace_back(0, 0, z * (s[1] + s[0]));
-      }
-    }
-  }
-  std::vector<Vector3d> out;
-  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> r(d->geom_xmat + 9 * g);
-  const Vector3d c(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]);
-  for (const Vector3d& p : local) out.push_back(c + r * p);
-  return out;
-}
-
-// link index (-1 base .. 5) of the body a geom belongs to, as the config counts it
-int LinkOf(const mjModel* m, int g) {
-  const std::string body = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[g]);
-  if (body == "base_link") return -1;
-  if (body.rfind("link_", 0) == 0) return std::stoi(body.substr(5)) - 1;
-  return 5;  // gripper and fingers ride on link_6
-}
-
-TEST_F(CellModel, CapsulesCoverEveryMovingRobotGeomAtRandomPoses) {
-  const SafetyConfig c = Cell();
-  const kinematics::RobotModel robot =
-      kinematics::RobotModel::FromUrdfFile(kSrc + "/models/irb140.urdf");
-  std::mt19937_64 rng(5);
-  int checked = 0;
-  for (int pose = 0; pose < 20; ++pose) {
-    Vector6d q;
-    for (int i = 0; i < kNumJoints; ++i)
-      q[i] = std::uniform_real_distribution<double>(robot.lower()[i], robot.upper()[i])(rng);
-    const double opening = pose % 2 ? 0.04 : 0.0;
-    for (int i = 0; i < kNumJoints; ++i)
-      d_->qpos[m_->jnt_qposadr[mj_name2id(m_, mjOBJ_JOINT, ("joint_" + std::to_string(i + 1)).c_str())]] = q[i];
-    d_->qpos[m_->jnt_qposadr[mj_name2id(m_, mjOBJ_JOINT, "finger_left")]] = opening;
-    d_->qpos[m_->jnt_qposadr[mj_name2id(m_, mjOBJ_JOINT, "finger_right")]] = opening;
-    mj_forward(m_, d_);
-    kinematics::ChainFrames f;
-    kinematics::ComputeFrames(robot, q, &f);
-    for (int g = 0; g < m_->ngeom; ++g) {
-      const int body = m_->geom_bodyid[g];
-      const std::string bn = mj_id2name(m_, mjOBJ_BODY, body);
-      const bool robot_geom = bn.rfind("link_", 0) == 0 || bn == "gripper" || bn.rfind("finger", 0) == 0;
-      if (!robot_geom || m_->geom_contype[g] == 0) continue;
-      const int link = LinkOf(m_, g);
-      for (const Vector3d& p : GeomPoints(m_, d_, g)) {
-        double best = 1e9;
-        for (const Capsule& cap : c.capsules) {
-          if (cap.link != link) continue;
-          const Isometry3d t = cap.link < 0 ? Isometry3d::Identity() : f.joint[cap.link];
-          Vector3d a, b;
-          best = std::min(best, SegmentDistance(t * cap.a, t * cap.b, p, p, &a, &b) - cap.radius);
-        }
-        EXPECT_LE(best, 1e-6) << mj_id2name(m_, mjOBJ_GEOM, g) << " pose " << pose;
-        ++checked;
-      }
-    }
-  }
-  EXPECT_GT(checked, 1000);
 }
 
 }  // namespace

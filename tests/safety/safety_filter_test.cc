@@ -99,12 +99,13 @@ TEST(SafetyFilter, AccelerationBoundIsOneCommonFactor) {
   EXPECT_TRUE(st.Has(SafetyCode::kScaledForAcceleration));
 }
 
-// the joint-space stages alone: no zones, no TCP cap
+// the joint-space stages alone: no zones, no Cartesian caps
 SafetyConfig JointStagesOnly() {
   SafetyConfig c = Unsmoothed();
   c.zones_enabled = false;
   c.self_collision_enabled = false;
   c.cartesian_speed = 2.5;
+  c.angular_speed = 100.0;
   c.joint_accel = 1e5;
   return c;
 }
@@ -178,10 +179,20 @@ TEST(SafetyFilter, HoldReportsDisengaged) {
   EXPECT_EQ(f.cmd.velocity, Vector6d::Zero());
 }
 
+// TCP and flange speeds (m/s) of joint velocity qd at q
+double TcpSpeed(const kinematics::RobotModel& m, const Vector6d& q, const Vector6d& qd) {
+  return (kinematics::TcpJacobian(m, q).topRows<3>() * qd).norm();
+}
+double FlangeSpeed(const kinematics::RobotModel& m, const Vector6d& q, const Vector6d& qd) {
+  kinematics::ChainFrames f;
+  kinematics::ComputeFrames(m, q, &f);
+  const Vector6d twist = kinematics::JacobianFromFrames(m, f) * qd;
+  const Vector3d lever = f.tool0.translation() - f.tcp.translation();
+  return (twist.head<3>() + twist.tail<3>().cross(lever)).norm();
+}
 // commanded TCP speed (m/s) of the last cycle, at the reference it started from
 double TcpSpeed(const Fixture& f) {
-  const Matrix6d j = kinematics::TcpJacobian(f.filter.model(), f.cmd.position);
-  return (j.topRows<3>() * f.cmd.velocity).norm();
+  return TcpSpeed(f.filter.model(), f.cmd.position, f.cmd.velocity);
 }
 
 TEST(SafetyFilter, CartesianCapIs250MmPerSecond) {
@@ -201,13 +212,19 @@ TEST(SafetyFilter, CartesianCapIsApproachedByHalvingTheHeadroom) {
   const StepStatus st = f.Step(Twist(0.0, 1.0, 0.0));
   EXPECT_NEAR(TcpSpeed(f), 0.125, 1e-9);
   EXPECT_TRUE(st.Has(SafetyCode::kScaledForSpeed));
-  // the second cycle: the previous speed is evaluated at the new reference, so the
-  // expected value follows from it rather than from 0.125 exactly
+  // the second cycle: the previous speeds are evaluated at the new reference, so the
+  // expected values follow from them rather than from 0.125 exactly; the TCP and the
+  // flange (the tool turns by a hair: the damped solve) each approach the cap, and
+  // the one nearer to it decides
   const Vector6d qd_prev = f.cmd.velocity;
-  const Matrix6d j = kinematics::TcpJacobian(f.filter.model(), f.filter.reference());
-  const double prev = (j.topRows<3>() * qd_prev).norm();
+  const double prev = TcpSpeed(f.filter.model(), f.filter.reference(), qd_prev);
+  const double prev_flange = FlangeSpeed(f.filter.model(), f.filter.reference(), qd_prev);
   f.Step(Twist(0.0, 1.0, 0.0));
-  EXPECT_NEAR(TcpSpeed(f), prev + 0.5 * (0.250 - prev), 1e-9);
+  const double tcp_ratio = TcpSpeed(f) / (prev + 0.5 * (0.250 - prev));
+  const double flange_ratio = FlangeSpeed(f.filter.model(), f.cmd.position, f.cmd.velocity) /
+                              (prev_flange + 0.5 * (0.250 - prev_flange));
+  EXPECT_NEAR(std::max(tcp_ratio, flange_ratio), 1.0, 1e-12);
+  EXPECT_NEAR(tcp_ratio, 1.0, 1e-8);
   // a request below the headroom is not touched
   Fixture g(Unsmoothed(), Deg(0, 20, -10, 0, 60, 0));
   const StepStatus slow = g.Step(Twist(0.0, 0.1, 0.0));
@@ -290,7 +307,7 @@ TEST(SafetyFilter, WallHaltsApproachAndLetsTheTcpSlide) {
   // tool pointing down, TCP just above the table guard's stop line
   const kinematics::RobotModel robot = Robot();
   SafetyConfig c = Unsmoothed();
-  c.spheres.clear();   // the TCP stage alone
+  c.shapes.clear();   // the TCP stage alone
   c.boxes.clear();
   Vector6d q = Deg(0, 0, 0, 0, 90, 0);
   Fixture f(c, q);
@@ -309,53 +326,58 @@ TEST(SafetyFilter, WallHaltsApproachAndLetsTheTcpSlide) {
   EXPECT_TRUE(st.Has(SafetyCode::kScaledForWall));
 }
 
-// one zone sphere of the cell by name, every other sphere, wall and box removed
-SafetyConfig OneSphere(const std::string& name) {
+// one shape of the cell by name, every other shape, wall and box removed
+SafetyConfig OneShape(const std::string& name) {
   SafetyConfig c = Unsmoothed();
   c.self_collision_enabled = false;
   c.walls.clear();
   c.boxes.clear();
-  std::vector<ZoneSphere> kept;
-  for (const ZoneSphere& s : c.spheres)
+  std::vector<Shape> kept;
+  for (const Shape& s : c.shapes)
     if (s.name == name) kept.push_back(s);
-  c.spheres = kept;
+  c.shapes = kept;
   return c;
 }
 
-TEST(SafetyFilter, SpheresRigidWithTheToolAreTheLinkSixOnesAndTheWristCentre) {
+TEST(SafetyFilter, ShapesRigidWithTheToolAreOnLinkSixOrCentredOnTheWrist) {
   SafetyConfig c = Cell();
-  // a point of link 5 off joint 6's axis turns with joint 6's axis, not with the tool
-  ZoneSphere off_axis;
+  // a shape of link 5 off joint 6's axis turns with joint 6's axis, not with the tool
+  Shape off_axis;
   off_axis.name = "off_axis";
   off_axis.link = 4;
-  off_axis.center = Vector3d(0.0, 0.05, 0.0);
-  c.spheres.push_back(off_axis);
+  off_axis.a = off_axis.b = Vector3d(0.0, 0.05, 0.0);
+  c.shapes.push_back(off_axis);
   SafetyFilter f;
   f.Configure(Robot(), c, kPeriod);
-  for (std::size_t k = 0; k < c.spheres.size(); ++k) {
-    const std::string& n = c.spheres[k].name;
-    const bool expected = n != "forearm" && n != "elbow" && n != "off_axis";
-    EXPECT_EQ(f.sphere_rigid_with_tool(static_cast<int>(k)), expected) << n;
+  for (std::size_t k = 0; k < c.shapes.size(); ++k) {
+    const Shape& s = c.shapes[k];
+    // link_5's boxes are centred on the wrist centre, on joint 6's axis
+    const bool expected = (s.link == 5 || s.link == 4) && s.name != "off_axis";
+    EXPECT_EQ(f.shape_rigid_with_tool(static_cast<int>(k)), expected) << s.name;
   }
 }
 
-TEST(SafetyFilter, ToolSphereAtAWallStopsByTranslationKeepingTheToolOrientation) {
-  // tool level (the safety_wall_ceiling pose); only the gripper housing (r 80 mm)
-  // and a ceiling 12 mm above it: 10 mm of room past the 2 mm stop, so the ramp
-  // allows 0.25 * 0.010 / 0.050 = 50 mm/s toward the wall
+TEST(SafetyFilter, ToolShapeAtAWallStopsByTranslationKeepingTheToolOrientation) {
+  // tool level (the safety_wall_ceiling pose); only the gripper box and a ceiling
+  // 12 mm above its top face: 10 mm of room past the 2 mm stop, so the ramp allows
+  // 0.25 * 0.010 / 0.050 = 50 mm/s toward the wall
   const kinematics::RobotModel robot = Robot();
   const Vector6d q = Deg(0, -20, -5, 0, 25, 0);
-  SafetyConfig c = OneSphere("gripper_housing");
-  ASSERT_EQ(c.spheres.size(), 1u);
+  SafetyConfig c = OneShape("gripper");
+  ASSERT_EQ(c.shapes.size(), 1u);
   kinematics::ChainFrames frames;
   kinematics::ComputeFrames(robot, q, &frames);
-  const Vector3d housing = frames.joint[5] * c.spheres[0].center;
+  PlacedShape box;
+  PlaceShape(c.shapes[0], frames.joint[5], &box);
+  const double top = -ShapePlane(box, Vector3d::Zero(), Vector3d(0, 0, -1)).distance;
   Wall ceiling;
   ceiling.name = "ceiling";
-  ceiling.point = Vector3d(0.0, 0.0, housing.z() + 0.080 + 0.012);
+  ceiling.point = Vector3d(0.0, 0.0, top + 0.012);
   ceiling.normal = Vector3d(0.0, 0.0, -1.0);
   c.walls.push_back(ceiling);
   Fixture f(c, q);
+  // the top face is level: its four corners are constraints, met by one translation
+  EXPECT_EQ(f.filter.num_constraints(), 4);
   // 100 mm/s along the wall, 100 mm/s into it (under the first cycle's 125 mm/s
   // cap approach once the approach is cut to 50 mm/s)
   const StepStatus st = f.Step(Twist(0.1, 0.0, 0.1));
@@ -368,39 +390,42 @@ TEST(SafetyFilter, ToolSphereAtAWallStopsByTranslationKeepingTheToolOrientation)
   EXPECT_TRUE(st.Has(SafetyCode::kScaledForWall));
 }
 
-TEST(SafetyFilter, UpperArmSphereKeepsTheLeastChangeOfTheJointVelocity) {
-  // the elbow sphere (r 70 mm) under a keep-out box: 4 mm of clearance past the
-  // 10 mm box clearance, so 2 mm of room past the stop and 0.25 * 0.002 / 0.050 =
-  // 10 mm/s of approach allowed; the projection along g = Jp^T n is kept for it
+TEST(SafetyFilter, ForearmShapeKeepsTheLeastChangeOfTheJointVelocity) {
+  // the forearm capsule (link_3, r 55 mm) under a keep-out box over its highest
+  // point: 4 mm of clearance past the 10 mm box clearance, so 2 mm of room past the
+  // stop and 0.25 * 0.002 / 0.050 = 10 mm/s of approach allowed; the projection
+  // along g = Jp^T n at that point is kept for it
   const kinematics::RobotModel robot = Robot();
   const Vector6d q = Deg(0, -20, -5, 0, 25, 0);
-  SafetyConfig c = OneSphere("elbow");
-  ASSERT_EQ(c.spheres.size(), 1u);
+  SafetyConfig c = OneShape("link_3");
+  ASSERT_EQ(c.shapes.size(), 1u);
   kinematics::ChainFrames frames;
   kinematics::ComputeFrames(robot, q, &frames);
-  const Vector3d elbow = frames.joint[2] * c.spheres[0].center;
+  // link 3 leans back 25 deg: its outer end is the highest
+  const Vector3d top = frames.joint[2] * c.shapes[0].b + Vector3d(0, 0, 0.055);
   KeepOutBox lid;
   lid.name = "lid";
-  lid.min = elbow + Vector3d(-0.05, -0.05, 0.070 + 0.010 + 0.004);
-  lid.max = elbow + Vector3d(0.05, 0.05, 0.2);
+  lid.min = top + Vector3d(-0.05, -0.05, 0.010 + 0.004);
+  lid.max = top + Vector3d(0.05, 0.05, 0.2);
   c.boxes.push_back(lid);
   Fixture f(c, q);
+  ASSERT_EQ(f.filter.num_constraints(), 1);
   const MotionRequest up = Twist(0.0, 0.0, 0.1);
   f.Step(up);
   // what the stage must have done, from the DLS solution and the constraint
   const Matrix6d j = kinematics::TcpJacobian(robot, q);
   const Vector6d qd0 = kinematics::DampedLeastSquares(j, up.twist, 0.0);
   const Vector6d g =
-      kinematics::PointJacobian(robot, frames, 2, elbow).transpose() * Vector3d(0, 0, -1);
+      kinematics::PointJacobian(robot, frames, 2, top).transpose() * Vector3d(0, 0, -1);
   const double deficit = -0.010 - g.dot(qd0);
-  ASSERT_GT(deficit, 0.0);  // the request does push the elbow up too fast
+  ASSERT_GT(deficit, 0.0);  // the request does push the forearm up too fast
   const Vector6d expected = qd0 + g * (deficit / g.squaredNorm());
   for (int i = 0; i < kNumJoints; ++i) EXPECT_NEAR(f.cmd.velocity[i], expected[i], 1e-9) << i;
   EXPECT_NEAR(g.dot(f.cmd.velocity), -0.010, 1e-9);
 }
 
-TEST(SafetyFilter, ZoneSpheresKeepTheirClearanceWhileJogging) {
-  // jog joint 1 so the arm swings toward the left wall: every sphere must stop
+TEST(SafetyFilter, ZonesKeepTheWholeArmsClearanceWhileJogging) {
+  // jog joint 1 so the arm swings toward the left wall: every shape must stop
   Fixture f(Cell(), Deg(30, 0, 0, 0, 90, 0));
   ASSERT_GT(f.filter.zone_clearance(), 0.05);
   double min_clear = 1.0;
@@ -442,7 +467,7 @@ TEST(SafetyFilter, SelfCollisionOffLetsTheFoldReachTheJointLimit) {
   c.self_collision_enabled = false;
   Fixture f(c, Deg(0, 0, -40, 0, 70, 90));
   for (int i = 0; i < 1500; ++i) f.Step(JointJog(4, 1.0));
-  EXPECT_LT(f.filter.self_clearance(), 0.0);  // the capsules overlap: nothing stopped it
+  EXPECT_LT(f.filter.self_clearance(), 0.0);  // the shapes overlap: nothing stopped it
 }
 
 // The grip rules over the cube (models/cell_safety.yaml: box x 0.525..0.575,
@@ -463,22 +488,22 @@ TEST(SafetyFilter, ClosedGripperStopsAboveTheCube) {
   ASSERT_EQ(f.filter.config().boxes[OverTheCube::kCube].name, "box");
   EXPECT_FALSE(f.filter.holding(OverTheCube::kCube));
   f.JogDown();
-  // fingertips_closed (r 13 mm, 17.5 mm past the TCP) keeps 10 mm + the 2 mm stop
-  // from the box top at 0.25 m: TCP at 0.25 + 0.012 + 0.013 + 0.0175 = 0.2925 m
-  EXPECT_NEAR(f.filter.tcp_position().z(), 0.2925, 1e-3);
+  // the inner finger boxes (their tips 17.5 mm past the TCP) keep 10 mm + the 2 mm
+  // stop from the box top at 0.25 m: TCP at 0.25 + 0.012 + 0.0175 = 0.2795 m
+  EXPECT_NEAR(f.filter.tcp_position().z(), 0.2795, 1e-3);
   EXPECT_FALSE(f.filter.holding(OverTheCube::kCube));
 }
 
 TEST(SafetyFilter, OpenGripperEnclosesTheCubeAndHoldsItOnceClosed) {
   OverTheCube f(0.0);
   f.JogDown();
-  // the open fingertip spheres (y +-42 mm, r 13) pass the cube's sides with 4 mm and
-  // stop 2 mm + 13 mm above the table wall (0.22 m): TCP at 0.2525 m
-  EXPECT_NEAR(f.filter.tcp_position().z(), 0.2525, 1e-3);
+  // the outer finger boxes (y 29..54 mm) pass the cube's sides 4 mm away and stop
+  // their tips 2 mm above the table wall (0.22 m): TCP at 0.22 + 0.002 + 0.0175
+  EXPECT_NEAR(f.filter.tcp_position().z(), 0.2395, 1e-3);
   // nothing pushed the tool sideways toward a finger (the damped solve drifts ~20 um)
   EXPECT_NEAR(f.filter.tcp_position().y(), 0.0, 1e-4);
   EXPECT_FALSE(f.filter.holding(OverTheCube::kCube));
-  // close: fingertips_closed's centre (z 0.235) is inside the box, so it holds
+  // close: the inner finger travel overlaps the box, so it holds
   MotionRequest grab;
   grab.kind = MotionKind::kJointVelocity;
   grab.gripper = GripperCommand::kGrab;
@@ -486,7 +511,7 @@ TEST(SafetyFilter, OpenGripperEnclosesTheCubeAndHoldsItOnceClosed) {
   EXPECT_TRUE(f.filter.holding(OverTheCube::kCube));
   // and may lift it: 100 mm up at 200 mm/s, no box stage in the way
   for (int i = 0; i < 150; ++i) f.Step(Twist(0.0, 0.0, 0.2));
-  EXPECT_GT(f.filter.tcp_position().z(), 0.2525 + 0.1);
+  EXPECT_GT(f.filter.tcp_position().z(), 0.2395 + 0.1);
   EXPECT_TRUE(f.filter.holding(OverTheCube::kCube));
   // opening lets go: the box at the cube's home keeps out a closed gripper again
   MotionRequest release = grab;
@@ -496,18 +521,19 @@ TEST(SafetyFilter, OpenGripperEnclosesTheCubeAndHoldsItOnceClosed) {
   f.Step(grab);   // closed well above the cube: not holding
   EXPECT_FALSE(f.filter.holding(OverTheCube::kCube));
   f.JogDown();
-  EXPECT_NEAR(f.filter.tcp_position().z(), 0.2925, 1e-3);
+  EXPECT_NEAR(f.filter.tcp_position().z(), 0.2795, 1e-3);
 }
 
 TEST(SafetyFilter, OpenFingerOverTheCubeStopsOnItByTheWallStopAlone) {
   // joint 1 at 3.17 deg puts the TCP 30 mm to +y (0.543 m x sin 3.17 deg): the right
-  // fingertip (y -42 mm from the TCP) comes down at y -12 mm, over the cube
+  // finger's outer box (y -54..-29 mm from the TCP) comes down at y -24..+1 mm, over
+  // the cube
   OverTheCube f(0.0, 3.17);
   ASSERT_NEAR(f.filter.tcp_position().y(), 0.030, 5e-4);
   f.JogDown();
-  // its sphere (r 13) keeps the 2 mm stop only from the box top (0.25 m): centre at
-  // 0.265 m, TCP 17.5 mm above it at 0.2825 m
-  EXPECT_NEAR(f.filter.tcp_position().z(), 0.2825, 1e-3);
+  // it keeps the 2 mm stop only from the box top (0.25 m): its tip at 0.252 m, the
+  // TCP 17.5 mm above it at 0.2695 m
+  EXPECT_NEAR(f.filter.tcp_position().z(), 0.2695, 1e-3);
 }
 
 }  // namespace
