@@ -16,10 +16,14 @@ margins:
   joint_rad: 0.10        # outward joint speed ramps to zero across this band
   joint_stop_rad: 0.01   # ...reaching zero this far inside the limit
 speeds:
-  cartesian_mps: 0.250   # ISO 10218-1 manual reduced speed (T1)
-  angular_radps: 1.0
+  cartesian_mps: 0.250   # ISO 10218-1 manual reduced speed (T1): TCP and flange
+  angular_radps: 1.0     # the tool's rotation
+  tracking_headroom: 0.03  # commands stay this fraction under both caps: the drives'
+                           # tracking adds up to ~3 % while an axis catches up
   joint_scale: 1.0       # fraction of each joint's URDF velocity limit
   joint_accel_radps2: 8.0  # per joint: smooth starts and stops
+  stop_accel_radps2: 25.0  # per joint: a hold (disengage, stale or invalid input) is a
+                           # controlled stop along the path at this deceleration
 singularity:
   sigma: 0.04            # damped least squares starts below this smallest singular value
   lambda: 0.05           # damping at the singularity itself

@@ -138,11 +138,14 @@ SafetyConfig ParseSafetyConfig(const std::string& yaml, const std::string& origi
   }
   if (const YAML::Node* s = top.Find("speeds")) {
     const YamlFields f(r, *s, "speeds",
-                       {"cartesian_mps", "angular_radps", "joint_scale", "joint_accel_radps2"});
+                       {"cartesian_mps", "angular_radps", "tracking_headroom", "joint_scale",
+                        "joint_accel_radps2", "stop_accel_radps2"});
     Optional(r, f, "cartesian_mps", 0.0, 2.5, &c.cartesian_speed);
     Optional(r, f, "angular_radps", 0.0, 10.0, &c.angular_speed);
+    Optional(r, f, "tracking_headroom", 0.0, 0.5, &c.tracking_headroom);
     Optional(r, f, "joint_scale", 0.0, 1.0, &c.joint_speed_scale);
     Optional(r, f, "joint_accel_radps2", 0.1, 1000.0, &c.joint_accel);
+    Optional(r, f, "stop_accel_radps2", 0.1, 1000.0, &c.stop_accel);
   }
   if (const YAML::Node* s = top.Find("singularity")) {
     const YamlFields f(r, *s, "singularity", {"sigma", "lambda", "crossing"});

@@ -61,10 +61,16 @@ struct SafetyConfig {
   double wall_stop = 0.002;         // m: the ramp reaches zero this far inside the wall
   double joint_margin = 0.10;       // rad: outward joint speed ramps to zero across this
   double joint_stop = 0.01;         // rad: ...reaching zero this far inside the limit
-  double cartesian_speed = 0.250;   // m/s TCP speed cap (ISO 10218-1 T1)
+  double cartesian_speed = 0.250;   // m/s TCP and flange speed cap (ISO 10218-1 T1)
   double angular_speed = 1.0;       // rad/s tool rotation cap
+  // fraction of both caps the filter keeps its commands under, for the drives'
+  // tracking: an axis that lags while it accelerates makes up the position after,
+  // a little faster than commanded (measured on the twin: +2.9 % at the joint
+  // acceleration bound)
+  double tracking_headroom = 0.03;
   double joint_speed_scale = 1.0;   // fraction of each joint's URDF velocity limit
   double joint_accel = 8.0;         // rad/s^2 per joint: smooth starts and stops
+  double stop_accel = 25.0;         // rad/s^2 per joint: a hold's controlled stop
   double singularity_sigma = 0.04;  // DLS damping starts below this smallest singular value
   double singularity_lambda = 0.05; // DLS damping at a singularity
 };

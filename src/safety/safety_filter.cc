@@ -102,6 +102,9 @@ void SafetyFilter::Configure(const kinematics::RobotModel& model, const SafetyCo
   config_ = config;
   period_s_ = period_s;
   joint_speed_limit_ = model_.max_velocity() * config_.joint_speed_scale;
+  // the commanded caps leave the drives' tracking its headroom under the real ones
+  linear_cap_ = config_.cartesian_speed * (1.0 - config_.tracking_headroom);
+  angular_cap_ = config_.angular_speed * (1.0 - config_.tracking_headroom);
   for (const CrossingJoint& c : config.crossings)
     if (c.speed > joint_speed_limit_[c.joint])
       throw std::invalid_argument("singularity crossing speed exceeds the joint's speed limit");
@@ -198,25 +201,33 @@ void SafetyFilter::Filter(const MotionRequest& request, double softener, TimeNs 
   // input check: anything non-finite holds
   const bool finite = AllFinite(request.twist) && AllFinite(request.joint_velocity) &&
                       std::isfinite(softener);
-  if (!finite) {
-    status->Raise(SafetyCode::kHaltInvalidInput);
-  } else if (request.kind == MotionKind::kHold) {
-    status->Raise(SafetyCode::kHaltDisengaged);
+  if (!finite || request.kind == MotionKind::kHold) {
+    status->Raise(finite ? SafetyCode::kHaltDisengaged : SafetyCode::kHaltInvalidInput);
+    // a controlled stop along the path: every joint slows by one common factor, at
+    // most stop_accel dt per cycle, so the motion keeps its direction and no point
+    // of the arm speeds up while the joints decelerate (stepping the command to zero
+    // let each drive brake at its own rate: the TCP spiked to 270 mm/s and the
+    // tool's rotation to 1.19 rad/s as the joints' motions stopped cancelling);
+    // the limits, caps and zones still apply to the stopping motion
+    LimitAcceleration(qd_prev_, config_.stop_accel, period_s_, &qd);
+    LimitJointPositions(q_ref_, model_, config_, joint_speed_limit_, period_s_, &qd, status);
+    RecheckCartesian(jac, &qd, status);
+    if (!qd.allFinite()) qd.setZero();
   } else {
     const double soft = std::clamp(softener, 0.0, 1.0);
     if (soft < 1.0) status->Raise(SafetyCode::kSoftening);
     if (request.kind == MotionKind::kTwist) {
       Vector3d v = request.twist.head<3>() * soft;
       Vector3d w = request.twist.tail<3>() * soft;
-      // Cartesian speed cap, direction kept
+      // Cartesian speed caps, direction kept
       const double vn = v.norm();
-      if (vn > config_.cartesian_speed) {
-        v *= config_.cartesian_speed / vn;
+      if (vn > linear_cap_) {
+        v *= linear_cap_ / vn;
         status->Raise(SafetyCode::kScaledForSpeed);
       }
       const double wn = w.norm();
-      if (wn > config_.angular_speed) {
-        w *= config_.angular_speed / wn;
+      if (wn > angular_cap_) {
+        w *= angular_cap_ / wn;
         status->Raise(SafetyCode::kScaledForSpeed);
       }
       // walls on the TCP: only the excess approach speed is removed
@@ -563,10 +574,9 @@ void SafetyFilter::RecheckCartesian(const Matrix6d& jac, Vector6d* qd,
       status->Raise(SafetyCode::kScaledForSpeed);
     }
   };
-  cap_at(v.norm(), v_prev.norm(), config_.cartesian_speed);
-  cap_at((v + w.cross(lever)).norm(), (v_prev + w_prev.cross(lever)).norm(),
-         config_.cartesian_speed);
-  cap_at(w.norm(), w_prev.norm(), config_.angular_speed);
+  cap_at(v.norm(), v_prev.norm(), linear_cap_);
+  cap_at((v + w.cross(lever)).norm(), (v_prev + w_prev.cross(lever)).norm(), linear_cap_);
+  cap_at(w.norm(), w_prev.norm(), angular_cap_);
   const double speed_scale = scale;
   if (config_.zones_enabled) {
     for (const Wall& wall : config_.walls) {

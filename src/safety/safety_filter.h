@@ -15,7 +15,8 @@
 //   stepped onto), walls, zones and self-collision by one common factor (safety
 //   wins over smoothness) -> integration to a position reference.
 // Frames and the TCP Jacobian are computed once per cycle and shared by the stages.
-// The filter always produces a command, "hold" when nothing else is safe.
+// The filter always produces a command: a hold (no motion requested, invalid input)
+// is a controlled stop along the path at the stop deceleration.
 // Configure may allocate and throw; Filter is noexcept and allocation-free.
 
 #include <array>
@@ -101,6 +102,8 @@ class SafetyFilter {
   SafetyConfig config_;
   double period_s_ = 0.004;
   Vector6d joint_speed_limit_ = Vector6d::Zero();
+  double linear_cap_ = 0.0;    // m/s: the TCP and flange speed the filter commands at most
+  double angular_cap_ = 0.0;   // rad/s: the tool's rotation it commands at most
   Vector6d q_ref_ = Vector6d::Zero();
   Vector6d qd_prev_ = Vector6d::Zero();   // the last cycle's commanded velocity
   double gripper_ref_ = 0.0;

@@ -63,12 +63,16 @@ MotionRequest Twist(double vx, double vy, double vz) {
   return r;
 }
 
-// no acceleration bound, so one cycle shows a stage's own effect
+// no acceleration bound and no stop ramp, so one cycle shows a stage's own effect
 SafetyConfig Unsmoothed() {
   SafetyConfig c = Cell();
   c.joint_accel = 1000.0;
+  c.stop_accel = 1000.0;
   return c;
 }
+
+// the Cartesian caps the filter commands: the tracking headroom under the real ones
+double LinearCap(const SafetyConfig& c) { return c.cartesian_speed * (1.0 - c.tracking_headroom); }
 
 TEST(SafetyFilter, OneJogStepMovesTheJointByVelocityTimesPeriod) {
   Fixture f(Unsmoothed(), Deg(0, 0, 0, 0, 90, 0));
@@ -172,6 +176,35 @@ TEST(SafetyFilter, NonFiniteInputHoldsWithAStatus) {
   EXPECT_EQ(f.filter.reference(), q);
 }
 
+TEST(SafetyFilter, AHoldIsAControlledStopAlongThePath) {
+  // joints 1 and 2 at 0.3 and 0.15 rad/s, then a hold: each cycle the speeds fall
+  // by one common factor, the fastest joint by stop_accel dt = 25 * 0.004 = 0.1 rad/s
+  SafetyConfig c = Cell();
+  c.joint_accel = 1000.0;
+  Fixture f(c, Deg(0, 0, 0, 0, 90, 0));
+  MotionRequest r;
+  r.kind = MotionKind::kJointVelocity;
+  r.joint_velocity << 0.3, 0.15, 0, 0, 0, 0;
+  c.cartesian_speed = 2.5;   // (not the TCP cap's first-cycle halving)
+  Fixture g(c, Deg(0, 0, 0, 0, 90, 0));
+  g.Step(r);
+  ASSERT_DOUBLE_EQ(g.cmd.velocity[0], 0.3);
+  StepStatus st = g.Step(MotionRequest{});
+  EXPECT_EQ(st.worst, SafetyCode::kHaltDisengaged);
+  EXPECT_NEAR(g.cmd.velocity[0], 0.2, 1e-12);
+  EXPECT_NEAR(g.cmd.velocity[1], 0.1, 1e-12);   // the direction is kept
+  st = g.Step(MotionRequest{});
+  EXPECT_NEAR(g.cmd.velocity[0], 0.1, 1e-12);
+  EXPECT_NEAR(g.cmd.velocity[1], 0.05, 1e-12);
+  g.Step(MotionRequest{});
+  EXPECT_NEAR(g.cmd.velocity.norm(), 0.0, 1e-12);   // at rest after three cycles
+  // invalid input stops the same way, and says why
+  g.Step(r);
+  st = g.Step(JointJog(0, std::nan("")));
+  EXPECT_TRUE(st.Has(SafetyCode::kHaltInvalidInput));
+  EXPECT_NEAR(g.cmd.velocity[0], 0.2, 1e-12);
+}
+
 TEST(SafetyFilter, HoldReportsDisengaged) {
   Fixture f(Unsmoothed(), Deg(0, 0, 0, 0, 90, 0));
   const StepStatus st = f.Step(MotionRequest{});
@@ -199,10 +232,13 @@ TEST(SafetyFilter, CartesianCapIs250MmPerSecond) {
   Fixture f(Unsmoothed(), Deg(0, 20, -10, 0, 60, 0));
   StepStatus st;
   for (int i = 0; i < 40; ++i) st = f.Step(Twist(0.0, 1.0, 0.0));
-  // 40 halvings of the headroom: 0.25 * 2^-40 m/s below the cap, plus the change of
-  // the Jacobian over one 1 mm cycle (the speed is measured at the new reference)
-  EXPECT_NEAR(TcpSpeed(f), 0.250, 1e-3);
-  EXPECT_LE(TcpSpeed(f), 0.250 + 1e-3);
+  // the commanded cap is 250 mm/s less the 3 % tracking headroom: 242.5 mm/s; 40
+  // halvings of what is left below it, plus the change of the Jacobian over one 1 mm
+  // cycle (the speed is measured at the new reference)
+  const double cap = LinearCap(f.filter.config());
+  EXPECT_DOUBLE_EQ(cap, 0.2425);
+  EXPECT_NEAR(TcpSpeed(f), cap, 1e-3);
+  EXPECT_LE(TcpSpeed(f), cap + 1e-3);
   EXPECT_TRUE(st.Has(SafetyCode::kScaledForSpeed));
 }
 
@@ -210,7 +246,8 @@ TEST(SafetyFilter, CartesianCapIsApproachedByHalvingTheHeadroom) {
   // from rest the first cycle may reach half the cap, the next half of what is left
   Fixture f(Unsmoothed(), Deg(0, 20, -10, 0, 60, 0));
   const StepStatus st = f.Step(Twist(0.0, 1.0, 0.0));
-  EXPECT_NEAR(TcpSpeed(f), 0.125, 1e-9);
+  const double cap = LinearCap(f.filter.config());
+  EXPECT_NEAR(TcpSpeed(f), 0.5 * cap, 1e-9);
   EXPECT_TRUE(st.Has(SafetyCode::kScaledForSpeed));
   // the second cycle: the previous speeds are evaluated at the new reference, so the
   // expected values follow from them rather than from 0.125 exactly; the TCP and the
@@ -220,9 +257,9 @@ TEST(SafetyFilter, CartesianCapIsApproachedByHalvingTheHeadroom) {
   const double prev = TcpSpeed(f.filter.model(), f.filter.reference(), qd_prev);
   const double prev_flange = FlangeSpeed(f.filter.model(), f.filter.reference(), qd_prev);
   f.Step(Twist(0.0, 1.0, 0.0));
-  const double tcp_ratio = TcpSpeed(f) / (prev + 0.5 * (0.250 - prev));
+  const double tcp_ratio = TcpSpeed(f) / (prev + 0.5 * (cap - prev));
   const double flange_ratio = FlangeSpeed(f.filter.model(), f.cmd.position, f.cmd.velocity) /
-                              (prev_flange + 0.5 * (0.250 - prev_flange));
+                              (prev_flange + 0.5 * (cap - prev_flange));
   EXPECT_NEAR(std::max(tcp_ratio, flange_ratio), 1.0, 1e-12);
   EXPECT_NEAR(tcp_ratio, 1.0, 1e-8);
   // a request below the headroom is not touched
@@ -454,11 +491,14 @@ TEST(SafetyFilter, SelfCollisionStopsBeforeContactAndSeparatingIsFree) {
   EXPECT_LT(std::abs(f.cmd.velocity[4]), 1e-3);  // it came to a stop
   EXPECT_GE(min_clear, f.filter.config().self_stop - 1e-6);
   EXPECT_LT(f.filter.reference()[4], f.filter.model().upper()[4] - 0.011);  // before the limit
-  // unfolding is never limited by the self-collision stage
+  // unfolding is never limited by the self-collision stage (0.4 rad/s: under the
+  // first cycle's half of the tool's 0.97 rad/s rotation cap)
   SafetyConfig c = Unsmoothed();
   Fixture g(c, f.filter.reference());
-  st = g.Step(JointJog(4, -0.5));
-  EXPECT_DOUBLE_EQ(g.cmd.velocity[4], -0.5);
+  st = g.Step(JointJog(4, -0.4));
+  // (to the rounding of the position reference's round trip: (q + v dt - q) / dt)
+  EXPECT_NEAR(g.cmd.velocity[4], -0.4, 1e-12);
+  EXPECT_EQ(st.worst, SafetyCode::kOk);
   EXPECT_FALSE(st.Has(SafetyCode::kHaltCollision));
 }
 
