@@ -1,9 +1,12 @@
 # the gripper picks the box from the table and puts it back (left fist + right tilt, ground truth box height)
-# The cube is graspable (models/cell_safety.yaml): the space between the open fingers may
-# enclose it, the fingers keep the 2 mm stop from its sides. The +X push brings the TCP
-# from x 0.450 to 0.550 m, over the cube's centre (y 0); the push down ends where the
-# table wall (z 0.22 m) holds the fingertip spheres' centres 13 + 2 mm above it: TCP
-# 0.2525 m, pad tips 15 mm below the cube's top, so the pads close on its upper 15 mm.
+# The cube is graspable (models/cell_safety.yaml): the space between the open fingers
+# (the inner finger boxes, y 0..29 mm, grip: between) may enclose it, the outer finger
+# boxes (y 29..54 mm, grip: finger) keep the 2 mm stop from its sides (4 mm away). The
+# +X push brings the TCP from x 0.450 to 0.550 m, over the cube's centre (y 0); the push
+# down ends where the table wall (z 0.22 m) holds the finger boxes' ends (17.5 mm past
+# the TCP, geometry: in models/cell_safety.yaml) 2 mm above it: TCP 0.2395 m; the pads
+# (TCP +-17.5 mm along the tool) reach 28 mm below the cube's top (z 0.25 m), so they
+# close on its upper 28 mm.
 # The lift runs at full speed from 6.5 s: by 7.0 s the TCP is at least 0.5 s x 120 mm/s
 # = 60 mm up, so the box must be 60 mm above its start height throughout 7.0..8.2 s (a
 # box that slipped or was never gripped stays on the table), and end at rest within 2 mm
