@@ -97,9 +97,65 @@ TEST(SimBackend, KnowsWhichGeomsAreTheRobots) {
   EXPECT_GT(robot, 8);  // base, six links, gripper, fingers
 }
 
+TEST(SimBackend, TwinsSharingOneModelStepExactlyLikeOneOfItsOwn) {
+  // two twins over one model, stepped interleaved, and a twin with its own model
+  const MjModelPtr model = LoadMjcf(kCell);
+  auto a = SimBackend::Share(model.get(), kCell);
+  auto b = SimBackend::Share(model.get(), kCell);
+  auto own = SimBackend::Load(kCell);
+  EXPECT_TRUE(a->shares_model());
+  EXPECT_FALSE(own->shares_model());
+  EXPECT_EQ(a->model(), model.get());
+  for (SimBackend* s : {a.get(), b.get(), own.get()}) s->Reset(Pose());
+  JointCommand ca, cb, co;
+  ca.position = cb.position = co.position = Pose();
+  ca.velocity << 0.3, -0.2, 0.2, 0.5, -0.4, 0.6;
+  cb.velocity = -ca.velocity;
+  co.velocity = ca.velocity;
+  for (int cycle = 0; cycle < 100; ++cycle) {
+    StepFor(*a, kPeriod, &ca, true);
+    StepFor(*b, kPeriod, &cb, true);
+    StepFor(*own, kPeriod, &co, true);
+  }
+  // bit for bit: the shared model is only read, each twin's state is its own
+  const RobotState sa = a->ReadState(), so = own->ReadState();
+  for (int i = 0; i < kNumJoints; ++i) {
+    EXPECT_EQ(sa.position[i], so.position[i]) << "joint " << i + 1;
+    EXPECT_EQ(sa.velocity[i], so.velocity[i]) << "joint " << i + 1;
+  }
+  EXPECT_LT(b->ReadState().position[0], Pose()[0] - 0.1);  // b went the other way
+}
+
+TEST(SimBackend, ASharedModelKeepsItsTimestep) {
+  const MjModelPtr model = LoadMjcf(kCell);
+  auto sim = SimBackend::Share(model.get(), kCell);
+  const double dt = model->opt.timestep;
+  sim->SetTimestep(dt);  // the model's own step: nothing to change
+  EXPECT_EQ(sim->timestep(), SecondsToNs(dt));
+  try {
+    sim->SetTimestep(0.002);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "physics timestep 0.002000 s: the twin shares its model (read-only), whose step is "
+              "0.001000 s");
+  }
+  EXPECT_EQ(model->opt.timestep, dt);
+}
+
 TEST(SimBackend, MissingModelIsAnInputErrorNamingTheFile) {
   try {
     SimBackend::Load("/nonexistent/cell.xml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("/nonexistent/cell.xml: cannot load MJCF: ", 0), 0u)
+        << e.what();
+  }
+}
+
+TEST(SimBackend, LoadMjcfNamesTheFile) {
+  try {
+    LoadMjcf("/nonexistent/cell.xml");
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()).rfind("/nonexistent/cell.xml: cannot load MJCF: ", 0), 0u)

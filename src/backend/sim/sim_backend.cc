@@ -20,44 +20,63 @@ int RequireId(const mjModel* m, mjtObj type, const std::string& name, const std:
 
 }  // namespace
 
+MjModelPtr LoadMjcf(const std::string& mjcf_path) {
+  char error[1024] = "";
+  MjModelPtr m(mj_loadXML(mjcf_path.c_str(), nullptr, error, sizeof(error)));
+  if (!m) throw InputError(mjcf_path, 0, std::string("cannot load MJCF: ") + error);
+  return m;
+}
+
 std::unique_ptr<SimBackend> SimBackend::Load(const std::string& mjcf_path,
                                              const DriveConfig& drive) {
   std::unique_ptr<SimBackend> b(new SimBackend());
-  char error[1024] = "";
-  b->model_ = mj_loadXML(mjcf_path.c_str(), nullptr, error, sizeof(error));
-  if (!b->model_) throw InputError(mjcf_path, 0, std::string("cannot load MJCF: ") + error);
-  b->data_ = mj_makeData(b->model_);
-  b->drive_ = drive;
-  const mjModel* m = b->model_;
+  b->owned_model_ = LoadMjcf(mjcf_path);
+  b->model_ = b->owned_model_.get();
+  b->Init(mjcf_path, drive);
+  return b;
+}
+
+std::unique_ptr<SimBackend> SimBackend::Share(const mjModel* model, const std::string& origin,
+                                              const DriveConfig& drive) {
+  if (!model) throw InputError(origin, 0, "no model to share");
+  std::unique_ptr<SimBackend> b(new SimBackend());
+  b->model_ = model;
+  b->Init(origin, drive);
+  return b;
+}
+
+void SimBackend::Init(const std::string& origin, const DriveConfig& drive) {
+  data_ = mj_makeData(model_);
+  if (!data_) throw InputError(origin, 0, "cannot allocate the MuJoCo data");
+  drive_ = drive;
+  const mjModel* m = model_;
   for (int i = 0; i < kNumJoints; ++i) {
     const std::string n = std::to_string(i + 1);
-    const int j = RequireId(m, mjOBJ_JOINT, "joint_" + n, mjcf_path);
-    if (m->jnt_type[j] != mjJNT_HINGE) throw InputError(mjcf_path, 0, "joint_" + n + " is not a hinge");
-    b->qpos_adr_[i] = m->jnt_qposadr[j];
-    b->dof_adr_[i] = m->jnt_dofadr[j];
-    const int a = RequireId(m, mjOBJ_ACTUATOR, "motor_" + n, mjcf_path);
-    b->motor_[i] = a;
-    b->torque_limit_[i] = m->actuator_ctrllimited[a] ? m->actuator_ctrlrange[2 * a + 1] : 1e9;
+    const int j = RequireId(m, mjOBJ_JOINT, "joint_" + n, origin);
+    if (m->jnt_type[j] != mjJNT_HINGE) throw InputError(origin, 0, "joint_" + n + " is not a hinge");
+    qpos_adr_[i] = m->jnt_qposadr[j];
+    dof_adr_[i] = m->jnt_dofadr[j];
+    const int a = RequireId(m, mjOBJ_ACTUATOR, "motor_" + n, origin);
+    motor_[i] = a;
+    torque_limit_[i] = m->actuator_ctrllimited[a] ? m->actuator_ctrlrange[2 * a + 1] : 1e9;
   }
-  b->tcp_site_ = RequireId(m, mjOBJ_SITE, "tcp", mjcf_path);
-  b->robot_root_body_ = RequireId(m, mjOBJ_BODY, "base_link", mjcf_path);
-  b->gripper_actuator_ = mj_name2id(m, mjOBJ_ACTUATOR, "gripper");
+  tcp_site_ = RequireId(m, mjOBJ_SITE, "tcp", origin);
+  robot_root_body_ = RequireId(m, mjOBJ_BODY, "base_link", origin);
+  gripper_actuator_ = mj_name2id(m, mjOBJ_ACTUATOR, "gripper");
   const int finger = mj_name2id(m, mjOBJ_JOINT, "finger_left");
   if (finger >= 0) {
-    b->finger_qpos_ = m->jnt_qposadr[finger];
-    if (m->jnt_limited[finger]) b->finger_open_ = m->jnt_range[2 * finger + 1];
+    finger_qpos_ = m->jnt_qposadr[finger];
+    if (m->jnt_limited[finger]) finger_open_ = m->jnt_range[2 * finger + 1];
   }
-  b->accel_full_.assign(m->nv, 0.0);
-  b->torque_full_.assign(m->nv, 0.0);
-  b->timestep_ = SecondsToNs(m->opt.timestep);
-  if (b->timestep_ <= 0) throw InputError(mjcf_path, 0, "timestep must be positive");
-  b->Reset(Vector6d::Zero());
-  return b;
+  accel_full_.assign(m->nv, 0.0);
+  torque_full_.assign(m->nv, 0.0);
+  timestep_ = SecondsToNs(m->opt.timestep);
+  if (timestep_ <= 0) throw InputError(origin, 0, "timestep must be positive");
+  Reset(Vector6d::Zero());
 }
 
 SimBackend::~SimBackend() {
   if (data_) mj_deleteData(data_);
-  if (model_) mj_deleteModel(model_);
 }
 
 void SimBackend::Reset(const Vector6d& q, double gripper) {
@@ -93,7 +112,13 @@ void SimBackend::DeriveGains() {
 
 void SimBackend::SetTimestep(double dt_s) {
   if (!(dt_s > 0.0)) throw InputError("physics timestep must be positive");
-  model_->opt.timestep = dt_s;
+  if (!owned_model_) {
+    if (dt_s == model_->opt.timestep) return;
+    throw InputError("physics timestep " + std::to_string(dt_s) +
+                     " s: the twin shares its model (read-only), whose step is " +
+                     std::to_string(model_->opt.timestep) + " s");
+  }
+  owned_model_->opt.timestep = dt_s;
   timestep_ = SecondsToNs(dt_s);
 }
 

@@ -28,13 +28,30 @@ struct DriveConfig {
   double watchdog_s = 0.012;
 };
 
+// An mjModel that deletes itself (mj_deleteModel).
+struct MjModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+using MjModelPtr = std::unique_ptr<mjModel, MjModelDeleter>;
+
+// Loads an MJCF file into a model. Throws InputError naming the file when MuJoCo
+// cannot load it.
+MjModelPtr LoadMjcf(const std::string& mjcf_path);
+
 class SimBackend final : public RobotBackend {
  public:
   // Loads an MJCF (a cell or the robot alone) that has joints joint_1..joint_6,
   // actuators motor_1..motor_6, optionally the gripper (finger_left, actuator
-  // gripper). Throws InputError naming the file on any problem.
+  // gripper), into a model of its own. Throws InputError naming the file on any
+  // problem.
   static std::unique_ptr<SimBackend> Load(const std::string& mjcf_path,
                                           const DriveConfig& drive = {});
+  // A twin over a model it does not own (loaded once and shared, read-only, by
+  // several twins, e.g. one per thread): only its mjData is its own. The model must
+  // outlive the twin and nobody may change it meanwhile. `origin` names the model's
+  // file in messages. Throws InputError as Load does.
+  static std::unique_ptr<SimBackend> Share(const mjModel* model, const std::string& origin,
+                                           const DriveConfig& drive = {});
   ~SimBackend() override;
   SimBackend(const SimBackend&) = delete;
   SimBackend& operator=(const SimBackend&) = delete;
@@ -43,7 +60,8 @@ class SimBackend final : public RobotBackend {
   // holds that pose as the reference, recomputes derived gains. Configure-time.
   void Reset(const Vector6d& q, double gripper = 0.0);
 
-  // Overrides the MJCF's physics timestep (s, > 0). Configure-time.
+  // Overrides the MJCF's physics timestep (s, > 0). Configure-time. A shared model
+  // is read-only: there it throws InputError unless dt_s is the model's own step.
   void SetTimestep(double dt_s);
 
   RobotState ReadState() noexcept override;
@@ -53,6 +71,8 @@ class SimBackend final : public RobotBackend {
   void Step() noexcept;
 
   const mjModel* model() const { return model_; }
+  // True when the model is shared (Share), not the twin's own (Load).
+  bool shares_model() const { return owned_model_ == nullptr; }
   const mjData* data() const { return data_; }
   mjData* mutable_data() { return data_; }
   TimeNs time() const { return time_; }
@@ -67,9 +87,12 @@ class SimBackend final : public RobotBackend {
 
  private:
   SimBackend() = default;
+  // resolves the ids and makes the data, for Load and Share
+  void Init(const std::string& origin, const DriveConfig& drive);
   void DeriveGains();
 
-  mjModel* model_ = nullptr;
+  MjModelPtr owned_model_;          // null when the model is shared
+  const mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
   DriveConfig drive_;
   std::array<int, kNumJoints> qpos_adr_{};
