@@ -1,10 +1,12 @@
 #include "scenario/runner.h"
 
-#include <unistd.h>
+#include <stdlib.h>
 
 #include <chrono>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -32,9 +34,15 @@ namespace handjog::scenario {
 namespace fs = std::filesystem;
 
 stack::StackConfig MakeStackConfig(const ScenarioSpec& spec) {
+  return MakeStackConfig(spec, kinematics::RobotModel::FromUrdfFile(spec.robot),
+                         safety::LoadSafetyConfig(spec.safety));
+}
+
+stack::StackConfig MakeStackConfig(const ScenarioSpec& spec, const kinematics::RobotModel& robot,
+                                   const safety::SafetyConfig& safety) {
   stack::StackConfig c;
-  c.robot = kinematics::RobotModel::FromUrdfFile(spec.robot);
-  c.safety = safety::LoadSafetyConfig(spec.safety);
+  c.robot = robot;
+  c.safety = safety;
   c.period_s = spec.control_period_s;
   c.mode = spec.mode == "joint"       ? teleop::TeleopMode::kJoint
            : spec.mode == "imitation" ? teleop::TeleopMode::kImitation
@@ -75,6 +83,26 @@ void CheckModelsAgree(const ScenarioSpec& spec, const kinematics::RobotModel& ro
                          " disagree on the TCP position by " + std::to_string(err * 1e3) + " mm");
 }
 
+// A fresh, empty directory of its own for a run's action library: mkdtemp makes the
+// name unique, so runs on two threads (or two processes) never share one.
+fs::path MakeTempLibraryDir(const std::string& scenario) {
+  std::string templ =
+      (fs::temp_directory_path() / ("handjog_actions_" + scenario + "_XXXXXX")).string();
+  if (!::mkdtemp(templ.data()))
+    throw std::runtime_error("cannot make a temporary directory " + templ + ": " +
+                             std::strerror(errno));
+  return templ;
+}
+
+// Removes a temporary directory when the run ends, however it ends (empty: none).
+struct TempDirRemover {
+  fs::path dir;
+  ~TempDirRemover() {
+    std::error_code ec;
+    if (!dir.empty()) fs::remove_all(dir, ec);
+  }
+};
+
 nlohmann::json ExpectationJson(const ExpectationResult& e) {
   nlohmann::json j = {{"name", e.name},   {"passed", e.passed}, {"measured", e.measured},
                       {"limit", e.limit}, {"unit", e.unit},     {"detail", e.detail}};
@@ -87,11 +115,25 @@ nlohmann::json ExpectationJson(const ExpectationResult& e) {
 ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
 
-  // configure everything before anything moves: bad input stops here
-  const stack::StackConfig config = MakeStackConfig(spec);
+  // configure everything before anything moves: bad input stops here; files loaded
+  // once for many runs come with the options
+  const ScenarioResources* shared = options.resources;
+  if (shared && !shared->Serves(spec))
+    throw std::invalid_argument(spec.file + ": the preloaded resources (" + shared->cell_path() +
+                                ", " + shared->robot_path() + ", " + shared->safety_path() +
+                                ") are not the scenario's");
+  const stack::StackConfig config = shared ? MakeStackConfig(spec, shared->robot(), shared->safety())
+                                           : MakeStackConfig(spec);
   const hand::Trace trace = hand::LoadTraceFile(spec.trace);
-  std::unique_ptr<backend::SimBackend> sim = backend::SimBackend::Load(spec.cell);
-  if (spec.physics_dt_s > 0.0) sim->SetTimestep(spec.physics_dt_s);
+  std::unique_ptr<backend::SimBackend> sim = shared ? backend::SimBackend::Share(shared->model(), spec.cell)
+                                                    : backend::SimBackend::Load(spec.cell);
+  if (spec.physics_dt_s > 0.0) {
+    try {
+      sim->SetTimestep(spec.physics_dt_s);
+    } catch (const InputError& e) {
+      throw InputError(spec.file, 0, std::string("physics_dt_s: ") + e.what());
+    }
+  }
   for (int i = 0; i < kNumJoints; ++i) {
     if (spec.start_q[i] < config.robot.lower()[i] || spec.start_q[i] > config.robot.upper()[i])
       throw InputError(spec.file, 0, "start_pose_deg: joint " + std::to_string(i + 1) +
@@ -125,12 +167,12 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   for (auto& m : monitors) observers.push_back(m.get());
   // teaching mode: a fresh action library for the run (seeded from `actions:`, so a
   // run never changes its inputs), driven by the menu's gestures
-  const fs::path lib_dir = options.write ? dir / "actions"
-                                         : fs::temp_directory_path() /
-                                               ("handjog_actions_" + spec.name + "_" +
-                                                std::to_string(::getpid()));
-  fs::remove_all(lib_dir);
-  fs::create_directories(lib_dir);
+  const fs::path lib_dir = options.write ? dir / "actions" : MakeTempLibraryDir(spec.name);
+  const TempDirRemover remove_lib{options.write ? fs::path() : lib_dir};
+  if (options.write) {
+    fs::remove_all(lib_dir);
+    fs::create_directories(lib_dir);
+  }
   if (!spec.actions.empty())
     for (const auto& e : fs::directory_iterator(spec.actions)) {
       const std::string f = e.path().filename().string();
@@ -206,10 +248,6 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   j["passed"] = result.passed;
   j["sim_time_s"] = NsToSeconds(end);
   j["teach"] = teach.host().log();
-  if (!options.write) {
-    std::error_code ec;
-    fs::remove_all(lib_dir, ec);
-  }
   j["wall_time_s"] = wall_s;
   j["control_cycles"] = stats.cycles;
   j["engaged_cycles"] = stats.engaged_cycles;

@@ -13,6 +13,7 @@
 #include "scenario/live_view.h"
 #include "scenario/recorder.h"
 #include "scenario/scenario_plots.h"
+#include "scenario/scenario_resources.h"
 #include "scenario/scenario_spec.h"
 
 namespace handjog::scenario {
@@ -25,6 +26,9 @@ struct RunOptions {
   bool view = false;             // show the run in a window (live_view.h), paced
   LiveViewOptions view_options;
   std::string view_snapshot;     // with view: write the last frame shown here (PNG)
+  // the cell model, URDF and safety config loaded once (not owned; must serve the
+  // scenario: ScenarioResources::Serves); null: loaded from the scenario's files
+  const ScenarioResources* resources = nullptr;
 };
 
 struct ScenarioResult {
@@ -44,9 +48,17 @@ struct ScenarioResult {
 // options (what `handjog run` uses too, from its flags). Loads the URDF and the
 // safety file: throws InputError for either.
 stack::StackConfig MakeStackConfig(const ScenarioSpec& spec);
+// Same over a robot model and safety config already loaded (spec.robot and
+// spec.safety are not read).
+stack::StackConfig MakeStackConfig(const ScenarioSpec& spec, const kinematics::RobotModel& robot,
+                                   const safety::SafetyConfig& safety);
 
 // Runs one scenario. Throws InputError for bad input (files, names, values) before
-// anything moves; a failed expectation is a result, not an exception.
+// anything moves; a failed expectation is a result, not an exception. With
+// options.resources set, the run loads only the trace: the twin gets its own
+// mjData over the shared model (whose timestep a physics_dt_s may not change), so
+// runs on several threads may share one ScenarioResources. Throws
+// std::invalid_argument when those resources do not serve the scenario.
 ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options);
 
 }  // namespace handjog::scenario
