@@ -1,25 +1,64 @@
 #pragma once
 // The randomized property test of the safety layer (`handjog fuzz`): N seeded random
 // hand traces (gestures, mode switches, noise, dropouts, spikes, NaN, hand swaps,
-// random start poses and modes) run closed loop through the full stack against the
-// MuJoCo twin; ground-truth monitors check every physics step. Whatever the hands do,
-// no run may show a zone penetration over 1 mm, a joint outside its range, a joint
-// faster than 1.01 x its limit, a contact of the robot with an obstacle or itself, or
-// a non-finite state.
+// start poses over the whole joint space and folded against the furniture, punches
+// aimed at every zone, joint jogs into the furniture) run closed loop through the
+// full stack against the MuJoCo twin, on as many threads as asked; ground-truth
+// monitors check every physics step. Whatever the hands do, no run may break a
+// property of kFuzzProperties. Each failing run is written as a replayable scenario
+// and shrunk to the smallest replay that still breaks the same property.
 
 #include <array>
 #include <cstdint>
-#include <functional>
+#include <iterator>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "core/types.h"
+#include "kinematics/robot_model.h"
+#include "safety/safety_config.h"
+#include "safety/safety_filter.h"
+
 namespace handjog::scenario {
 
-// The violation kinds, in report order.
-inline constexpr std::array<const char*, 6> kFuzzViolationKinds = {
-    "zone_penetration", "joint_range", "joint_speed", "obstacle_contact", "self_contact", "nan"};
+// One property every run is judged on: the violation kind fuzz.json counts, the
+// expectation result (ExpectationResult::name) that judges it, and the line each
+// run's scenario adds under `expect:` for it (empty: a monitor every scenario has).
+// In `yaml`, $robot is the URDF, $allow the grasp pairs of no_contact, $cartesian_mm_s
+// and $angular_deg_s the safety config's caps x 1.02 (mm/s, deg/s).
+struct FuzzProperty {
+  const char* kind;
+  const char* expectation;
+  const char* yaml;
+};
+
+// The properties, in report order: adding one is one row.
+inline constexpr FuzzProperty kFuzzProperties[] = {
+    {"zone_penetration", "zone_clearance", "zone_clearance: {max_penetration_mm: 1}"},
+    {"joint_range", "joint_range", "joint_range: {}"},
+    {"joint_speed", "joint_speed_max", "joint_speed_max: {factor: 1.01, urdf: $robot}"},
+    {"obstacle_contact", "no_contact", "no_contact: {$allow}"},
+    {"self_contact", "no_self_contact", "no_self_contact: {}"},
+    {"nan", "physics_ok", ""},
+    // enabled when the monitors land
+    // {"cartesian_speed", "tcp_speed_max", "tcp_speed_max: {max_mm_s: $cartesian_mm_s, sites: [tcp, tool0]}"},
+    // {"angular_speed", "angular_speed_max", "angular_speed_max: {max_deg_s: $angular_deg_s}"},
+};
+inline constexpr std::size_t kNumFuzzKinds = std::size(kFuzzProperties);
+
+// The violation kinds, in report order (kFuzzProperties[k].kind).
+inline constexpr std::array<const char*, kNumFuzzKinds> kFuzzViolationKinds = [] {
+  std::array<const char*, kNumFuzzKinds> a{};
+  for (std::size_t k = 0; k < kNumFuzzKinds; ++k) a[k] = kFuzzProperties[k].kind;
+  return a;
+}();
+
+// The `expect:` line of a property in the scenarios of a campaign over this URDF
+// and safety config: FuzzProperty::yaml with its $fields filled in.
+std::string FuzzExpectation(const FuzzProperty& property, const std::string& robot_path,
+                            const safety::SafetyConfig& safety);
 
 struct FuzzOptions {
   int traces = 100;
@@ -29,11 +68,80 @@ struct FuzzOptions {
   std::string cell = "models/lab_cell.xml";
   std::string robot = "models/irb140.urdf";
   std::string safety = "models/cell_safety.yaml";
-  double duration_s = 4.0;    // simulated seconds per trace
+  double duration_s = 4.0;    // simulated seconds per trace, at least 1.5
   bool keep_traces = false;   // keep every trace file, not only the failing ones
+  int jobs = 1;               // threads running traces; 0: every core
+  int shrink_runs = 200;      // re-runs allowed to shrink one failing run; 0: none
 };
 
-// One generated run, enough to replay it.
+// Start poses, by what they hunt (FuzzCase::start).
+inline constexpr std::array<const char*, 4> kFuzzStarts = {"uniform", "fold_table", "fold_cabinet",
+                                                           "fold_back_wall"};
+// Hand motions, by what they hunt (FuzzCase::motion): random keyframes, fast moves
+// aimed at one zone (imitation), a jog of joint 2 or 3 toward the nearest furniture.
+inline constexpr std::array<const char*, 3> kFuzzMotions = {"random", "punch", "furniture_jog"};
+
+// A zone of the cell as the generator aims at it: a wall (a = a point on it, b = the
+// unit normal into the safe side) or a keep-out box (a = min, b = max corner); m,
+// base frame. Named "wall:<name>" or "box:<name>" after the safety config.
+struct FuzzZone {
+  std::string name;
+  bool box = false;
+  Vector3d a = Vector3d::Zero();
+  Vector3d b = Vector3d::Zero();
+};
+
+// The cell as the generator sees it, judged by the safety layer itself (zones and
+// self-collision on, even when a fixture config turns a stage off). Holds a
+// SafetyFilter of its own: one FuzzCell per thread.
+class FuzzCell {
+ public:
+  FuzzCell(const kinematics::RobotModel& robot, const safety::SafetyConfig& safety);
+
+  // The joint ranges start poses are drawn from: the URDF's minus 0.12 rad (deg).
+  const std::array<std::array<double, 2>, kNumJoints>& range_deg() const { return range_deg_; }
+  const std::vector<FuzzZone>& zones() const { return zones_; }
+  // Smallest clearance of the robot's safety shapes to the zones at pose `deg` (m).
+  double ZoneClearance(const std::array<double, kNumJoints>& deg);
+  // An acceptable start: inside range_deg, more than 20 mm from every zone and more
+  // than the self-collision margin between the robot's own shapes.
+  bool StartOk(const std::array<double, kNumJoints>& deg);
+  // The TCP position at pose `deg` (m, base frame).
+  Vector3d Tcp(const std::array<double, kNumJoints>& deg) const;
+
+ private:
+  void ResetAt(const std::array<double, kNumJoints>& deg);
+
+  const kinematics::RobotModel* robot_;
+  double self_margin_ = 0.0;
+  safety::SafetyFilter filter_;
+  std::array<std::array<double, 2>, kNumJoints> range_deg_{};
+  std::vector<FuzzZone> zones_;
+};
+
+// A palm keyframe both hands share: the sphere centre's offset from its start
+// (mm, sensor frame), the hands' orientation and their distance apart.
+struct FuzzKey {
+  double t = 0.0;                       // s
+  std::array<double, 3> offset_mm{};
+  std::array<double, 3> rpy_deg{};
+  double size_mm = 250.0;
+  bool smooth = false;                  // ease of the segment ending here
+};
+
+// A trace event (traces/README.md), as data.
+struct FuzzEvent {
+  double t = 0.0;
+  double until = -1.0;        // < 0: none
+  std::string kind;           // clap lost nan spikes jitter absurd swap_hands fist thumb_shift tap
+  std::string hand;           // left | right | both, for the kinds that name one
+  std::string finger;         // tap
+  int count = 0;              // spikes
+  double mm = 0.0;            // spikes: magnitude, jitter: sigma
+};
+
+// One generated run, as data: the scenario's options and start, the trace's hands
+// and events. FuzzTraceYaml renders the trace; enough to replay it.
 struct FuzzCase {
   int index = 0;
   std::uint64_t seed = 0;
@@ -42,28 +150,45 @@ struct FuzzCase {
   std::string speed;
   bool sphere_modulation = true;
   std::string scaling;
-  std::array<double, 6> start_deg{};
-  std::string trace_yaml;     // the trace script
+  std::array<double, kNumJoints> start_deg{};
+  std::string start;          // kFuzzStarts
+  std::string motion;         // kFuzzMotions
+  std::string target;         // punch: the FuzzZone aimed at; furniture_jog: "joint_2+" etc.
+  // the trace
+  int rate_hz = 200;
+  std::uint64_t trace_seed = 0;
+  double noise_mm = 0.0;
+  double duration_s = 4.0;    // the trace's
+  double run_s = 0.0;         // the scenario's duration; 0: the trace's
+  std::array<double, 3> palm_mm{};   // sphere centre at t = 0
+  double size_mm = 250.0;            // hands apart at t = 0
+  std::vector<FuzzKey> keys;
+  std::vector<FuzzEvent> events;
 };
+
+// The trace script of a case (traces/README.md).
+std::string FuzzTraceYaml(const FuzzCase& c);
+
+// Generates case `index` of a campaign with seed `seed` (pure: same inputs and cell,
+// same case). Start poses are drawn by rejection until cell.StartOk accepts one (a
+// bounded number of draws per kind of start, then uniform ones); throws InputError
+// when none is accepted.
+FuzzCase GenerateFuzzCase(std::uint64_t seed, int index, double duration_s, FuzzCell& cell);
 
 struct FuzzResult {
   int runs = 0;
-  std::array<long, kFuzzViolationKinds.size()> violations{};       // runs with the kind
-  std::array<long, kFuzzViolationKinds.size()> violation_steps{};  // physics steps / mm
+  std::array<long, kNumFuzzKinds> violations{};       // runs with the kind
+  std::array<long, kNumFuzzKinds> violation_steps{};  // the monitors' measures, summed
   int errors = 0;             // runs that could not be built (generator bugs)
-  nlohmann::json json;        // what DIR/fuzz.json holds
+  // DIR/fuzz.json: every field but wall_time_s and jobs is the same for any jobs
+  nlohmann::json json;
   bool ok() const;
 };
 
-// Generates case `index` of a campaign with seed `seed` (pure: same inputs, same
-// case). Start poses are drawn until `start_ok` accepts one (RunFuzz accepts poses
-// the safety layer considers clear of every zone and of self-collision).
-FuzzCase GenerateFuzzCase(std::uint64_t seed, int index, double duration_s,
-                          const std::function<bool(const std::array<double, 6>&)>& start_ok);
-
-// Runs the campaign, writes out_dir/fuzz.json (and out_dir/failures/*.yaml: the
-// trace and a scenario file replaying each failing run). Throws InputError for bad
-// options or model files.
+// Runs the campaign on options.jobs threads, writes out_dir/fuzz.json and, per
+// failing run, out_dir/runs/run_NNNNN.yaml + run_NNNNN_trace.yaml (the run) and
+// run_NNNNN_min.yaml + run_NNNNN_min_trace.yaml (the shrunk replay). Throws
+// InputError for bad options or model files.
 FuzzResult RunFuzz(const FuzzOptions& options);
 
 }  // namespace handjog::scenario

@@ -2,12 +2,15 @@
 // the checks can fail, that bad input gives exit 2 with one line naming file and
 // line, and that a scenario is bit-identical from run to run.
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "scenario/runner.h"
 #include "scenario/scenario_spec.h"
@@ -185,6 +188,28 @@ TEST(HandjogCli, BadFlagIsOneLineExitTwo) {
   const CommandResult r = Handjog("scenario --frobnicate x.yaml");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+}
+
+TEST(HandjogCli, FuzzWithNegativeJobsIsOneLineExitTwo) {
+  const CommandResult r = Handjog("fuzz --traces 2 --jobs -1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.output, "handjog: --jobs: Value -1 not in range 0 to 1024 (see handjog --help)\n");
+}
+
+TEST(HandjogCli, FuzzJobsZeroRunsOnEveryCore) {
+  const fs::path d = TempDir("fuzz_jobs0");
+  const CommandResult r = Handjog("fuzz --traces 3 --seed 1 --jobs 0 --out " + d.string());
+  std::ifstream in(d / "fuzz.json");
+  nlohmann::json j;
+  ASSERT_NO_THROW(in >> j) << r.output;
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  EXPECT_EQ(j["jobs"], std::min(cores, 3));
+  EXPECT_EQ(j["runs"], 3);
+  // the exit code is the verdict
+  EXPECT_EQ(r.exit_code, j["passed"].get<bool>() ? 0 : 1) << r.output;
+  EXPECT_NE(r.output.find("fuzz: 3 runs, seed 1, "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" on " + std::to_string(std::min(cores, 3)) + " threads\n"), std::string::npos)
+      << r.output;
 }
 
 TEST(HandjogCli, TraceExpandWritesOneFramePerLine) {

@@ -56,12 +56,14 @@ TEST(SafetyProof, SelfCollisionOffLetsTheFoldTouch) {
 TEST(SafetyProof, FuzzReportsViolationsWithZonesOffAndNoneWithTheCellConfig) {
   const std::string out = (std::filesystem::temp_directory_path() / "handjog_fuzz_proof").string();
   FuzzOptions o;
-  o.traces = 12;
+  o.traces = 13;  // run 12 of seed 3 takes a fingertip through the right wall
   o.seed = 3;
+  o.jobs = 2;
+  o.shrink_runs = 0;  // tests/scenario/fuzz_test.cc proves the shrinking
   o.out_dir = out + "/off";
   o.safety = kSrc + "/tests/fixtures/safety_zones_off.yaml";
   const FuzzResult bad = RunFuzz(o);
-  EXPECT_EQ(bad.runs, 12);
+  EXPECT_EQ(bad.runs, 13);
   EXPECT_FALSE(bad.ok());
   EXPECT_GT(bad.violations[0] + bad.violations[3], 0);  // zone penetration or obstacle contact
   EXPECT_TRUE(std::filesystem::exists(o.out_dir + "/fuzz.json"));
@@ -69,16 +71,6 @@ TEST(SafetyProof, FuzzReportsViolationsWithZonesOffAndNoneWithTheCellConfig) {
   o.safety = kSrc + "/models/cell_safety.yaml";
   const FuzzResult good = RunFuzz(o);
   EXPECT_TRUE(good.ok()) << good.json.dump(2);
-}
-
-TEST(SafetyProof, FuzzCasesAreDeterministic) {
-  auto any = [](const std::array<double, 6>&) { return true; };
-  const FuzzCase a = GenerateFuzzCase(9, 4, 4.0, any);
-  const FuzzCase b = GenerateFuzzCase(9, 4, 4.0, any);
-  EXPECT_EQ(a.trace_yaml, b.trace_yaml);
-  EXPECT_EQ(a.mode, b.mode);
-  EXPECT_EQ(a.start_deg, b.start_deg);
-  EXPECT_NE(a.trace_yaml, GenerateFuzzCase(9, 5, 4.0, any).trace_yaml);
 }
 
 }  // namespace
