@@ -772,6 +772,12 @@ FuzzResult RunFuzz(const FuzzOptions& o) {
   for (std::size_t k = 0; k < kNumFuzzKinds; ++k)
     cp.expect[k] = FuzzExpectation(kFuzzProperties[k], resources.robot_path(), safety);
   fs::create_directories(cp.runs_dir);
+  // a campaign's runs are its own: none of an earlier campaign's stay beside them
+  for (const auto& e : fs::directory_iterator(cp.runs_dir)) {
+    const std::string f = e.path().filename().string();
+    if (e.is_regular_file() && f.rfind("run_", 0) == 0 && e.path().extension() == ".yaml")
+      fs::remove(e.path());
+  }
 
   // the runs, on `jobs` threads, each with its own judge of start poses; results
   // land by index, so the report does not depend on the threads

@@ -209,6 +209,9 @@ TEST(FuzzCampaign, ShrunkReplaysFailTheSamePropertyAndAreSmaller) {
   // zones off: the arm crosses walls and enters boxes (run 12 of seed 3 does)
   const fs::path out = fs::temp_directory_path() / "handjog_fuzz_shrink";
   fs::remove_all(out);
+  // an earlier campaign's run does not stay among this one's
+  fs::create_directories(out / "runs");
+  std::ofstream(out / "runs" / "run_00099_min.yaml") << "version: 1\n";
   FuzzOptions o;
   o.traces = 13;
   o.seed = 3;
@@ -217,6 +220,7 @@ TEST(FuzzCampaign, ShrunkReplaysFailTheSamePropertyAndAreSmaller) {
   o.out_dir = out.string();
   const FuzzResult r = RunFuzz(o);
   EXPECT_FALSE(r.ok());
+  EXPECT_FALSE(fs::exists(out / "runs" / "run_00099_min.yaml"));
   EXPECT_EQ(r.json["shrink_runs_max"], 200);
   int shrunk = 0;
   for (const auto& f : r.json["failures"]) {
