@@ -6,11 +6,11 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <stdexcept>
+#include <system_error>
 
 #include "backend/sim/sim_backend.h"
 #include "core/errors.h"
@@ -90,7 +90,7 @@ fs::path MakeTempLibraryDir(const std::string& scenario) {
       (fs::temp_directory_path() / ("handjog_actions_" + scenario + "_XXXXXX")).string();
   if (!::mkdtemp(templ.data()))
     throw std::runtime_error("cannot make a temporary directory " + templ + ": " +
-                             std::strerror(errno));
+                             std::error_code(errno, std::generic_category()).message());
   return templ;
 }
 
