@@ -187,8 +187,13 @@ struct FuzzResult {
 
 // Runs the campaign on options.jobs threads, writes out_dir/fuzz.json and, per
 // failing run, out_dir/runs/run_NNNNN.yaml + run_NNNNN_trace.yaml (the run) and
-// run_NNNNN_min.yaml + run_NNNNN_min_trace.yaml (the shrunk replay). Throws
-// InputError for bad options or model files.
+// run_NNNNN_min.yaml + run_NNNNN_min_trace.yaml (the shrunk replay; earlier run_*
+// files there are removed first). fuzz.json's `failures` list one entry per run and
+// violated property: run, kind, mode, start, motion, target, detail, scenario (paths
+// relative to out_dir), duration_s, keyframes (FuzzKeys: each a keyframe of both
+// hands), events; the first property a run broke also has min_scenario,
+// min_duration_s, min_keyframes, min_events and shrink_runs (re-runs it took).
+// Throws InputError for bad options or model files.
 FuzzResult RunFuzz(const FuzzOptions& options);
 
 }  // namespace handjog::scenario
