@@ -173,9 +173,13 @@ if(HANDJOG_BUILD_TESTS)
              WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
     set_tests_properties(scenario.${_n} PROPERTIES LABELS scenario FIXTURES_SETUP scenario_runs)
   endforeach()
-  # the safety layer's randomized property test: ~200 seeded random traces closed loop
+  # the safety layer's randomized property test: 1000 seeded random traces closed loop
+  # on every core (so it takes every ctest slot), each failure shrunk to a replay in
+  # fuzz-out/runs/. About 1 min idle on 2 cores, 3 min while other builds share them;
+  # the timeout leaves room for shrinking a few dozen failures on top
+  cmake_host_system_information(RESULT _cores QUERY NUMBER_OF_LOGICAL_CORES)
   add_test(NAME fuzz.safety
-           COMMAND handjog fuzz --traces 200 --seed 2 --out ${CMAKE_BINARY_DIR}/fuzz-out
+           COMMAND handjog fuzz --traces 1000 --seed 2 --jobs 0 --out ${CMAKE_BINARY_DIR}/fuzz-out
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(fuzz.safety PROPERTIES LABELS fuzz TIMEOUT 900)
+  set_tests_properties(fuzz.safety PROPERTIES LABELS fuzz PROCESSORS ${_cores} TIMEOUT 900)
 endif()
