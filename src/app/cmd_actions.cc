@@ -29,6 +29,7 @@
 #include "kinematics/robot_model.h"
 #include "safety/safety_config.h"
 #include "safety/safety_filter.h"
+#include "scenario/monitors_safety.h"
 #include "teach/action_library.h"
 #include "teach/player.h"
 #include "teach/trajectory.h"
@@ -205,6 +206,8 @@ int PlayCmd(const ActionsArgs& a) {
   for (int j = 0; j < kNumJoints; ++j) q0[j] = a.from_deg[j] * std::numbers::pi / 180.0;
   std::unique_ptr<backend::SimBackend> twin = backend::SimBackend::Load(Model(a.cell));
   twin->Reset(q0, 0.0);
+  // the twin must start clean: inside the joint ranges, the walls, off the obstacles
+  scenario::CheckStartState(*twin, "", "--from-deg");
   safety::SafetyFilter filter;
   filter.Configure(cell.robot, cell.safety, act.period_s);
   teach::Player player;

@@ -39,6 +39,7 @@ struct ExpectationResult {
   std::string unit;
   std::string detail;     // one line: what was seen
   std::vector<std::pair<std::string, double>> figures;  // more measured numbers
+  std::vector<std::pair<std::string, std::string>> labels;  // what the figures refer to
 };
 
 // What a monitor may look at when it is built.

@@ -1,9 +1,13 @@
 #include "scenario/monitors_safety.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "config/yaml_reader.h"
 #include "core/errors.h"
@@ -19,120 +23,256 @@ using config::YamlReader;
 using monitor_util::Fmt;
 using monitor_util::Params;
 using monitor_util::kRadToDeg;
+using monitor_util::RequireSite;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 Vector3d Vec(const mjtNum* p) { return {p[0], p[1], p[2]}; }
 
-std::string GeomName(const mjModel* m, int g) {
+Matrix3d Mat(const mjtNum* r) {
+  Matrix3d m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = r[3 * i + j];
+  return m;
+}
+
+const char* TypeName(int t) {
+  switch (t) {
+    case mjGEOM_PLANE: return "plane";
+    case mjGEOM_HFIELD: return "hfield";
+    case mjGEOM_SPHERE: return "sphere";
+    case mjGEOM_CAPSULE: return "capsule";
+    case mjGEOM_ELLIPSOID: return "ellipsoid";
+    case mjGEOM_CYLINDER: return "cylinder";
+    case mjGEOM_BOX: return "box";
+    case mjGEOM_MESH: return "mesh";
+    default: return "unknown";
+  }
+}
+
+// millimetres in a message: 1 decimal, 3 below a millimetre
+std::string Mm(double m) {
+  const double mm = m * 1e3;
+  return Fmt(mm, std::abs(mm) < 1.0 ? 3 : 1);
+}
+
+std::string GeomNameOf(const mjModel* m, int g) {
   const char* n = mj_id2name(m, mjOBJ_GEOM, g);
   return n ? n : "geom " + std::to_string(g);
 }
 
+// the joint ids, ranges and addresses of joint_1..joint_6
+struct ArmJoints {
+  explicit ArmJoints(const mjModel* m) {
+    for (int i = 0; i < kNumJoints; ++i) {
+      const int j = mj_name2id(m, mjOBJ_JOINT, ("joint_" + std::to_string(i + 1)).c_str());
+      qpos[i] = m->jnt_qposadr[j];
+      dof[i] = m->jnt_dofadr[j];
+      lower[i] = m->jnt_range[2 * j];
+      upper[i] = m->jnt_range[2 * j + 1];
+    }
+  }
+  Vector6d Speeds(const mjData* d) const {
+    Vector6d v;
+    for (int i = 0; i < kNumJoints; ++i) v[i] = std::abs(d->qvel[dof[i]]);
+    return v;
+  }
+  std::array<int, kNumJoints> qpos{}, dof{};
+  std::array<double, kNumJoints> lower{}, upper{};
+};
+
 }  // namespace
 
-SafetyGroundTruth::SafetyGroundTruth(const backend::SimBackend& sim) {
+SafetyGroundTruth::SafetyGroundTruth(const backend::SimBackend& sim, const std::string& file)
+    : model_(sim.model()) {
   const mjModel* m = sim.model();
   const mjData* d = sim.data();
-  auto site = [&](const char* n) {
-    Point p;
-    p.name = n;
-    p.site = mj_name2id(m, mjOBJ_SITE, n);
-    if (p.site >= 0) points_.push_back(p);
-  };
-  auto body = [&](const char* name, const char* label) {
-    Point p;
-    p.name = label;
-    p.body = mj_name2id(m, mjOBJ_BODY, name);
-    if (p.body >= 0) points_.push_back(p);
-  };
-  auto tip = [&](const char* geom, const char* label) {
-    Point p;
-    p.name = label;
-    p.geom = mj_name2id(m, mjOBJ_GEOM, geom);
-    if (p.geom >= 0) points_.push_back(p);
-  };
-  site("tcp");
-  site("tool0");
-  tip("pad_left", "fingertip_left");
-  tip("pad_right", "fingertip_right");
-  body("link_5", "wrist");
-  body("link_3", "elbow");
+  names_.reserve(m->ngeom);
   for (int g = 0; g < m->ngeom; ++g) {
-    const std::string name = GeomName(m, g);
-    if (name.rfind("vwall_", 0) == 0) {
-      planes_.push_back({name.substr(6), Vec(d->geom_xpos + 3 * g),
-                         Vector3d(d->geom_xmat[9 * g + 2], d->geom_xmat[9 * g + 5],
-                                  d->geom_xmat[9 * g + 8])});
-    } else if (!sim.IsRobotGeom(g) && m->geom_type[g] == mjGEOM_BOX &&
-               (m->geom_contype[g] || m->geom_conaffinity[g])) {
-      obstacle_boxes_.push_back(g);
+    const char* n = mj_id2name(m, mjOBJ_GEOM, g);
+    names_.push_back(n ? n : "geom " + std::to_string(g));
+  }
+  // the walls first, then every other collidable geom that is not the robot's
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (names_[g].rfind("vwall_", 0) != 0) continue;
+    Zone z;
+    z.name = names_[g].substr(6);
+    z.geom = g;
+    z.wall = true;
+    z.shape.type = GeomType::kPlane;
+    z.shape.pos = Vec(d->geom_xpos + 3 * g);
+    z.shape.rot = Mat(d->geom_xmat + 9 * g);
+    zones_.push_back(z);
+  }
+  num_walls_ = static_cast<int>(zones_.size());
+  for (int g = 0; g < m->ngeom; ++g) {
+    const bool collides = m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0;
+    if (!collides || names_[g].rfind("vwall_", 0) == 0) continue;
+    const int type = m->geom_type[g];
+    if (sim.IsRobotGeom(g)) {
+      if (type != mjGEOM_SPHERE && type != mjGEOM_CAPSULE && type != mjGEOM_CYLINDER &&
+          type != mjGEOM_BOX)
+        throw InputError(file, 0, "the ground truth cannot judge robot geom '" + names_[g] +
+                                      "' of type " + TypeName(type) +
+                                      " (sphere, capsule, cylinder or box)");
+      if (FixedInCell(m, d, g)) {
+        fixed_.push_back(g);
+      } else {
+        judged_.push_back(g);
+        rbound_.push_back(m->geom_rbound[g]);
+      }
+      continue;
+    }
+    if (type != mjGEOM_BOX && type != mjGEOM_PLANE)
+      throw InputError(file, 0, "the ground truth cannot judge cell geom '" + names_[g] +
+                                    "' of type " + TypeName(type) + " (box or plane)");
+    Zone z;
+    z.name = names_[g];
+    z.geom = g;
+    z.shape = ShapeOf(d, g);
+    zones_.push_back(z);
+  }
+}
+
+bool SafetyGroundTruth::FixedInCell(const mjModel* m, const mjData* d, int g) {
+  const int body = m->geom_bodyid[g];
+  if (m->body_weldid[body] == 0) return true;  // welded to the world
+  // round about its own axis (a sphere about any axis through its centre)
+  const int type = m->geom_type[g];
+  if (type != mjGEOM_SPHERE && type != mjGEOM_CAPSULE && type != mjGEOM_CYLINDER) return false;
+  const Vector3d centre = Vec(d->geom_xpos + 3 * g);
+  const Vector3d axis(d->geom_xmat[9 * g + 2], d->geom_xmat[9 * g + 5], d->geom_xmat[9 * g + 8]);
+  constexpr double kTol = 1e-9;
+  // every joint up the chain must turn the geom about that same line
+  for (int b = body; b > 0; b = m->body_parentid[b]) {
+    for (int j = m->body_jntadr[b]; j >= 0 && j < m->body_jntadr[b] + m->body_jntnum[b]; ++j) {
+      if (m->jnt_type[j] != mjJNT_HINGE) return false;
+      const Vector3d ja = Vec(d->xaxis + 3 * j), anchor = Vec(d->xanchor + 3 * j);
+      if (ja.cross(centre - anchor).norm() > kTol) return false;  // centre off the joint axis
+      if (type != mjGEOM_SPHERE && ja.cross(axis).norm() > kTol) return false;
     }
   }
-  for (int i = 0; i < kNumJoints; ++i) {
-    const int j = mj_name2id(m, mjOBJ_JOINT, ("joint_" + std::to_string(i + 1)).c_str());
-    qpos_[i] = m->jnt_qposadr[j];
-    dof_[i] = m->jnt_dofadr[j];
-    lower_[i] = m->jnt_range[2 * j];
-    upper_[i] = m->jnt_range[2 * j + 1];
+  return true;
+}
+
+GeomShape SafetyGroundTruth::ShapeOf(const mjData* d, int g) const {
+  GeomShape s;
+  switch (model_->geom_type[g]) {
+    case mjGEOM_SPHERE: s.type = GeomType::kSphere; break;
+    case mjGEOM_CAPSULE: s.type = GeomType::kCapsule; break;
+    case mjGEOM_CYLINDER: s.type = GeomType::kCylinder; break;
+    case mjGEOM_BOX: s.type = GeomType::kBox; break;
+    default: s.type = GeomType::kPlane; break;
+  }
+  s.pos = Vec(d->geom_xpos + 3 * g);
+  s.rot = Mat(d->geom_xmat + 9 * g);
+  s.size = Vec(model_->geom_size + 3 * g);
+  return s;
+}
+
+int SafetyGroundTruth::JudgedIndex(int g) const {
+  for (std::size_t i = 0; i < judged_.size(); ++i)
+    if (judged_[i] == g) return static_cast<int>(i);
+  return -1;
+}
+
+int SafetyGroundTruth::ZoneIndex(int g) const {
+  for (std::size_t i = 0; i < zones_.size(); ++i)
+    if (zones_[i].geom == g) return static_cast<int>(i);
+  return -1;
+}
+
+SafetyGroundTruth::Clearance SafetyGroundTruth::Nearest(const mjData* d, double below,
+                                                        const char* skip) const {
+  Clearance best;
+  best.distance = below;
+  const int nz = static_cast<int>(zones_.size());
+  for (std::size_t i = 0; i < judged_.size(); ++i) {
+    const int g = judged_[i];
+    const GeomShape a = ShapeOf(d, g);
+    const char* row = skip ? skip + i * nz : nullptr;
+    for (int z = 0; z < nz; ++z) {
+      if (row && row[z]) continue;
+      const Zone& zone = zones_[z];
+      Separation s;
+      if (zone.shape.type == GeomType::kPlane) {
+        // walls and plane geoms: closed form, no culling needed
+        s = PlaneSeparation(a, zone.shape.pos, zone.shape.rot.col(2));
+      } else {
+        // boxes move (the cube): their pose now; skip pairs whose bounding sphere
+        // is already farther than the best
+        GeomShape box = zone.shape;
+        box.pos = Vec(d->geom_xpos + 3 * zone.geom);
+        box.rot = Mat(d->geom_xmat + 9 * zone.geom);
+        if (PointBoxDistance(a.pos, box) - rbound_[i] >= best.distance) continue;
+        s = GeomSeparation(a, box);
+      }
+      if (s.distance < best.distance) {
+        best.distance = s.distance;
+        best.geom = g;
+        best.zone = z;
+        best.point = s.point;
+      }
+    }
+  }
+  return best;
+}
+
+void SafetyGroundTruth::WallClearances(const mjData* d, double* distance, int* geom) const {
+  for (int w = 0; w < num_walls_; ++w) {
+    distance[w] = kInf;
+    geom[w] = -1;
+  }
+  for (std::size_t i = 0; i < judged_.size(); ++i) {
+    const GeomShape a = ShapeOf(d, judged_[i]);
+    for (int w = 0; w < num_walls_; ++w) {
+      const GeomShape& p = zones_[w].shape;
+      const double dist = PlaneSeparation(a, p.pos, p.rot.col(2)).distance;
+      if (dist < distance[w]) distance[w] = dist, geom[w] = static_cast<int>(i);
+    }
   }
 }
 
-Vector3d SafetyGroundTruth::PointPos(const mjData* d, const Point& p) const {
-  if (p.site >= 0) return Vec(d->site_xpos + 3 * p.site);
-  if (p.body >= 0) return Vec(d->xpos + 3 * p.body);
-  return Vector3d::Zero();
-}
-
-void SafetyGroundTruth::Measure(const backend::SimBackend& sim, Sample* out, bool names) const {
+void CheckStartState(const backend::SimBackend& sim, const std::string& file,
+                     const std::string& pose_key) {
   const mjModel* m = sim.model();
   const mjData* d = sim.data();
-  Sample& s = *out;
-  s = Sample{};
-  for (const Point& pt : points_) {
-    Vector3d p = PointPos(d, pt);
-    if (pt.geom >= 0) {  // the centre of the pad's tip face (local +z)
-      const int g = pt.geom;
-      p = Vec(d->geom_xpos + 3 * g) +
-          Vector3d(d->geom_xmat[9 * g + 2], d->geom_xmat[9 * g + 5], d->geom_xmat[9 * g + 8]) *
-              m->geom_size[3 * g + 2];
-    }
-    for (const Plane& w : planes_) {
-      const double pen = -w.normal.dot(p - w.point);
-      if (pen > s.zone_penetration) {
-        s.zone_penetration = pen;
-        if (names) s.zone_detail = pt.name + " beyond wall " + w.name;
-      }
-    }
-    for (int g : obstacle_boxes_) {
-      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> r(d->geom_xmat + 9 * g);
-      const Vector3d local = r.transpose() * (p - Vec(d->geom_xpos + 3 * g));
-      double depth = std::numeric_limits<double>::infinity();
-      for (int a = 0; a < 3; ++a) depth = std::min(depth, m->geom_size[3 * g + a] - std::abs(local[a]));
-      if (depth > s.zone_penetration) {
-        s.zone_penetration = depth;
-        if (names) s.zone_detail = pt.name + " inside " + GeomName(m, g);
-      }
-    }
-  }
+  // joints first: inside their MJCF ranges (1e-9 rad: a pose written in degrees
+  // at a limit rounds within it)
+  const ArmJoints joints(m);
   for (int i = 0; i < kNumJoints; ++i) {
-    const double q = d->qpos[qpos_[i]], v = d->qvel[dof_[i]];
-    if (!std::isfinite(q) || !std::isfinite(v)) s.finite = false;
-    s.joint_excess = std::max({s.joint_excess, q - upper_[i], lower_[i] - q});
-    s.joint_speed[i] = std::abs(v);
+    const double q = d->qpos[joints.qpos[i]];
+    const std::string joint = "joint " + std::to_string(i + 1);
+    if (!std::isfinite(q))
+      throw InputError(file, 0, pose_key + ": " + joint + " is not a finite angle");
+    const double excess = std::max(q - joints.upper[i], joints.lower[i] - q);
+    if (excess > 1e-9)
+      throw InputError(file, 0, pose_key + ": " + joint + " at " + Fmt(q * kRadToDeg, 1) +
+                                    " deg is outside its range [" +
+                                    Fmt(joints.lower[i] * kRadToDeg, 1) + ", " +
+                                    Fmt(joints.upper[i] * kRadToDeg, 1) + "] by " +
+                                    Fmt(excess * kRadToDeg, 1) + " deg");
   }
-  for (int i = 0; i < m->nq; ++i)
-    if (!std::isfinite(d->qpos[i])) s.finite = false;
+  // the whole body against the walls and the obstacles, exactly
+  const SafetyGroundTruth truth(sim, file);
+  const SafetyGroundTruth::Clearance c = truth.Nearest(d, 0.0);
+  if (c.geom >= 0) {
+    const auto& zone = truth.zones()[c.zone];
+    throw InputError(file, 0, "start pose: " + truth.GeomName(c.geom) +
+                                  (zone.wall ? " is " + Mm(-c.distance) + " mm beyond wall " + zone.name
+                                             : " touches " + zone.name + " (" + Mm(-c.distance) +
+                                                   " mm deep)"));
+  }
+  // and whatever MuJoCo sees touching (a movable robot geom and a cell geom)
   for (int i = 0; i < d->ncon; ++i) {
-    const mjContact& c = d->contact[i];
-    if (c.dist > 0.0) continue;  // within the margin, not touching
-    const bool r1 = sim.IsRobotGeom(c.geom1), r2 = sim.IsRobotGeom(c.geom2);
-    if (r1 && r2)
-      ++s.self_contacts;
-    else if (r1 || r2)
-      ++s.obstacle_contacts;
-    else
-      continue;
-    if (names && s.contact_detail.empty())
-      s.contact_detail = GeomName(m, c.geom1) + " touched " + GeomName(m, c.geom2);
+    const mjContact& con = d->contact[i];
+    if (con.dist > 0.0) continue;
+    const bool r1 = sim.IsRobotGeom(con.geom1), r2 = sim.IsRobotGeom(con.geom2);
+    if (r1 == r2) continue;
+    const int robot = r1 ? con.geom1 : con.geom2, other = r1 ? con.geom2 : con.geom1;
+    if (truth.JudgedIndex(robot) < 0) continue;  // a geom fixed in the cell
+    throw InputError(file, 0, "start pose: " + truth.GeomName(robot) + " touches " +
+                                  truth.GeomName(other) + " (" + Mm(-con.dist) + " mm deep)");
   }
 }
 
@@ -142,22 +282,54 @@ namespace {
 class ZoneClearance final : public Monitor {
  public:
   struct Spec {
+    int line = 0;
     double max_penetration_mm = 1.0;
+    // [robot geom, zone geom] pairs whose contact is a grasp, not a collision
+    std::vector<std::pair<std::string, std::string>> allow;
   };
   static Spec Parse(const YamlReader& r, const ExpectationSpec& e) {
-    const YamlFields f = Params(r, e, {"max_penetration_mm"});
+    const YamlFields f = Params(r, e, {"max_penetration_mm", "allow"});
     Spec s;
+    s.line = e.line;
     if (const YAML::Node* n = f.Find("max_penetration_mm"))
       s.max_penetration_mm = r.NonNegative(*n, "max_penetration_mm");
+    if (const YAML::Node* a = f.Find("allow")) {
+      if (!a->IsSequence())
+        r.Fail(*a, "zone_clearance 'allow' must be a list of [robot geom, geom] pairs");
+      for (const auto& p : *a) {
+        if (!p.IsSequence() || p.size() != 2)
+          r.Fail(p, "zone_clearance 'allow' entries are [robot geom, geom] pairs, not " +
+                        config::Quote(p));
+        s.allow.emplace_back(r.Name(p[0], "robot geom name"), r.Name(p[1], "geom name"));
+      }
+    }
     return s;
   }
-  ZoneClearance(const Spec& s, const MonitorContext& c) : spec_(s), truth_(c.sim) {}
+  ZoneClearance(const Spec& s, const MonitorContext& c) : spec_(s), truth_(c.sim, c.file) {
+    const mjModel* m = c.sim.model();
+    const std::size_t nz = truth_.zones().size();
+    skip_.assign(truth_.judged().size() * nz, 0);
+    for (const auto& [robot, other] : s.allow) {
+      const int a = mj_name2id(m, mjOBJ_GEOM, robot.c_str());
+      const int b = mj_name2id(m, mjOBJ_GEOM, other.c_str());
+      if (a < 0 || b < 0)
+        throw InputError(c.file, s.line, "the cell has no geom '" + (a < 0 ? robot : other) + "'");
+      if (!c.sim.IsRobotGeom(a))
+        throw InputError(c.file, s.line, "zone_clearance allow: '" + robot + "' is not a robot geom");
+      const int z = truth_.ZoneIndex(b);
+      if (z < 0)
+        throw InputError(c.file, s.line, "zone_clearance allow: '" + other +
+                                             "' is not a zone (a wall or an obstacle of the cell)");
+      const int i = truth_.JudgedIndex(a);
+      if (i >= 0) skip_[i * nz + z] = 1;  // a geom fixed in the cell is not judged anyway
+    }
+  }
   void OnPhysicsStep(const backend::SimBackend& sim) override {
-    SafetyGroundTruth::Sample s;
-    truth_.Measure(sim, &s, true);
-    if (s.zone_penetration > worst_) {
-      worst_ = s.zone_penetration;
-      detail_ = s.zone_detail + " at t = " + Fmt(NsToSeconds(sim.time()));
+    // only pairs nearer than the least clearance so far can change the verdict
+    const SafetyGroundTruth::Clearance n = truth_.Nearest(sim.data(), least_.distance, skip_.data());
+    if (n.geom >= 0) {
+      least_ = n;
+      least_time_ = sim.time();
     }
   }
   ExpectationResult Finish(const backend::SimBackend& sim) override {
@@ -165,20 +337,39 @@ class ZoneClearance final : public Monitor {
     ExpectationResult r;
     r.name = "zone_clearance";
     r.unit = "mm";
-    r.measured = worst_ * 1e3;
+    r.measured = std::max(0.0, -least_.distance) * 1e3;
     r.limit = spec_.max_penetration_mm;
     r.passed = r.measured <= r.limit;
-    r.detail = worst_ > 0.0 ? "deepest " + Fmt(r.measured) + " mm: " + detail_
-                            : "every point stayed inside the walls and out of the obstacles (" +
-                                  std::to_string(truth_.points().size()) + " points)";
+    const std::string geoms = std::to_string(truth_.judged().size()) + " geoms, " +
+                              std::to_string(truth_.zones().size()) + " zones";
+    if (least_.geom < 0) {
+      r.detail = "no robot geom and zone to judge (" + geoms + ")";
+      return r;
+    }
+    const SafetyGroundTruth::Zone& zone = truth_.zones()[least_.zone];
+    const std::string& geom = truth_.GeomName(least_.geom);
+    const std::string at = " at t = " + Fmt(NsToSeconds(least_time_));
+    const std::string zone_text = (zone.wall ? "wall " : "") + zone.name;
+    if (least_.distance < 0.0)
+      r.detail = geom + " " + Mm(-least_.distance) + " mm " +
+                 (zone.wall ? "beyond wall " : "inside ") + zone.name + at;
+    else
+      r.detail = "every robot geom stayed inside the walls and out of the obstacles (" + geoms +
+                 "); nearest: " + geom + " " + Mm(least_.distance) + " mm from " + zone_text + at;
+    r.figures = {{"min_clearance_mm", least_.distance * 1e3},
+                 {"min_clearance_t_s", NsToSeconds(least_time_)},
+                 {"judged_geoms", static_cast<double>(truth_.judged().size())},
+                 {"zones", static_cast<double>(truth_.zones().size())}};
+    r.labels = {{"min_clearance_geom", geom}, {"min_clearance_zone", zone_text}};
     return r;
   }
 
  private:
   Spec spec_;
   SafetyGroundTruth truth_;
-  double worst_ = 0.0;
-  std::string detail_;
+  std::vector<char> skip_;
+  SafetyGroundTruth::Clearance least_{kInf, -1, -1, Vector3d::Zero()};
+  TimeNs least_time_ = 0;
 };
 
 // --- no_self_contact --------------------------------------------------------
@@ -189,7 +380,7 @@ class NoSelfContact final : public Monitor {
     (void)Params(r, e, {});
     return {};
   }
-  NoSelfContact(const Spec&, const MonitorContext& c) : truth_(c.sim) {}
+  NoSelfContact(const Spec&, const MonitorContext&) {}
   void OnPhysicsStep(const backend::SimBackend& sim) override {
     const mjData* d = sim.data();
     bool touching = false;
@@ -198,7 +389,7 @@ class NoSelfContact final : public Monitor {
       if (c.dist > 0.0 || !sim.IsRobotGeom(c.geom1) || !sim.IsRobotGeom(c.geom2)) continue;
       touching = true;
       if (first_.empty())
-        first_ = GeomName(sim.model(), c.geom1) + " touched " + GeomName(sim.model(), c.geom2) +
+        first_ = GeomNameOf(sim.model(), c.geom1) + " touched " + GeomNameOf(sim.model(), c.geom2) +
                  " at t = " + Fmt(NsToSeconds(sim.time()));
     }
     if (touching) ++steps_;
@@ -215,7 +406,6 @@ class NoSelfContact final : public Monitor {
   }
 
  private:
-  SafetyGroundTruth truth_;
   long steps_ = 0;
   std::string first_;
 };
@@ -306,14 +496,13 @@ class JointSpeedMax final : public Monitor {
     if (const YAML::Node* n = f.Find("urdf")) s.urdf = r.Name(*n, "urdf");
     return s;
   }
-  JointSpeedMax(const Spec& s, const MonitorContext& c) : spec_(s), truth_(c.sim) {
+  JointSpeedMax(const Spec& s, const MonitorContext& c) : spec_(s), joints_(c.sim.model()) {
     limit_ = kinematics::RobotModel::FromUrdfFile(ResolvePath(s.urdf, c.file, s.line)).max_velocity();
   }
   void OnPhysicsStep(const backend::SimBackend& sim) override {
-    SafetyGroundTruth::Sample s;
-    truth_.Measure(sim, &s, false);
+    const Vector6d speed = joints_.Speeds(sim.data());
     for (int i = 0; i < kNumJoints; ++i) {
-      const double ratio = s.joint_speed[i] / limit_[i];
+      const double ratio = speed[i] / limit_[i];
       if (ratio > worst_) {
         worst_ = ratio;
         joint_ = i + 1;
@@ -335,7 +524,7 @@ class JointSpeedMax final : public Monitor {
 
  private:
   Spec spec_;
-  SafetyGroundTruth truth_;
+  ArmJoints joints_;
   Vector6d limit_ = Vector6d::Ones();
   double worst_ = 0.0;
   int joint_ = 0;
@@ -356,13 +545,11 @@ class Standstill final : public Monitor {
     if (s.until_s >= 0.0 && s.until_s < s.from_s) r.Fail(f.Require("until_s"), "until_s is before from_s");
     return s;
   }
-  Standstill(const Spec& s, const MonitorContext& c) : spec_(s), truth_(c.sim) {}
+  Standstill(const Spec& s, const MonitorContext& c) : spec_(s), joints_(c.sim.model()) {}
   void OnPhysicsStep(const backend::SimBackend& sim) override {
     const double t = NsToSeconds(sim.time());
     if (t < spec_.from_s || (spec_.until_s >= 0.0 && t > spec_.until_s)) return;
-    SafetyGroundTruth::Sample s;
-    truth_.Measure(sim, &s, false);
-    worst_ = std::max(worst_, s.joint_speed.maxCoeff());
+    worst_ = std::max(worst_, joints_.Speeds(sim.data()).maxCoeff());
     seen_ = true;
   }
   ExpectationResult Finish(const backend::SimBackend& sim) override {
@@ -380,7 +567,7 @@ class Standstill final : public Monitor {
 
  private:
   Spec spec_;
-  SafetyGroundTruth truth_;
+  ArmJoints joints_;
   double worst_ = 0.0;
   bool seen_ = false;
 };

@@ -1,13 +1,30 @@
 #pragma once
-// Ground truth for the safety layer (issue 5), read from MuJoCo only: points of the
-// robot against the virtual walls and the obstacles, contacts, joint ranges and
-// speeds, singular bands, standstill. Used by the safety monitors of scenarios and
-// by `handjog fuzz`.
+// Ground truth for the safety layer (issues 5 and 14), read from MuJoCo only: the
+// whole robot body against the virtual walls and the obstacles, contacts, joint
+// ranges and speeds, singular bands, standstill. Never the controller's shapes or
+// the safety config's geometry. Used by the safety monitors of scenarios, by the
+// recorder's wall series and by `handjog fuzz`.
+//
+// What "the robot" and "a zone" are, from the MJCF alone:
+//   robot geoms   every collision geom of the robot (SimBackend::IsRobotGeom,
+//                 contype or conaffinity non-zero), exactly (geom_distance.h),
+//                 except the geoms that cannot move in the cell: those of a body
+//                 welded to the world (base_link) and those whose every joint up
+//                 the chain is a hinge about the geom's own symmetry axis through
+//                 its centre (link_1's column, coaxial with joint_1, reaches below
+//                 the table guard z = 0.22 by design). They are where the robot
+//                 stands, not a motion; link_1_shoulder is off the axis and judged.
+//   zones         every vwall_* geom as an infinite plane (through geom_xpos, inward
+//                 normal the 3rd column of geom_xmat), and every collidable geom that
+//                 is not the robot's (table, cabinet, the cube, back_wall, floor):
+//                 boxes as boxes, plane geoms as the half-space below their local z.
 //
 // Expectation kinds (parameters, units in the names):
-//   zone_clearance {max_penetration_mm: 1}   none of tcp, tool0, the two fingertips
-//       (pad tip centres), the wrist centre (link_5) and the elbow (link_3) crosses a
-//       vwall_* plane or enters an obstacle box geom by more than max_penetration_mm
+//   zone_clearance {max_penetration_mm: 1, allow: [[robot geom, zone geom], ...]}
+//       no robot geom crosses a wall or enters an obstacle by more than
+//       max_penetration_mm at any physics step; `allow` pairs are grasps (the pads
+//       on the cube). Figures: the least clearance seen (mm, negative = inside), its
+//       time, and which geom and zone had it (labels)
 //   no_self_contact {}   no contact between two robot geoms
 //   singularity_crossing {joint, angle_deg, band_deg: 3, max_in_band_s: 0.5,
 //       must_cross: true}   the joint passes through angle_deg (if must_cross), never
@@ -23,48 +40,78 @@
 
 #include "backend/sim/sim_backend.h"
 #include "core/types.h"
+#include "scenario/geom_distance.h"
 #include "scenario/monitors.h"
 
 namespace handjog::scenario {
 
-// Ids and geometry of everything the safety ground truth looks at.
+// The robot's geoms and the cell's zones, resolved from the model once; distances
+// measured from mjData at every call.
 class SafetyGroundTruth {
  public:
-  explicit SafetyGroundTruth(const backend::SimBackend& sim);
+  // Throws InputError naming `file` when a robot geom or a zone has a type the
+  // distances do not cover (robot: sphere, capsule, cylinder, box; zone: box, plane).
+  explicit SafetyGroundTruth(const backend::SimBackend& sim, const std::string& file = "");
 
-  struct Sample {
-    double zone_penetration = 0.0;   // m, deepest point beyond a wall or into a box
-    std::string zone_detail;         // which point and zone (only when > 0)
-    double joint_excess = 0.0;       // rad, worst joint outside its MJCF range
-    Vector6d joint_speed = Vector6d::Zero();  // |qvel| rad/s
-    int obstacle_contacts = 0;       // robot geom touching a non-robot geom
-    int self_contacts = 0;           // robot geom touching another robot geom
-    std::string contact_detail;
-    bool finite = true;              // qpos and qvel finite
+  struct Zone {
+    std::string name;     // wall: "table" (of vwall_table); obstacle: its geom name
+    int geom = -1;        // MuJoCo geom id
+    bool wall = false;
+    GeomShape shape;      // walls and plane geoms: fixed; boxes: refreshed from mjData
   };
-  // Measures the current state (the caller steps the physics). Names are only
-  // filled when `names` is true.
-  void Measure(const backend::SimBackend& sim, Sample* out, bool names) const;
 
-  struct Point {
-    std::string name;
-    int site = -1, body = -1, geom = -1;  // one of them
+  // The least signed distance (m) between a judged robot geom and a zone.
+  struct Clearance {
+    double distance = 0.0;
+    int geom = -1;   // MuJoCo geom id of the robot geom (-1: no pair below the bound)
+    int zone = -1;   // index into zones()
+    Vector3d point = Vector3d::Zero();  // world, on the robot geom
   };
-  const std::vector<Point>& points() const { return points_; }
+  // The nearest robot geom / zone pair closer than `below` (distance = below and
+  // geom = -1 when none is). Pairs are culled by bounding spheres, so a small bound
+  // makes the call cheap. `skip`, if given, has judged().size() x zones().size()
+  // entries (row per judged geom): non-zero skips the pair. Real-time safe.
+  Clearance Nearest(const mjData* d, double below, const char* skip = nullptr) const;
+
+  // For each wall (zones()[0 .. num_walls()), the signed distance of the nearest
+  // judged robot geom (m) and that geom's index in judged(). Real-time safe.
+  void WallClearances(const mjData* d, double* distance, int* geom) const;
+
+  // The shape of geom g now (robot geoms and zones).
+  GeomShape ShapeOf(const mjData* d, int g) const;
+
+  const std::vector<int>& judged() const { return judged_; }      // robot geom ids
+  const std::vector<int>& fixed() const { return fixed_; }        // exempt robot geoms
+  const std::vector<Zone>& zones() const { return zones_; }       // walls first
+  int num_walls() const { return num_walls_; }
+  const std::string& GeomName(int g) const { return names_[g]; }
+  // index of geom g in judged() or zones(), -1 if it is not one
+  int JudgedIndex(int g) const;
+  int ZoneIndex(int g) const;
+
+  // True for a robot geom that cannot move relative to the cell (see above).
+  static bool FixedInCell(const mjModel* m, const mjData* d, int g);
 
  private:
-  Vector3d PointPos(const mjData* d, const Point& p) const;
-
-  std::vector<Point> points_;
-  struct Plane {
-    std::string name;
-    Vector3d point, normal;
-  };
-  std::vector<Plane> planes_;
-  std::vector<int> obstacle_boxes_;   // non-robot box geoms that collide
-  std::array<int, kNumJoints> qpos_{}, dof_{};
-  std::array<double, kNumJoints> lower_{}, upper_{};
+  const mjModel* model_ = nullptr;
+  std::vector<std::string> names_;   // every geom's name (or "geom N")
+  std::vector<int> judged_, fixed_;
+  std::vector<double> rbound_;       // per judged geom, m
+  std::vector<Zone> zones_;
+  int num_walls_ = 0;
 };
+
+// Refuses a start state that is already unsafe, before anything moves: a joint of
+// joint_1..joint_6 outside its MJCF range (or not finite), a judged robot geom beyond
+// a wall or inside an obstacle, or a MuJoCo contact (dist <= 0) between a robot geom
+// that can move and a cell geom. Throws InputError naming `file` (may be empty) with
+// one line, e.g. "start_pose_deg: joint 2 at 115.0 deg is outside its range
+// [-90.0, 110.0] by 5.0 deg", "start pose: link_2 is 14.0 mm beyond wall table",
+// "start pose: link_3 touches table (1.2 mm deep)". `pose_key` names the pose in
+// the joint message (the scenario's start_pose_deg, the command line's --from-deg).
+// Call after SimBackend::Reset (it reads the forward-computed state).
+void CheckStartState(const backend::SimBackend& sim, const std::string& file,
+                     const std::string& pose_key = "start_pose_deg");
 
 // The monitors of the kinds above (rows of kKinds in monitors.cc).
 void ValidateZoneClearance(const ExpectationSpec& e, const std::string& file);

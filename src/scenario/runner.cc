@@ -19,6 +19,7 @@
 #include "scenario/closed_loop.h"
 #include "scenario/frame_writer.h"
 #include "scenario/labcomm_loop.h"
+#include "scenario/monitors_safety.h"
 #include "scenario/monitors_teach.h"
 #include "scenario/hand_view.h"
 #include "scenario/live_view.h"
@@ -79,6 +80,7 @@ nlohmann::json ExpectationJson(const ExpectationResult& e) {
   nlohmann::json j = {{"name", e.name},   {"passed", e.passed}, {"measured", e.measured},
                       {"limit", e.limit}, {"unit", e.unit},     {"detail", e.detail}};
   for (const auto& [k, v] : e.figures) j["figures"][k] = v;
+  for (const auto& [k, v] : e.labels) j["labels"][k] = v;
   return j;
 }
 
@@ -92,12 +94,10 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   const hand::Trace trace = hand::LoadTraceFile(spec.trace);
   std::unique_ptr<backend::SimBackend> sim = backend::SimBackend::Load(spec.cell);
   if (spec.physics_dt_s > 0.0) sim->SetTimestep(spec.physics_dt_s);
-  for (int i = 0; i < kNumJoints; ++i) {
-    if (spec.start_q[i] < config.robot.lower()[i] || spec.start_q[i] > config.robot.upper()[i])
-      throw InputError(spec.file, 0, "start_pose_deg: joint " + std::to_string(i + 1) +
-                                         " is outside its range");
-  }
   sim->Reset(spec.start_q, spec.start_gripper);
+  // a start outside a joint range, beyond a wall or touching an obstacle is bad
+  // input, judged on the twin's ground truth like the run itself
+  CheckStartState(*sim, spec.file);
   CheckModelsAgree(spec, config.robot, *sim);
 
   stack::ControlStack stack;
