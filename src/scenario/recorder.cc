@@ -8,16 +8,10 @@
 #include <utility>
 
 namespace handjog::scenario {
-namespace {
-
-// The robot points watched against the walls: the tool centre point, the flange,
-// the wrist centre and the elbow.
-constexpr const char* kPointNames[kNumWallPoints] = {"tcp", "tool0", "link_5", "link_3"};
-
-}  // namespace
 
 Recorder::Recorder(const backend::SimBackend& twin, const RecorderLimits& limits,
-                   long expected_cycles) {
+                   long expected_cycles)
+    : truth_(twin) {
   const mjModel* m = twin.model();
   for (int i = 0; i < kNumJoints; ++i) {
     const std::string name = "joint_" + std::to_string(i + 1);
@@ -26,24 +20,12 @@ Recorder::Recorder(const backend::SimBackend& twin, const RecorderLimits& limits
     qpos_[i] = m->jnt_qposadr[j];
     dof_[i] = m->jnt_dofadr[j];
   }
-  // every virtual wall of the cell, by its geom name
-  for (int g = 0; g < m->ngeom; ++g) {
-    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
-    if (name != nullptr && std::string(name).rfind("vwall_", 0) == 0) {
-      wall_geoms_.push_back(g);
-      rec_.walls.push_back(std::string(name).substr(6));
-    }
-  }
-  for (int p = 0; p < kNumWallPoints; ++p) {
-    rec_.points[p] = kPointNames[p];
-    point_site_[p] = mj_name2id(m, mjOBJ_SITE, kPointNames[p]);
-    point_body_[p] = point_site_[p] >= 0 ? -1 : mj_name2id(m, mjOBJ_BODY, kPointNames[p]);
-    if (point_site_[p] < 0 && point_body_[p] < 0) {
-      if (p == 0) throw std::invalid_argument("Recorder: the model has no tcp site");
-      point_site_[p] = mj_name2id(m, mjOBJ_SITE, "tcp");  // fall back to the tcp
-      rec_.points[p] = "tcp";
-    }
-  }
+  // every virtual wall of the cell, by its geom name, and the geoms judged
+  if (truth_.num_walls() > kMaxWalls)
+    throw std::invalid_argument("Recorder: the cell has " + std::to_string(truth_.num_walls()) +
+                                " walls, at most " + std::to_string(kMaxWalls) + " are recorded");
+  for (int w = 0; w < truth_.num_walls(); ++w) rec_.walls.push_back(truth_.zones()[w].name);
+  for (int g : truth_.judged()) rec_.geoms.push_back(truth_.GeomName(g));
   rec_.lower = limits.lower;
   rec_.upper = limits.upper;
   rec_.joint_margin = limits.joint_margin;
@@ -71,24 +53,10 @@ void Recorder::OnCycle(TimeNs now, const stack::StepResult& step,
   s.worst = step.status.worst;
   s.raised = step.status.raised;
   s.speed_scale = step.speed_scale;
-
-  // distance of each point to the nearest wall plane; each wall geom's z axis
-  // points into the safe side (as the monitors and the safety config read them)
-  for (int p = 0; p < kNumWallPoints; ++p) {
-    const mjtNum* x = point_site_[p] >= 0 ? d->site_xpos + 3 * point_site_[p]
-                                          : d->xpos + 3 * point_body_[p];
-    double best = std::numeric_limits<double>::infinity();
-    int which = -1;
-    for (std::size_t w = 0; w < wall_geoms_.size(); ++w) {
-      const int g = wall_geoms_[w];
-      const mjtNum* c = d->geom_xpos + 3 * g;
-      const mjtNum* r = d->geom_xmat + 9 * g;
-      const double dist = r[2] * (x[0] - c[0]) + r[5] * (x[1] - c[1]) + r[8] * (x[2] - c[2]);
-      if (dist < best) best = dist, which = static_cast<int>(w);
-    }
-    s.wall_distance[p] = which >= 0 ? best : std::numeric_limits<double>::quiet_NaN();
-    s.nearest_wall[p] = which;
-  }
+  // each wall's nearest robot geom, whole body (NaN: no geom to judge)
+  truth_.WallClearances(d, s.wall_distance.data(), s.wall_geom.data());
+  for (int w = 0; w < truth_.num_walls(); ++w)
+    if (s.wall_geom[w] < 0) s.wall_distance[w] = std::numeric_limits<double>::quiet_NaN();
   rec_.samples.push_back(s);
 }
 
@@ -104,7 +72,7 @@ void WriteRecordingCsv(const Recording& rec, const std::string& path) {
       for (int i = 1; i <= kNumJoints; ++i) out << "," << name << i << unit;
     out << ",request_vx_mps,request_vy_mps,request_vz_mps,request_wx_radps,request_wy_radps,"
            "request_wz_radps,request_kind,mode,engaged,tracking,status,raised_mask,speed_scale";
-    for (const auto& p : rec.points) out << "," << p << "_wall_m," << p << "_nearest_wall";
+    for (const auto& w : rec.walls) out << "," << w << "_wall_m," << w << "_nearest_geom";
     out << "\n";
     char buf[64];
     auto num = [&](double v) {
@@ -120,9 +88,9 @@ void WriteRecordingCsv(const Recording& rec, const std::string& path) {
           << (s.engaged ? 1 : 0) << "," << (s.tracking ? 1 : 0) << "," << SafetyCodeName(s.worst)
           << "," << s.raised;
       num(s.speed_scale);
-      for (int p = 0; p < kNumWallPoints; ++p) {
-        num(s.wall_distance[p]);
-        out << "," << (s.nearest_wall[p] >= 0 ? rec.walls[s.nearest_wall[p]] : "");
+      for (std::size_t w = 0; w < rec.walls.size(); ++w) {
+        num(s.wall_distance[w]);
+        out << "," << (s.wall_geom[w] >= 0 ? rec.geoms[s.wall_geom[w]] : "");
       }
       out << "\n";
     }

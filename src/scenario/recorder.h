@@ -1,8 +1,9 @@
 #pragma once
 // Recorder: a loop observer that keeps one sample per control cycle for plots,
 // reports and tests: the twin's ground truth (joint positions and velocities from
-// qpos/qvel, distances of robot points to the nearest virtual wall from the cell's
-// vwall_* geoms) beside what the stack asked for and said.
+// qpos/qvel; for each of the cell's vwall_* walls the signed distance of the robot
+// geom nearest to it, the whole body as SafetyGroundTruth judges it) beside what the
+// stack asked for and said.
 
 #include <array>
 #include <string>
@@ -11,11 +12,12 @@
 #include "core/status.h"
 #include "core/types.h"
 #include "scenario/closed_loop.h"
+#include "scenario/monitors_safety.h"
 
 namespace handjog::scenario {
 
-// The robot points whose wall distance is recorded: MuJoCo sites or bodies.
-inline constexpr int kNumWallPoints = 4;
+// The most virtual walls a cell may have for the recorder (fixed-size samples).
+inline constexpr int kMaxWalls = 16;
 
 struct CycleSample {
   double t = 0.0;                 // s, sim time of the cycle
@@ -32,17 +34,17 @@ struct CycleSample {
   SafetyCode worst = SafetyCode::kOk;
   std::uint32_t raised = 0;       // StepStatus::raised
   double speed_scale = 0.0;
-  // m, signed distance of each wall point to its nearest wall (> 0 on the safe
-  // side), and that wall's index in Recording::walls (-1: the cell has none)
-  std::array<double, kNumWallPoints> wall_distance{};
-  std::array<int, kNumWallPoints> nearest_wall{};
+  // per wall of Recording::walls: m, the signed distance of the robot geom nearest
+  // to it (> 0 on the safe side), and that geom's index in Recording::geoms
+  std::array<double, kMaxWalls> wall_distance{};
+  std::array<int, kMaxWalls> wall_geom{};
 };
 
 // Everything recorded in one run, and what is needed to read it.
 struct Recording {
   std::vector<CycleSample> samples;
   std::vector<std::string> walls;   // wall names (geom vwall_<name> -> <name>)
-  std::array<std::string, kNumWallPoints> points;  // wall point names
+  std::vector<std::string> geoms;   // the judged robot geoms' names
   Vector6d lower = Vector6d::Zero();   // rad, joint limits (from the URDF)
   Vector6d upper = Vector6d::Zero();
   double joint_margin = 0.0;        // rad, safety config
@@ -58,9 +60,10 @@ struct RecorderLimits {
 
 class Recorder final : public LoopObserver {
  public:
-  // Resolves the joints, wall geoms and points in the twin's model; reserves room
-  // for `expected_cycles` samples. Throws std::invalid_argument if the model lacks
-  // joint_1..joint_6 or the tcp site.
+  // Resolves the joints, the walls and the robot geoms in the twin's model; reserves
+  // room for `expected_cycles` samples. Throws std::invalid_argument if the model
+  // lacks joint_1..joint_6 or has more than kMaxWalls walls, InputError if the
+  // ground truth cannot judge its geoms.
   Recorder(const backend::SimBackend& twin, const RecorderLimits& limits, long expected_cycles);
   void OnCycle(TimeNs now, const stack::StepResult& step, const backend::SimBackend& twin) override;
   const Recording& recording() const { return rec_; }
@@ -69,10 +72,7 @@ class Recorder final : public LoopObserver {
   Recording rec_;
   std::array<int, kNumJoints> qpos_{};
   std::array<int, kNumJoints> dof_{};
-  std::vector<int> wall_geoms_;
-  // each point is a site (>= 0 in point_site_) or a body
-  std::array<int, kNumWallPoints> point_site_{};
-  std::array<int, kNumWallPoints> point_body_{};
+  SafetyGroundTruth truth_;
 };
 
 // Writes the recording as CSV (one row per cycle, a header naming every column,

@@ -24,8 +24,9 @@ constexpr Rgb kPalette[] = {kBlue, kOrange, kGreen, kPurple, kRed, {0.1f, 0.6f, 
                             {0.6f, 0.45f, 0.2f}, {0.85f, 0.3f, 0.6f}, kGrey,
                             {0.3f, 0.3f, 0.3f}, {0.5f, 0.7f, 0.1f}, {0.2f, 0.2f, 0.6f}};
 
-// wall points: none orange or red, those mark the margin and the wall
-constexpr Rgb kPointColors[kNumWallPoints] = {kBlue, kGreen, kPurple, {0.1f, 0.6f, 0.65f}};
+// walls: none orange or red, those mark the margin and the wall
+constexpr Rgb kWallColors[] = {kBlue, kGreen, kPurple, {0.1f, 0.6f, 0.65f}, {0.6f, 0.45f, 0.2f},
+                               {0.85f, 0.3f, 0.6f}, kGrey, {0.3f, 0.3f, 0.3f}};
 
 template <typename F>
 PlotLine Series(const Recording& rec, std::string name, Rgb rgb, F value, bool step = false) {
@@ -97,32 +98,55 @@ std::vector<PlotPanel> ResponsePanels(const Recording& rec, std::vector<int> joi
 std::vector<PlotPanel> WallPanels(const Recording& rec) {
   const double t1 = EndTime(rec);
   const double margin_mm = rec.wall_margin * 1e3;
-  auto panel = [&](const std::string& title, int points) {
+  const int walls = static_cast<int>(rec.walls.size());
+  auto panel = [&](const std::string& title) {
     PlotPanel p;
     p.title = title;
     p.xmin = 0.0;
     p.xmax = t1;
     p.yformat = "%.0f";
-    for (int k = 0; k < points; ++k) {
-      // name the wall the point came nearest to
-      double best = INFINITY;
-      int wall = -1;
-      for (const CycleSample& s : rec.samples)
-        if (s.wall_distance[k] < best) best = s.wall_distance[k], wall = s.nearest_wall[k];
-      std::string name = rec.points[k];
-      if (wall >= 0) name += " (closest: " + rec.walls[wall] + ")";
-      p.lines.push_back(Series(rec, name, kPointColors[k], [k](const CycleSample& s) {
-        return s.wall_distance[k] * 1e3;
-      }));
-    }
-    p.lines.push_back(render::HorizontalLine("margin " + std::to_string(static_cast<int>(
-                                                 std::lround(margin_mm))) + " mm",
-                                             margin_mm, 0, t1, kOrange));
-    p.lines.push_back(render::HorizontalLine("wall", 0.0, 0, t1, kRed));
     return p;
   };
-  return {panel("TCP: distance to the nearest virtual wall (mm)", 1),
-          panel("robot points: distance to the nearest virtual wall (mm)", kNumWallPoints)};
+  auto references = [&](PlotPanel* p) {
+    p->lines.push_back(render::HorizontalLine("margin " + std::to_string(static_cast<int>(
+                                                  std::lround(margin_mm))) + " mm",
+                                              margin_mm, 0, t1, kOrange));
+    p->lines.push_back(render::HorizontalLine("wall", 0.0, 0, t1, kRed));
+  };
+  // the geom nearest to a wall where the wall came closest: "table: link_3"
+  auto closest = [&](int w, double* best) {
+    *best = INFINITY;
+    int geom = -1;
+    for (const CycleSample& s : rec.samples)
+      if (s.wall_distance[w] < *best) *best = s.wall_distance[w], geom = s.wall_geom[w];
+    return rec.walls[w] + (geom >= 0 ? ": " + rec.geoms[geom] : "");
+  };
+
+  // the nearest wall over time, and every wall
+  PlotPanel nearest = panel("whole body: distance of the robot to the nearest virtual wall (mm)");
+  int nearest_wall = -1;
+  double nearest_mm = INFINITY;
+  std::string nearest_name;
+  for (int w = 0; w < walls; ++w) {
+    double best;
+    const std::string name = closest(w, &best);
+    if (best < nearest_mm) nearest_mm = best, nearest_wall = w, nearest_name = name;
+  }
+  nearest.lines.push_back(Series(rec, nearest_wall >= 0 ? "closest: " + nearest_name : "no wall",
+                                 kBlue, [walls](const CycleSample& s) {
+                                   double d = INFINITY;
+                                   for (int w = 0; w < walls; ++w) d = std::min(d, s.wall_distance[w]);
+                                   return d * 1e3;
+                                 }));
+  references(&nearest);
+  PlotPanel each = panel("whole body: distance of the nearest robot geom to each virtual wall (mm)");
+  for (int w = 0; w < walls; ++w) {
+    double best;
+    each.lines.push_back(Series(rec, closest(w, &best), kWallColors[w % std::size(kWallColors)],
+                                [w](const CycleSample& s) { return s.wall_distance[w] * 1e3; }));
+  }
+  references(&each);
+  return {nearest, each};
 }
 
 std::vector<PlotPanel> TimelinePanels(const Recording& rec) {

@@ -5,8 +5,10 @@
 //                speed (teleop's request) and the command after safety, with the
 //                joint limit and its margin when the run comes near them (the
 //                original work's robot-response plot);
-//  walls.png     distance of the robot points to the nearest virtual wall, with
-//                the safety margin and the wall drawn;
+//  walls.png     whole body: the distance of the robot to its nearest virtual
+//                wall, and per wall the distance of the robot geom nearest to it
+//                (legend "wall: geom" at that wall's closest approach), with the
+//                safety margin and the wall drawn;
 //  timeline.png  mode, engagement, tracking and every safety code raised, as lanes.
 
 #include <string>

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "scenario/runner.h"
 #include "scenario/scenario_plots.h"
@@ -38,10 +39,21 @@ TEST(RecorderTest, OneSamplePerControlCycleWithGroundTruth) {
   EXPECT_NEAR(rec.samples[1].t - rec.samples[0].t, 0.004, 1e-12);
   // the start pose of the scenario file is the twin's first position
   EXPECT_NEAR(rec.samples.front().q[kJ4], 150.0 * M_PI / 180.0, 1e-6);
-  // the cell's six walls are known and the tcp is inside all of them
-  EXPECT_EQ(rec.walls.size(), 6u);
-  EXPECT_EQ(rec.points[0], "tcp");
-  for (const CycleSample& s : rec.samples) EXPECT_GT(s.wall_distance[0], 0.0);
+  // the cell's six walls are known, and the robot geoms that can move in the cell
+  // (not base_link, welded to the world, nor link_1's column, coaxial with joint_1)
+  const std::vector<std::string> walls = {"front", "back", "left", "right", "ceiling", "table"};
+  EXPECT_EQ(rec.walls, walls);
+  const std::vector<std::string> geoms = {"link_1_shoulder", "link_2", "link_3", "link_4",
+                                          "link_5", "link_6", "gripper", "finger_left",
+                                          "pad_left", "finger_right", "pad_right"};
+  EXPECT_EQ(rec.geoms, geoms);
+  // the whole body stays inside every wall, each distance from a named geom
+  for (const CycleSample& s : rec.samples)
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+      EXPECT_GT(s.wall_distance[w], 0.0) << walls[w] << " at t=" << s.t;
+      EXPECT_GE(s.wall_geom[w], 0);
+      EXPECT_LT(s.wall_geom[w], static_cast<int>(geoms.size()));
+    }
   EXPECT_EQ(JointThatMovedMost(rec), kJ4);
 }
 
