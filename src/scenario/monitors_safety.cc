@@ -253,17 +253,19 @@ void CheckStartState(const backend::SimBackend& sim, const std::string& file,
                                     Fmt(joints.upper[i] * kRadToDeg, 1) + "] by " +
                                     Fmt(excess * kRadToDeg, 1) + " deg");
   }
-  // the whole body against the walls and the obstacles, exactly
+  // the whole body: touching furniture first, then crossing a virtual wall (an arm
+  // inside the cabinet is also beyond the left wall, but the cabinet is the news)
   const SafetyGroundTruth truth(sim, file);
-  const SafetyGroundTruth::Clearance c = truth.Nearest(d, 0.0);
-  if (c.geom >= 0) {
-    const auto& zone = truth.zones()[c.zone];
-    throw InputError(file, 0, "start pose: " + truth.GeomName(c.geom) +
-                                  (zone.wall ? " is " + Mm(-c.distance) + " mm beyond wall " + zone.name
-                                             : " touches " + zone.name + " (" + Mm(-c.distance) +
-                                                   " mm deep)"));
-  }
-  // and whatever MuJoCo sees touching (a movable robot geom and a cell geom)
+  const std::size_t nz = truth.zones().size();
+  std::vector<char> walls(truth.judged().size() * nz, 0), obstacles(walls.size(), 0);
+  for (std::size_t i = 0; i < truth.judged().size(); ++i)
+    for (std::size_t z = 0; z < nz; ++z) (truth.zones()[z].wall ? walls : obstacles)[i * nz + z] = 1;
+  const SafetyGroundTruth::Clearance inside = truth.Nearest(d, 0.0, walls.data());
+  if (inside.geom >= 0)
+    throw InputError(file, 0, "start pose: " + truth.GeomName(inside.geom) + " touches " +
+                                  truth.zones()[inside.zone].name + " (" + Mm(-inside.distance) +
+                                  " mm deep)");
+  // whatever else MuJoCo sees touching (a movable robot geom and a cell geom)
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& con = d->contact[i];
     if (con.dist > 0.0) continue;
@@ -274,6 +276,11 @@ void CheckStartState(const backend::SimBackend& sim, const std::string& file,
     throw InputError(file, 0, "start pose: " + truth.GeomName(robot) + " touches " +
                                   truth.GeomName(other) + " (" + Mm(-con.dist) + " mm deep)");
   }
+  const SafetyGroundTruth::Clearance beyond = truth.Nearest(d, 0.0, obstacles.data());
+  if (beyond.geom >= 0)
+    throw InputError(file, 0, "start pose: " + truth.GeomName(beyond.geom) + " is " +
+                                  Mm(-beyond.distance) + " mm beyond wall " +
+                                  truth.zones()[beyond.zone].name);
 }
 
 namespace {

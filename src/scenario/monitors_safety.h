@@ -101,13 +101,15 @@ class SafetyGroundTruth {
   int num_walls_ = 0;
 };
 
-// Refuses a start state that is already unsafe, before anything moves: a joint of
-// joint_1..joint_6 outside its MJCF range (or not finite), a judged robot geom beyond
-// a wall or inside an obstacle, or a MuJoCo contact (dist <= 0) between a robot geom
-// that can move and a cell geom. Throws InputError naming `file` (may be empty) with
-// one line, e.g. "start_pose_deg: joint 2 at 115.0 deg is outside its range
-// [-90.0, 110.0] by 5.0 deg", "start pose: link_2 is 14.0 mm beyond wall table",
-// "start pose: link_3 touches table (1.2 mm deep)". `pose_key` names the pose in
+// Refuses a start state that is already unsafe, before anything moves, checking in
+// this order: a joint of joint_1..joint_6 outside its MJCF range (or not finite);
+// a judged robot geom inside or touching an obstacle (the deepest, exact); a MuJoCo
+// contact (dist <= 0) between a robot geom that can move and a cell geom; a judged
+// robot geom beyond a wall (the deepest). Throws InputError naming `file` (may be
+// empty) with one line, e.g. "start_pose_deg: joint 2 at 115.0 deg is outside its
+// range [-90.0, 110.0] by 5.0 deg", "start pose: link_3 touches table (1.2 mm
+// deep)", "start pose: link_2 is 14.0 mm beyond wall table". No exception for a
+// gripper closed on the cube: Reset puts closed fingers at opening 0, inside it. `pose_key` names the pose in
 // the joint message (the scenario's start_pose_deg, the command line's --from-deg).
 // Call after SimBackend::Reset (it reads the forward-computed state).
 void CheckStartState(const backend::SimBackend& sim, const std::string& file,

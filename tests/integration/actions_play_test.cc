@@ -10,6 +10,9 @@
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -114,6 +117,43 @@ TEST(ActionsPlay, AnActionThroughTheTableGuardIsHeldAtTheWall) {
               held.exit_code, gap_mm, start_gap_mm, held.report["limited_cycles"].get<long>(),
               held.report["cycles"].get<long>(), held.report["tcp_max_mm"].get<double>(),
               breached.exit_code, -breached.report["min_wall_distance_mm"].get<double>());
+  fs::remove_all(d);
+}
+
+TEST(ActionsPlay, AStartPoseOutsideTheCellIsRefused) {
+  const fs::path d = fs::temp_directory_path() / ("handjog_play_from_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  const auto robot = kinematics::RobotModel::FromUrdfFile(kRoot + "/models/irb140.urdf");
+  const auto cell = safety::LoadSafetyConfig(kRoot + "/models/cell_safety.yaml");
+  teach::Action nod;
+  nod.name = "nod";
+  nod.created = "2026-12-13T08:00:00";
+  nod.source = "test: a small wrist nod";
+  nod.robot_hash = robot.hash();
+  nod.cell = "lab_cell";
+  nod.period_s = 0.004;
+  nod.samples = teach::JointBlend(robot, Deg(0, 0, 0, 0, 90, 0), Deg(0, 0, 0, 0, 80, 0), 0.0,
+                                  teach::PlanningLimits(robot, cell), 0.004);
+  teach::ActionLibrary(d.string()).Save(nod);
+  // bad input: exit 2 and one line, before the twin moves
+  auto play_from = [&](std::vector<std::string> from) {
+    std::vector<std::string> args{"actions", "--library", d.string(), "play", "nod", "--from-deg"};
+    args.insert(args.end(), from.begin(), from.end());
+    ChildProcess p(kBinary, args);
+    p.Wait(Clock::now() + std::chrono::seconds(60));
+    return std::make_pair(p.exit_code(), p.output());
+  };
+  auto [code, out] = play_from({"0", "0", "0", "0", "116", "0"});
+  EXPECT_EQ(code, 2) << out;
+  EXPECT_EQ(out, "handjog: --from-deg: joint 5 at 116.0 deg is outside its range [-115.0, 115.0] "
+                 "by 1.0 deg\n");
+  std::tie(code, out) = play_from({"0", "0", "0", "0", "nan", "0"});
+  EXPECT_EQ(code, 2) << out;
+  EXPECT_EQ(out, "handjog: --from-deg: joint 5 is not a finite angle\n");
+  // the wrist in the cabinet (tests/fixtures/start_in_cabinet.yaml derives the depth)
+  std::tie(code, out) = play_from({"90", "15", "-15", "0", "90", "0"});
+  EXPECT_EQ(code, 2) << out;
+  EXPECT_EQ(out, "handjog: start pose: link_5 touches cabinet (33.2 mm deep)\n");
   fs::remove_all(d);
 }
 

@@ -123,6 +123,18 @@ TEST(HandjogCli, MalformedScenarioNamesFileAndLine) {
   ExpectBadInput(Handjog("scenario " + f), f + ":3: start_pose_deg must be a list of 6 numbers, not a list");
 }
 
+TEST(HandjogCli, UnsafeStartStatesAreRefusedNamingJointOrGeom) {
+  // each fixture's comment derives its figure
+  const std::string d = kRoot + "/tests/fixtures/";
+  ExpectBadInput(Handjog("scenario " + d + "start_past_joint_limit.yaml --no-render"),
+                 d + "start_past_joint_limit.yaml: start_pose_deg: joint 5 at 116.0 deg is outside "
+                     "its range [-115.0, 115.0] by 1.0 deg");
+  ExpectBadInput(Handjog("scenario " + d + "start_below_table_guard.yaml --no-render"),
+                 d + "start_below_table_guard.yaml: start pose: link_3 is 106.1 mm beyond wall table");
+  ExpectBadInput(Handjog("scenario " + d + "start_in_cabinet.yaml --no-render"),
+                 d + "start_in_cabinet.yaml: start pose: link_5 touches cabinet (33.2 mm deep)");
+}
+
 TEST(HandjogCli, UnknownExpectationNamesFileAndLine) {
   const fs::path d = TempDir("bad_expect");
   const std::string f = WriteFile(d / "bad.yaml",

@@ -2,6 +2,7 @@
 // by a fixture config, the matching scenario fails on ground truth and the fuzz run
 // reports violations; with the cell's real config the same runs pass.
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -40,6 +41,36 @@ TEST(SafetyProof, ZonesOffLetTheWallStopScenarioFail) {
   ASSERT_NE(z, nullptr);
   EXPECT_FALSE(z->passed);
   EXPECT_GT(z->measured, 1.0);  // mm beyond the table guard
+}
+
+TEST(SafetyProof, TheWholeBodySeesTheCapsuleTheOldPointsMissed) {
+  // zones off, joint 2 jogged to its limit with the forearm up: the elbow origin,
+  // wrist, flange, TCP and pad tips stay above the table guard, link_3's capsule not
+  RunOptions o;
+  o.render = false;
+  o.write = false;
+  const ScenarioResult r =
+      RunScenario(LoadScenario(kSrc + "/tests/fixtures/elbow_under_table_guard.yaml"), o);
+  const ExpectationResult* z = Find(r, "zone_clearance");
+  ASSERT_NE(z, nullptr);
+  EXPECT_FALSE(z->passed);
+  EXPECT_EQ(z->detail.rfind("link_3 ", 0), 0u) << z->detail;
+  EXPECT_NE(z->detail.find(" mm beyond wall table at t = "), std::string::npos) << z->detail;
+  // at rest at the end, the recorded table distance is link_3's lowest point by hand:
+  // the elbow at z 0.352 + 0.36 cos q2, the capsule 0.06 m back along the forearm
+  // (direction (cos p, 0, -sin p) rotated about z, p = q2 + q3) and 0.055 m round
+  const CycleSample& last = r.recording.samples.back();
+  const int table = 5;
+  ASSERT_EQ(r.recording.walls[table], "table");
+  EXPECT_EQ(r.recording.geoms[last.wall_geom[table]], "link_3");
+  const double q2 = last.q[1], p = last.q[1] + last.q[2];
+  const double up = -std::sin(p);  // the forearm's z component
+  EXPECT_NEAR(last.wall_distance[table],
+              0.352 + 0.36 * std::cos(q2) + std::min(-0.06 * up, 0.19 * up) - 0.055 - 0.22, 1e-9);
+  EXPECT_GT(z->measured, 100.0);  // mm
+  EXPECT_NEAR(z->measured, -last.wall_distance[table] * 1e3, 1.0);
+  // every old point stayed inside: the elbow origin is 10 mm above the guard
+  EXPECT_GT(0.352 + 0.36 * std::cos(q2), 0.23);
 }
 
 TEST(SafetyProof, SelfCollisionOffLetsTheFoldTouch) {
