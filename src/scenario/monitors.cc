@@ -304,15 +304,31 @@ class TcpSpeedMax final : public Monitor {
   struct Spec {
     int line = 0;
     double max_mm_s = 0.0;
+    std::vector<std::string> sites = {"tcp"};
   };
   static Spec Parse(const YamlReader& r, const ExpectationSpec& e) {
-    const YamlFields f = Params(r, e, {"max_mm_s"});
-    return {e.line, r.NonNegative(f.Require("max_mm_s"), "max_mm_s")};
+    const YamlFields f = Params(r, e, {"max_mm_s", "sites"});
+    Spec s;
+    s.line = e.line;
+    s.max_mm_s = r.NonNegative(f.Require("max_mm_s"), "max_mm_s");
+    if (const YAML::Node* n = f.Find("sites")) {
+      if (!n->IsSequence() || n->size() == 0)
+        r.Fail(*n, "tcp_speed_max 'sites' must be a non-empty list of site names, not " +
+                       config::Quote(*n));
+      s.sites.clear();
+      for (const auto& site : *n) s.sites.push_back(r.Name(site, "site name"));
+    }
+    return s;
   }
-  TcpSpeedMax(const Spec& e, const MonitorContext& c)
-      : spec_(e), site_(RequireSite(c.sim.model(), "tcp", c.file, e.line)) {}
+  TcpSpeedMax(const Spec& e, const MonitorContext& c) : spec_(e), peak_(e.sites.size(), 0.0) {
+    for (const std::string& name : e.sites) sites_.push_back(RequireSite(c.sim.model(), name, c.file, e.line));
+  }
   void OnPhysicsStep(const backend::SimBackend& sim) override {
-    max_ = std::max(max_, SiteLinearVelocity(sim.model(), sim.data(), site_).norm());
+    for (std::size_t i = 0; i < sites_.size(); ++i) {
+      const double v = SiteLinearVelocity(sim.model(), sim.data(), sites_[i]).norm();
+      peak_[i] = std::max(peak_[i], v);
+      if (v > max_) max_ = v, max_site_ = static_cast<int>(i), max_time_ = sim.time();
+    }
   }
   ExpectationResult Finish(const backend::SimBackend& sim) override {
     OnPhysicsStep(sim);
@@ -322,14 +338,25 @@ class TcpSpeedMax final : public Monitor {
     r.measured = max_ * 1e3;
     r.limit = spec_.max_mm_s;
     r.passed = r.measured <= r.limit;
-    r.detail = "peak TCP speed " + Fmt(r.measured, 1) + " mm/s";
+    r.detail = "peak speed " + Fmt(r.measured, 1) + " mm/s of " + spec_.sites[max_site_] +
+               " at t = " + Fmt(NsToSeconds(max_time_));
+    for (std::size_t i = 0; i < sites_.size(); ++i) {
+      r.figures.emplace_back("peak_" + spec_.sites[i] + "_mm_s", peak_[i] * 1e3);
+      if (sites_.size() > 1 && static_cast<int>(i) != max_site_)
+        r.detail += ", " + spec_.sites[i] + " " + Fmt(peak_[i] * 1e3, 1);
+    }
+    r.figures.emplace_back("peak_t_s", NsToSeconds(max_time_));
+    r.labels = {{"peak_site", spec_.sites[max_site_]}};
     return r;
   }
 
  private:
   Spec spec_;
-  int site_;
+  std::vector<int> sites_;
+  std::vector<double> peak_;   // m/s, per site
   double max_ = 0.0;
+  int max_site_ = 0;
+  TimeNs max_time_ = 0;
 };
 
 class Moved final : public Monitor {
@@ -437,6 +464,7 @@ const Kind kKinds[] = {
     {"no_self_contact", ValidateNoSelfContact, MakeNoSelfContact},
     {"singularity_crossing", ValidateSingularityCrossing, MakeSingularityCrossing},
     {"joint_speed_max", ValidateJointSpeedMax, MakeJointSpeedMax},
+    {"angular_speed_max", ValidateAngularSpeedMax, MakeAngularSpeedMax},
     {"standstill", ValidateStandstill, MakeStandstill},
 };
 

@@ -14,7 +14,8 @@
 //   joint_limit_stop {joint, side: lower|upper, margin_deg}   the joint ends at rest
 //       within margin_deg inside that limit (default: the safety config's joint
 //       margin) and never passes it
-//   tcp_speed_max {max_mm_s}   the TCP's speed never exceeds max_mm_s
+//   tcp_speed_max {max_mm_s, sites: [tcp]}   the linear speed of every listed site
+//       (mj_objectVelocity) never exceeds max_mm_s at any physics step
 //   moved {point: tcp, min_mm}   the point ends at least min_mm from where it started
 //   physics_ok (always added)   no MuJoCo warning, every qpos finite
 

@@ -537,6 +537,52 @@ class JointSpeedMax final : public Monitor {
   int joint_ = 0;
 };
 
+// --- angular_speed_max ------------------------------------------------------
+class AngularSpeedMax final : public Monitor {
+ public:
+  struct Spec {
+    int line = 0;
+    double max_deg_s = 0.0;
+    std::string site = "tcp";
+  };
+  static Spec Parse(const YamlReader& r, const ExpectationSpec& e) {
+    const YamlFields f = Params(r, e, {"max_deg_s", "site"});
+    Spec s;
+    s.line = e.line;
+    s.max_deg_s = r.NonNegative(f.Require("max_deg_s"), "max_deg_s");
+    if (const YAML::Node* n = f.Find("site")) s.site = r.Name(*n, "site");
+    return s;
+  }
+  AngularSpeedMax(const Spec& s, const MonitorContext& c)
+      : spec_(s), site_(RequireSite(c.sim.model(), s.site, c.file, s.line)) {}
+  void OnPhysicsStep(const backend::SimBackend& sim) override {
+    // the rotation of the site's body, world frame (the same for every frame on it)
+    mjtNum v[6];
+    mj_objectVelocity(sim.model(), sim.data(), mjOBJ_SITE, site_, v, 0);
+    const double w = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (w > peak_) peak_ = w, peak_time_ = sim.time();
+  }
+  ExpectationResult Finish(const backend::SimBackend& sim) override {
+    OnPhysicsStep(sim);
+    ExpectationResult r;
+    r.name = "angular_speed_max";
+    r.unit = "deg/s";
+    r.measured = peak_ * kRadToDeg;
+    r.limit = spec_.max_deg_s;
+    r.passed = r.measured <= r.limit;
+    r.figures = {{"peak_t_s", NsToSeconds(peak_time_)}};
+    r.detail = "peak angular speed of " + spec_.site + " " + Fmt(r.measured, 2) + " deg/s at t = " +
+               Fmt(NsToSeconds(peak_time_));
+    return r;
+  }
+
+ private:
+  Spec spec_;
+  int site_;
+  double peak_ = 0.0;
+  TimeNs peak_time_ = 0;
+};
+
 // --- standstill -------------------------------------------------------------
 class Standstill final : public Monitor {
  public:
@@ -598,6 +644,8 @@ void ValidateSingularityCrossing(const ExpectationSpec& e, const std::string& f)
 std::unique_ptr<Monitor> MakeSingularityCrossing(const ExpectationSpec& e, const MonitorContext& c) { return MakeT<SingularityCrossing>(e, c); }
 void ValidateJointSpeedMax(const ExpectationSpec& e, const std::string& f) { ValidateT<JointSpeedMax>(e, f); }
 std::unique_ptr<Monitor> MakeJointSpeedMax(const ExpectationSpec& e, const MonitorContext& c) { return MakeT<JointSpeedMax>(e, c); }
+void ValidateAngularSpeedMax(const ExpectationSpec& e, const std::string& f) { ValidateT<AngularSpeedMax>(e, f); }
+std::unique_ptr<Monitor> MakeAngularSpeedMax(const ExpectationSpec& e, const MonitorContext& c) { return MakeT<AngularSpeedMax>(e, c); }
 void ValidateStandstill(const ExpectationSpec& e, const std::string& f) { ValidateT<Standstill>(e, f); }
 std::unique_ptr<Monitor> MakeStandstill(const ExpectationSpec& e, const MonitorContext& c) { return MakeT<Standstill>(e, c); }
 

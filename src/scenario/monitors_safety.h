@@ -31,6 +31,8 @@
 //       stays inside the band longer than max_in_band_s, and does not end in it
 //   joint_speed_max {factor: 1.01, urdf: models/irb140.urdf}   every joint's speed
 //       stays within factor x its URDF velocity limit
+//   angular_speed_max {max_deg_s, site: tcp}   the angular speed of the site's body
+//       (mj_objectVelocity) never exceeds max_deg_s at any physics step
 //   standstill {from_s, until_s (default: the end), max_radps: 1e-4}   every joint
 //       slower than max_radps throughout [from_s, until_s]
 
@@ -124,6 +126,8 @@ void ValidateSingularityCrossing(const ExpectationSpec& e, const std::string& fi
 std::unique_ptr<Monitor> MakeSingularityCrossing(const ExpectationSpec& e, const MonitorContext& c);
 void ValidateJointSpeedMax(const ExpectationSpec& e, const std::string& file);
 std::unique_ptr<Monitor> MakeJointSpeedMax(const ExpectationSpec& e, const MonitorContext& c);
+void ValidateAngularSpeedMax(const ExpectationSpec& e, const std::string& file);
+std::unique_ptr<Monitor> MakeAngularSpeedMax(const ExpectationSpec& e, const MonitorContext& c);
 void ValidateStandstill(const ExpectationSpec& e, const std::string& file);
 std::unique_ptr<Monitor> MakeStandstill(const ExpectationSpec& e, const MonitorContext& c);
 

@@ -85,6 +85,21 @@ TEST(ScenarioSpec, Errors) {
        ":4: no_contact 'allow' must be a list of [robot geom, geom] pairs"},
       {kHead + "expect:\n  - no_contact: {allow: [[pad_left, box, table]]}\n",
        ":4: no_contact 'allow' entries are [robot geom, geom] pairs, not a list"},
+      {kHead + "expect:\n  - tcp_speed_max: {max_mm_s: 255, sites: tcp}\n",
+       ":4: tcp_speed_max 'sites' must be a non-empty list of site names, not 'tcp'"},
+      {kHead + "expect:\n  - tcp_speed_max: {max_mm_s: 255, sites: []}\n",
+       ":4: tcp_speed_max 'sites' must be a non-empty list of site names, not a list"},
+      {kHead + "expect:\n  - tcp_speed_max: {max_mm_s: 255, site: tcp}\n",
+       ":4: unknown key 'site' in tcp_speed_max (expected one of: max_mm_s, sites)"},
+      {kHead + "expect:\n  - angular_speed_max: {site: tcp}\n", ":4: angular_speed_max needs 'max_deg_s'"},
+      {kHead + "expect:\n  - angular_speed_max: {max_deg_s: -1}\n",
+       ":4: max_deg_s must be >= 0, not -1.0"},
+      {kHead + "expect:\n  - angular_speed_max: {max_deg_s: 58.44, sites: [tcp]}\n",
+       ":4: unknown key 'sites' in angular_speed_max (expected one of: max_deg_s, site)"},
+      {kHead + "expect:\n  - zone_clearance: {allow: [[pad_left]]}\n",
+       ":4: zone_clearance 'allow' entries are [robot geom, geom] pairs, not a list"},
+      {kHead + "expect:\n  - zone_clearance: {allow: pad_left}\n",
+       ":4: zone_clearance 'allow' must be a list of [robot geom, geom] pairs"},
       {"version: 1\ntrace: nowhere.yaml\nexpect:\n  - joint_range: {}\n",
        ":2: file 'nowhere.yaml' not found"},
       {"version: 1\ntrace: [a\n", ":3: YAML syntax error: "},
@@ -95,6 +110,20 @@ TEST(ScenarioSpec, Errors) {
     const std::string e = ErrorOf(f);
     EXPECT_EQ(e.rfind(f + c.message, 0), 0u) << "got: " << e << "\nwanted: " << f << c.message;
   }
+}
+
+TEST(ScenarioSpec, TheFuzzsSpeedExpectationsParse) {
+  // binding: the fuzz emits exactly these lines
+  const std::string f = Write("fuzz_speeds.yaml",
+                              kHead + "expect:\n"
+                                      "  - tcp_speed_max: {max_mm_s: 255, sites: [tcp, tool0]}\n"
+                                      "  - angular_speed_max: {max_deg_s: 58.44}\n"
+                                      "  - zone_clearance: {max_penetration_mm: 1, allow: [[pad_left, box], [pad_right, box]]}\n");
+  EXPECT_EQ(ErrorOf(f), "(no error)");
+  const ScenarioSpec s = LoadScenario(f);
+  ASSERT_EQ(s.expect.size(), 3u);
+  EXPECT_EQ(s.expect[1].kind, "angular_speed_max");
+  EXPECT_EQ(s.expect[1].line, 5);
 }
 
 TEST(ScenarioSpec, UnreadableFile) {
