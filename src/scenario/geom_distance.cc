@@ -210,8 +210,9 @@ struct GjkResult {
   Vector3d on_a = Vector3d::Zero(), on_b = Vector3d::Zero();
 };
 
-// Distance of two convex shapes by GJK on their support points.
-GjkResult Gjk(const GeomShape& sa, const GeomShape& sb) {
+// Distance of two convex shapes by GJK on their support points; stops early, with
+// distance = its lower bound, once that bound reaches `cutoff`.
+GjkResult Gjk(const GeomShape& sa, const GeomShape& sb, double cutoff) {
   GjkResult res;
   Simplex s;
   Vector3d v = sa.pos - sb.pos;
@@ -225,6 +226,11 @@ GjkResult Gjk(const GeomShape& sa, const GeomShape& sb) {
       const double vn = v.norm();
       lower = std::max(lower, v.dot(w) / vn);
       if (vn - lower <= kGjkTolerance) break;
+      if (lower > 0.0 && lower >= cutoff) {  // apart, and at least that far
+        res.distance = lower;
+        res.gap = kInf;
+        return res;
+      }
       // no new support point: as close as this precision gets
       bool repeated = false;
       for (int i = 0; i < s.n; ++i) repeated = repeated || (s.w[i] - w).squaredNorm() < 1e-30;
@@ -251,32 +257,50 @@ GjkResult Gjk(const GeomShape& sa, const GeomShape& sb) {
 
 // --- box vs box ---------------------------------------------------------------
 
-Separation BoxBox(const GeomShape& a, const GeomShape& b) {
+Separation BoxBox(const GeomShape& a, const GeomShape& b, double cutoff) {
   const Vector3d offset = a.pos - b.pos;
-  // separating-axis test over the 15 axes; the least overlap is the depth
+  // separating-axis test over the 15 axes; the least overlap is the depth, the
+  // largest gap a lower bound on the distance
+  // (faces first: a gap of cutoff or more along any axis ends the test)
   double depth = kInf;
   Vector3d axis = Vector3d::UnitZ();
-  auto test = [&](Vector3d n) {
+  int k = 0;
+  for (; k < 15 && -depth < cutoff; ++k) {
+    Vector3d n = k < 3 ? Vector3d(a.rot.col(k))
+                 : k < 6 ? Vector3d(b.rot.col(k - 3))
+                         : Vector3d(a.rot.col((k - 6) / 3).cross(b.rot.col((k - 6) % 3)));
     const double len = n.norm();
-    if (len < 1e-9) return;  // parallel edges: no facet of their own
+    if (len < 1e-9) continue;  // parallel edges: no facet of their own
     n /= len;
     const double ov = Overlap(Extent(a, n), Extent(b, n), n, offset);
     if (ov < depth) depth = ov, axis = n.dot(offset) >= 0.0 ? n : Vector3d(-n);
-  };
-  for (int i = 0; i < 3; ++i) {
-    test(a.rot.col(i));
-    test(b.rot.col(i));
-    for (int j = 0; j < 3; ++j) test(a.rot.col(i).cross(b.rot.col(j)));
   }
   Separation s;
+  if (k < 15) {
+    // stopped early: the least overlap so far bounds the distance from below
+    // (overlapping: the depth is at most that; apart: the gap is at least that)
+    s.distance = -depth;
+    s.normal = depth > 0.0 ? axis : Vector3d(-axis);
+    s.tolerance = kInf;
+    return s;
+  }
   if (depth > 0.0) {
     s.distance = -depth;
     s.normal = axis;
     s.point = SupportPoint(a, -axis);
     return s;
   }
-  // apart: a closest pair has a point on an edge of one of the boxes
-  s.distance = kInf;
+  if (-depth >= cutoff) {
+    s.distance = -depth;
+    s.normal = -axis;
+    s.tolerance = kInf;
+    return s;
+  }
+  // apart: a closest pair has a point on an edge of one of the boxes. An edge whose
+  // midpoint is farther from the other box than half its length plus the best so far
+  // (or the cutoff) cannot be nearer: skipped
+  s.distance = cutoff;
+  s.tolerance = kInf;
   auto edges = [&](const GeomShape& box, const GeomShape& other, bool box_is_a) {
     for (int i = 0; i < 3; ++i) {
       const int j = (i + 1) % 3, k = (i + 2) % 3;
@@ -285,9 +309,11 @@ Separation BoxBox(const GeomShape& a, const GeomShape& b) {
         for (double sk : {-1.0, 1.0}) {
           const Vector3d mid =
               box.pos + sj * box.size[j] * box.rot.col(j) + sk * box.size[k] * box.rot.col(k);
+          if (PointBoxDistance(mid, other) - box.size[i] >= s.distance) continue;
           const Separation e = SegmentBoxSeparation(mid - along, mid + along, other);
           if (e.distance >= s.distance) continue;
           s.distance = e.distance;
+          s.tolerance = 0.0;
           if (box_is_a) {
             s.point = e.point;
             s.normal = e.normal;
@@ -378,9 +404,9 @@ double RefineOverlap(const GeomShape& c, const GeomShape& b, const Vector3d& n0,
   return fp[best];
 }
 
-Separation CylinderBox(const GeomShape& c, const GeomShape& b) {
+Separation CylinderBox(const GeomShape& c, const GeomShape& b, double cutoff) {
   Separation s;
-  const GjkResult g = Gjk(c, b);
+  const GjkResult g = Gjk(c, b, cutoff);
   if (!g.overlap) {
     s.distance = g.distance;
     s.point = g.on_a;
@@ -529,6 +555,10 @@ double PointBoxDistance(const Vector3d& p, const GeomShape& box) {
   return outside > 0.0 ? std::sqrt(outside) : std::min(inside, 0.0);
 }
 
+double PlaneDistance(const GeomShape& a, const Vector3d& point, const Vector3d& normal) {
+  return normal.dot(a.pos - point) - Extent(a, normal);
+}
+
 Separation PlaneSeparation(const GeomShape& a, const Vector3d& point, const Vector3d& normal) {
   Separation s;
   s.distance = normal.dot(a.pos - point) - Extent(a, normal);
@@ -576,7 +606,7 @@ Separation SegmentBoxSeparation(const Vector3d& p, const Vector3d& q, const Geom
   return s;
 }
 
-Separation GeomSeparation(const GeomShape& a, const GeomShape& zone) {
+Separation GeomSeparation(const GeomShape& a, const GeomShape& zone, double cutoff) {
   if (zone.type == GeomType::kPlane) return PlaneSeparation(a, zone.pos, zone.rot.col(2));
   if (zone.type != GeomType::kBox) return NaNSeparation();
   switch (a.type) {
@@ -587,9 +617,9 @@ Separation GeomSeparation(const GeomShape& a, const GeomShape& zone) {
       return RoundedSegmentBox(a.pos - half, a.pos + half, a.size[0], zone);
     }
     case GeomType::kCylinder:
-      return CylinderBox(a, zone);
+      return CylinderBox(a, zone, cutoff);
     case GeomType::kBox:
-      return BoxBox(a, zone);
+      return BoxBox(a, zone, cutoff);
     case GeomType::kPlane:
       break;
   }

@@ -42,6 +42,8 @@
 //                              (<= d, typically about d: the lower side stays the
 //                              prism's).
 
+#include <limits>
+
 #include "core/types.h"
 
 namespace handjog::scenario {
@@ -91,13 +93,19 @@ double PointBoxDistance(const Vector3d& p, const GeomShape& box);
 // Signed distance of a sphere, capsule, cylinder or box to the plane through
 // `point` with unit normal `normal` pointing into the safe side (> 0 on it). Exact.
 Separation PlaneSeparation(const GeomShape& a, const Vector3d& point, const Vector3d& normal);
+// The same distance alone (no support point): n.(c - point) - Extent(a, n).
+double PlaneDistance(const GeomShape& a, const Vector3d& point, const Vector3d& normal);
 
 // Signed distance of segment [p, q] to a box (exact, see above).
 Separation SegmentBoxSeparation(const Vector3d& p, const Vector3d& q, const GeomShape& box);
 
 // Signed distance of robot geom `a` (sphere, capsule, cylinder, box) to obstacle
 // `zone` (box, or plane: the half-space behind it). Precondition: those types;
-// otherwise distance is NaN.
-Separation GeomSeparation(const GeomShape& a, const GeomShape& zone);
+// otherwise distance is NaN. A caller that only needs pairs nearer than `cutoff`
+// may pass it: when the pair is at least that far apart, the result may stop at a
+// lower bound (distance >= cutoff, tolerance infinite, point and normal unset),
+// which saves the exact work (box vs box: SAT's gap; cylinder: GJK's bound).
+Separation GeomSeparation(const GeomShape& a, const GeomShape& zone,
+                          double cutoff = std::numeric_limits<double>::infinity());
 
 }  // namespace handjog::scenario

@@ -130,8 +130,10 @@ SafetyGroundTruth::SafetyGroundTruth(const backend::SimBackend& sim, const std::
     z.name = names_[g];
     z.geom = g;
     z.shape = ShapeOf(d, g);
+    z.moves = m->body_weldid[m->geom_bodyid[g]] != 0;
     zones_.push_back(z);
   }
+  for (const Zone& z : zones_) zone_now_.push_back(z.shape);
 }
 
 bool SafetyGroundTruth::FixedInCell(const mjModel* m, const mjData* d, int g) {
@@ -186,35 +188,45 @@ SafetyGroundTruth::Clearance SafetyGroundTruth::Nearest(const mjData* d, double 
                                                         const char* skip) const {
   Clearance best;
   best.distance = below;
+  // the zones that move (the cube) where they are now
+  for (std::size_t z = 0; z < zones_.size(); ++z)
+    if (zones_[z].moves) {
+      zone_now_[z].pos = Vec(d->geom_xpos + 3 * zones_[z].geom);
+      zone_now_[z].rot = Mat(d->geom_xmat + 9 * zones_[z].geom);
+    }
   const int nz = static_cast<int>(zones_.size());
   for (std::size_t i = 0; i < judged_.size(); ++i) {
     const int g = judged_[i];
-    const GeomShape a = ShapeOf(d, g);
+    const Vector3d centre = Vec(d->geom_xpos + 3 * g);
+    const double rb = rbound_[i];
     const char* row = skip ? skip + i * nz : nullptr;
+    GeomShape a;
+    bool shaped = false;
     for (int z = 0; z < nz; ++z) {
       if (row && row[z]) continue;
-      const Zone& zone = zones_[z];
-      Separation s;
-      if (zone.shape.type == GeomType::kPlane) {
-        // walls and plane geoms: closed form, no culling needed
-        s = PlaneSeparation(a, zone.shape.pos, zone.shape.rot.col(2));
+      const GeomShape& zone = zone_now_[z];
+      // the bounding sphere first: most pairs end here
+      double dist;
+      if (zone.type == GeomType::kPlane) {
+        const Vector3d n = zone.rot.col(2);
+        const double gap = n.dot(centre - zone.pos);
+        if (gap - rb >= best.distance) continue;
+        if (!shaped) a = ShapeOf(d, g), shaped = true;
+        dist = gap - Extent(a, n);
       } else {
-        // boxes move (the cube): their pose now; skip pairs whose bounding sphere
-        // is already farther than the best
-        GeomShape box = zone.shape;
-        box.pos = Vec(d->geom_xpos + 3 * zone.geom);
-        box.rot = Mat(d->geom_xmat + 9 * zone.geom);
-        if (PointBoxDistance(a.pos, box) - rbound_[i] >= best.distance) continue;
-        s = GeomSeparation(a, box);
+        if (PointBoxDistance(centre, zone) - rb >= best.distance) continue;
+        if (!shaped) a = ShapeOf(d, g), shaped = true;
+        dist = GeomSeparation(a, zone, best.distance).distance;
       }
-      if (s.distance < best.distance) {
-        best.distance = s.distance;
+      if (dist < best.distance) {
+        best.distance = dist;
         best.geom = g;
         best.zone = z;
-        best.point = s.point;
       }
     }
   }
+  // where, on the nearest pair only
+  if (best.geom >= 0) best.point = GeomSeparation(ShapeOf(d, best.geom), zone_now_[best.zone]).point;
   return best;
 }
 
@@ -224,10 +236,17 @@ void SafetyGroundTruth::WallClearances(const mjData* d, double* distance, int* g
     geom[w] = -1;
   }
   for (std::size_t i = 0; i < judged_.size(); ++i) {
-    const GeomShape a = ShapeOf(d, judged_[i]);
+    const int g = judged_[i];
+    const Vector3d centre = Vec(d->geom_xpos + 3 * g);
+    GeomShape a;
+    bool shaped = false;
     for (int w = 0; w < num_walls_; ++w) {
       const GeomShape& p = zones_[w].shape;
-      const double dist = PlaneSeparation(a, p.pos, p.rot.col(2)).distance;
+      const Vector3d n = p.rot.col(2);
+      const double gap = n.dot(centre - p.pos);
+      if (gap - rbound_[i] >= distance[w]) continue;
+      if (!shaped) a = ShapeOf(d, g), shaped = true;
+      const double dist = gap - Extent(a, n);
       if (dist < distance[w]) distance[w] = dist, geom[w] = static_cast<int>(i);
     }
   }

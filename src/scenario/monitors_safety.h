@@ -59,7 +59,8 @@ class SafetyGroundTruth {
     std::string name;     // wall: "table" (of vwall_table); obstacle: its geom name
     int geom = -1;        // MuJoCo geom id
     bool wall = false;
-    GeomShape shape;      // walls and plane geoms: fixed; boxes: refreshed from mjData
+    bool moves = false;   // on a body not welded to the world (the cube)
+    GeomShape shape;      // where it was at construction (walls, furniture: always)
   };
 
   // The least signed distance (m) between a judged robot geom and a zone.
@@ -72,7 +73,8 @@ class SafetyGroundTruth {
   // The nearest robot geom / zone pair closer than `below` (distance = below and
   // geom = -1 when none is). Pairs are culled by bounding spheres, so a small bound
   // makes the call cheap. `skip`, if given, has judged().size() x zones().size()
-  // entries (row per judged geom): non-zero skips the pair. Real-time safe.
+  // entries (row per judged geom): non-zero skips the pair. Real-time safe; one
+  // thread at a time per object (it keeps the moving zones' poses as scratch).
   Clearance Nearest(const mjData* d, double below, const char* skip = nullptr) const;
 
   // For each wall (zones()[0 .. num_walls()), the signed distance of the nearest
@@ -100,6 +102,7 @@ class SafetyGroundTruth {
   std::vector<int> judged_, fixed_;
   std::vector<double> rbound_;       // per judged geom, m
   std::vector<Zone> zones_;
+  mutable std::vector<GeomShape> zone_now_;  // scratch: each zone where it is now
   int num_walls_ = 0;
 };
 

@@ -258,6 +258,31 @@ TEST(GeomSeparation, CylinderOverTheEdgeLeavesDiagonallyRefined) {
   EXPECT_LE(s.tolerance, 0.04 * (1 - std::cos(M_PI / 256)) + kExact);
 }
 
+TEST(GeomSeparation, ACutoffOnlyEverStopsAtOrBeyondIt) {
+  // box 0.15 above the table, cylinder 0.05 above it; then each 0.02 into it
+  const Vector3d h(0.1, 0.1, 0.1), c(0.04, 0.05, 0);
+  const GeomShape box_apart = Shape(GeomType::kBox, {0, 0, 0.35}, h, Rot(Vector3d(1, 1, 0), 3));
+  const GeomShape box_in = Shape(GeomType::kBox, {0, 0, 0.18}, h);
+  const GeomShape cyl_apart = Shape(GeomType::kCylinder, {0, 0, 0.2}, c, Rot(Vector3d(1, 0, 0), 2));
+  const GeomShape cyl_in = Shape(GeomType::kCylinder, {0, 0, 0.13}, c);
+  for (const GeomShape* g : {&box_apart, &box_in, &cyl_apart, &cyl_in}) {
+    const double exact = GeomSeparation(*g, kTable).distance;
+    for (double cutoff : {-0.05, -0.03, -0.02, -0.01, 0.0, 0.01, 0.05, 0.1, 0.2}) {
+      const Separation s = GeomSeparation(*g, kTable, cutoff);
+      SCOPED_TRACE("exact " + std::to_string(exact) + ", cutoff " + std::to_string(cutoff));
+      if (exact < cutoff) {
+        // nearer than the cutoff: the exact answer
+        EXPECT_NEAR(s.distance, exact, 1e-9);
+        EXPECT_LE(s.tolerance, 1e-6);
+      } else {
+        // at or beyond it: a lower bound no less than the cutoff
+        EXPECT_GE(s.distance, cutoff);
+        EXPECT_LE(s.distance, exact + 1e-9);
+      }
+    }
+  }
+}
+
 TEST(GeomSeparation, UnsupportedPairsAreNaN) {
   const GeomShape sphere = Shape(GeomType::kSphere, Vector3d::Zero(), {0.1, 0, 0});
   EXPECT_TRUE(std::isnan(GeomSeparation(sphere, sphere).distance));

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -131,6 +132,41 @@ TEST(SafetyGroundTruth, WristInTheCabinetByHand) {
   const double depth = 0.07 + 0.36 * std::sin(15 * kDeg) + 0.38 + 0.04 - 0.55;
   EXPECT_NEAR(Distance(*sim, t, "link_5", "cabinet", false), -depth, 1e-9);
   EXPECT_EQ(StartError(*sim), "x.yaml: start pose: link_5 touches cabinet (33.2 mm deep)");
+}
+
+TEST(SafetyGroundTruth, CullingNeverHidesTheNearestPair) {
+  // random poses over the joint ranges: the culled search finds what every pair's
+  // exact distance says, and a bound only hides pairs at or beyond it
+  auto sim = Cell(Pose(0, 0, 0, 0, 90, 0));
+  const SafetyGroundTruth t(*sim);
+  const mjModel* m = sim->model();
+  std::mt19937_64 rng(14);
+  int near = 0, inside = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Vector6d q;
+    for (int j = 0; j < kNumJoints; ++j) {
+      const int id = mj_name2id(m, mjOBJ_JOINT, ("joint_" + std::to_string(j + 1)).c_str());
+      q[j] = std::uniform_real_distribution<double>(m->jnt_range[2 * id], m->jnt_range[2 * id + 1])(rng);
+    }
+    sim->Reset(q);
+    double brute = INFINITY;
+    for (int g : t.judged())
+      for (const auto& z : t.zones()) {
+        const GeomShape zone = z.wall ? z.shape : t.ShapeOf(sim->data(), z.geom);
+        brute = std::min(brute, GeomSeparation(t.ShapeOf(sim->data(), g), zone).distance);
+      }
+    const SafetyGroundTruth::Clearance c = t.Nearest(sim->data(), INFINITY);
+    ASSERT_GE(c.geom, 0);
+    EXPECT_NEAR(c.distance, brute, 1e-9) << "trial " << trial;
+    const SafetyGroundTruth::Clearance below = t.Nearest(sim->data(), brute + 1e-6);
+    EXPECT_EQ(below.geom, c.geom);
+    EXPECT_EQ(t.Nearest(sim->data(), brute - 1e-6).geom, -1);
+    near += brute < 0.05;
+    inside += brute < 0.0;
+  }
+  // the poses came near zones and into them
+  EXPECT_GT(near, 100);
+  EXPECT_GT(inside, 50);
 }
 
 TEST(CheckStartState, AcceptsTheScenariosHomePose) {
