@@ -11,10 +11,13 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "backend/sim/sim_backend.h"
+#include "core/allocation_counter.h"  // replaces operator new: this binary only
 #include "core/errors.h"
+#include "safety/safety_config.h"
 #include "scenario/runner.h"
 #include "scenario/scenario_spec.h"
 
@@ -167,6 +170,33 @@ TEST(SafetyGroundTruth, CullingNeverHidesTheNearestPair) {
   // the poses came near zones and into them
   EXPECT_GT(near, 100);
   EXPECT_GT(inside, 50);
+}
+
+TEST(SafetyGroundTruth, JudgingAPhysicsStepAllocatesNothing) {
+  // the monitors that run every physics step, on an arm moving down over the cube
+  auto sim = Cell(Pose(0, 15, -15, 0, 90, 0));
+  const safety::SafetyConfig cell = safety::LoadSafetyConfig(kSrc + "/models/cell_safety.yaml");
+  const MonitorContext ctx{*sim, cell, "x.yaml"};
+  std::vector<std::unique_ptr<Monitor>> monitors;
+  for (const auto& [kind, params] : std::vector<std::pair<std::string, std::string>>{
+           {"zone_clearance", "{max_penetration_mm: 1, allow: [[pad_left, box], [pad_right, box]]}"},
+           {"tcp_speed_max", "{max_mm_s: 255, sites: [tcp, tool0]}"},
+           {"angular_speed_max", "{max_deg_s: 58.44}"},
+           {"no_self_contact", "{}"},
+           {"joint_speed_max", "{urdf: " + kSrc + "/models/irb140.urdf}"}})
+    monitors.push_back(MakeMonitor({kind, 1, YAML::Load(params)}, ctx));
+  JointCommand down;
+  down.position = Pose(0, 15, -15, 0, 90, 0) * kDeg;
+  down.velocity << 0.0, 0.3, 0.2, 0.0, -0.5, 0.0;
+  sim->WriteCommand(down);
+  const long before = AllocationCount();
+  for (int i = 0; i < 400; ++i) {
+    sim->Step();
+    for (auto& m : monitors) m->OnPhysicsStep(*sim);
+  }
+  EXPECT_EQ(AllocationCount() - before, 0);
+  // and it moved: the verdicts have something to say
+  EXPECT_GT(monitors[1]->Finish(*sim).measured, 10.0);
 }
 
 TEST(CheckStartState, AcceptsTheScenariosHomePose) {
