@@ -8,6 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -129,6 +132,53 @@ TEST(ScenarioPlotsTest, ResponsePlotShowsTheLimitAndTheReference) {
   EXPECT_EQ(panels[1].lines[0].y.size(), rec.samples.size());
   // chosen joints override the default
   EXPECT_NE(ResponsePanels(rec, {0, 1})[2].title.find("joint 2"), std::string::npos);
+}
+
+TEST(RecorderTest, SeriesCsvHasAWholeBodyColumnPairPerWall) {
+  const Recording& rec = JointLimitRun().recording;
+  const std::string path = (std::filesystem::temp_directory_path() / "handjog_series_test.csv").string();
+  WriteRecordingCsv(rec, path);
+  std::ifstream in(path);
+  std::string header, first;
+  std::getline(in, header);
+  std::getline(in, first);
+  // the walls' columns end the header, in the recording's order, units in the names
+  std::string walls;
+  for (const std::string& w : rec.walls) walls += "," + w + "_wall_m," + w + "_nearest_geom";
+  ASSERT_GE(header.size(), walls.size());
+  EXPECT_EQ(header.substr(header.size() - walls.size()), walls);
+  EXPECT_EQ(header.find("tcp_wall_m"), std::string::npos);  // the old point columns
+  // the first row ends with the first sample's table distance and geom
+  const CycleSample& s = rec.samples.front();
+  char num[64];
+  std::snprintf(num, sizeof(num), ",%.9g,", s.wall_distance[5]);
+  const std::string tail = num + rec.geoms[s.wall_geom[5]];
+  EXPECT_EQ(first.substr(first.size() - tail.size()), tail);
+  std::filesystem::remove(path);
+}
+
+TEST(ScenarioPlotsTest, WallsPlotNamesTheGeomNearestEachWall) {
+  const Recording& rec = JointLimitRun().recording;
+  const auto panels = WallPanels(rec);
+  ASSERT_EQ(panels.size(), 2u);
+  // per wall: "wall: the geom at its closest approach", the whole-body distance in mm
+  const auto& each = panels[1].lines;
+  ASSERT_EQ(each.size(), rec.walls.size() + 2);  // + margin and wall lines
+  std::string nearest;
+  double least = INFINITY;
+  for (std::size_t w = 0; w < rec.walls.size(); ++w) {
+    double best = INFINITY;
+    int geom = -1;
+    for (const CycleSample& s : rec.samples)
+      if (s.wall_distance[w] < best) best = s.wall_distance[w], geom = s.wall_geom[w];
+    const std::string name = rec.walls[w] + ": " + rec.geoms[geom];
+    EXPECT_EQ(each[w].name, name);
+    EXPECT_DOUBLE_EQ(each[w].y.front(), rec.samples.front().wall_distance[w] * 1e3);
+    if (best < least) least = best, nearest = name;
+  }
+  EXPECT_EQ(panels[0].lines[0].name, "closest: " + nearest);
+  EXPECT_EQ(each[rec.walls.size()].name, "margin 50 mm");
+  EXPECT_EQ(each[rec.walls.size() + 1].name, "wall");
 }
 
 TEST(ScenarioPlotsTest, TimelineHasALaneForEveryCodeRaised) {
