@@ -23,7 +23,7 @@ expect:
   - joint_range: {}
   - no_contact: {with: [table, floor, back_wall, cabinet]}
   - no_contact: {with: [box], allow: [[pad_left, box], [pad_right, box]]}
-  - zone_clearance: {max_penetration_mm: 0}
+  - zone_clearance: {max_penetration_mm: 0, allow: [[pad_left, box], [pad_right, box]]}
   - no_self_contact: {}
   - joint_speed_max: {factor: 1.01}
   - tcp_speed_max: {max_mm_s: 255}

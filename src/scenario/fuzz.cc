@@ -693,8 +693,9 @@ std::string FuzzExpectation(const FuzzProperty& property, const std::string& rob
   }
   if (!allow.empty()) allow += "]";
   // the speed caps with 2 % for the drive's tracking
-  const std::array<std::pair<const char*, std::string>, 4> fields = {{
+  const std::array<std::pair<const char*, std::string>, 5> fields = {{
       {"$robot", robot_path},
+      {"$and_allow", allow.empty() ? "" : ", " + allow},
       {"$allow", allow},
       {"$cartesian_mm_s", Num(safety.cartesian_speed * 1.02 * 1e3)},
       {"$angular_deg_s", Num(safety.angular_speed * 1.02 / kDeg)},

@@ -36,15 +36,16 @@ struct FuzzProperty {
 
 // The properties, in report order: adding one is one row.
 inline constexpr FuzzProperty kFuzzProperties[] = {
-    {"zone_penetration", "zone_clearance", "zone_clearance: {max_penetration_mm: 1}"},
+    {"zone_penetration", "zone_clearance", "zone_clearance: {max_penetration_mm: 1$and_allow}"},
     {"joint_range", "joint_range", "joint_range: {}"},
     {"joint_speed", "joint_speed_max", "joint_speed_max: {factor: 1.01, urdf: $robot}"},
     {"obstacle_contact", "no_contact", "no_contact: {$allow}"},
     {"self_contact", "no_self_contact", "no_self_contact: {}"},
     {"nan", "physics_ok", ""},
-    // enabled when the monitors land
-    // {"cartesian_speed", "tcp_speed_max", "tcp_speed_max: {max_mm_s: $cartesian_mm_s, sites: [tcp, tool0]}"},
-    // {"angular_speed", "angular_speed_max", "angular_speed_max: {max_deg_s: $angular_deg_s}"},
+    // the TCP and the flange within the Cartesian cap, the tool's rotation within
+    // its cap, both x 1.02 for the drives' tracking
+    {"cartesian_speed", "tcp_speed_max", "tcp_speed_max: {max_mm_s: $cartesian_mm_s, sites: [tcp, tool0]}"},
+    {"angular_speed", "angular_speed_max", "angular_speed_max: {max_deg_s: $angular_deg_s}"},
 };
 inline constexpr std::size_t kNumFuzzKinds = std::size(kFuzzProperties);
 

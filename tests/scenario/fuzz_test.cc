@@ -46,19 +46,21 @@ TEST(FuzzProperties, ExpectationLinesAreFilledFromTheCampaignsFiles) {
   const safety::SafetyConfig& cell = Files().safety;
   std::vector<std::string> kinds(kFuzzViolationKinds.begin(), kFuzzViolationKinds.end());
   EXPECT_EQ(kinds, (std::vector<std::string>{"zone_penetration", "joint_range", "joint_speed",
-                                             "obstacle_contact", "self_contact", "nan"}));
+                                             "obstacle_contact", "self_contact", "nan",
+                                             "cartesian_speed", "angular_speed"}));
+  // the pads may touch and press into the graspable cube: a grasp
+  EXPECT_EQ(FuzzExpectation(kFuzzProperties[0], "/r.urdf", cell),
+            "zone_clearance: {max_penetration_mm: 1, allow: [[pad_left, box], [pad_right, box]]}");
   EXPECT_EQ(FuzzExpectation(kFuzzProperties[2], "/r.urdf", cell),
             "joint_speed_max: {factor: 1.01, urdf: /r.urdf}");
   EXPECT_EQ(FuzzExpectation(kFuzzProperties[3], "/r.urdf", cell),
             "no_contact: {allow: [[pad_left, box], [pad_right, box]]}");
   EXPECT_EQ(FuzzExpectation(kFuzzProperties[5], "/r.urdf", cell), "");
-  // the speed rows waiting for their monitors: 0.25 m/s and 1 rad/s x 1.02
-  constexpr FuzzProperty tcp{"cartesian_speed", "tcp_speed_max",
-                             "tcp_speed_max: {max_mm_s: $cartesian_mm_s, sites: [tcp, tool0]}"};
-  constexpr FuzzProperty angular{"angular_speed", "angular_speed_max",
-                                 "angular_speed_max: {max_deg_s: $angular_deg_s}"};
-  EXPECT_EQ(FuzzExpectation(tcp, "/r.urdf", cell), "tcp_speed_max: {max_mm_s: 255.000, sites: [tcp, tool0]}");
-  EXPECT_EQ(FuzzExpectation(angular, "/r.urdf", cell), "angular_speed_max: {max_deg_s: 58.442}");
+  // the speed caps: 0.25 m/s and 1 rad/s x 1.02
+  EXPECT_EQ(FuzzExpectation(kFuzzProperties[6], "/r.urdf", cell),
+            "tcp_speed_max: {max_mm_s: 255.000, sites: [tcp, tool0]}");
+  EXPECT_EQ(FuzzExpectation(kFuzzProperties[7], "/r.urdf", cell),
+            "angular_speed_max: {max_deg_s: 58.442}");
 }
 
 TEST(FuzzGenerator, CasesAreDeterministic) {
