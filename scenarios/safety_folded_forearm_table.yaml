@@ -5,9 +5,12 @@
 # the table's edge at x 0.40 m) and joint 3 folded to -185 deg (the forearm standing
 # up from it), the hands' swing down brought the forearm's rear cap (link_3, a
 # capsule of r 55 mm from -60 mm behind joint 3) onto the table top at t = 1.12 s
-# while the tool was far from any wall. Now link_3's capsule keeps the 10 mm box
-# clearance + 2 mm stop from the table's keep-out box, so no robot geom may touch the
-# table (no_contact) or enter it (zone_clearance), whatever the tool does.
+# while the tool was far from any wall. Now link_3's capsule is a shape of the safety
+# geometry like the tool's: it keeps the 2 mm stop from the table guard plane (z 0.22
+# m, 20 mm over the table top, so before the table's keep-out box with its 10 + 2 mm
+# binds), so no robot geom may touch the table (no_contact) or cross the guard or
+# enter the table (zone_clearance), whatever the tool does. (Measured: link_3 comes
+# within 3.9 mm of the guard at t = 1.24 s, the ramp's tail above the stop.)
 version: 1
 description: "imitation from a folded arm over the table's edge: the forearm keeps out of the table (fuzz seed 7, run 273)"
 trace: traces/safety_folded_forearm_table.yaml

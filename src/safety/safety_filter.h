@@ -60,7 +60,8 @@ class SafetyFilter {
   double zone_clearance() const { return zone_clearance_; }
   double self_clearance() const { return self_clearance_; }
   // Whether the gripper holds the object of graspable box b (config order): it
-  // closed with a between-the-fingers sphere inside the box, and has not opened.
+  // closed with an inner finger shape (grip: between) overlapping the box, and has
+  // not opened.
   bool holding(int b) const { return holding_[static_cast<std::size_t>(b)]; }
   // The DLS damping used in the last twist cycle.
   double last_lambda() const { return last_lambda_; }

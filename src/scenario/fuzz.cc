@@ -611,34 +611,31 @@ RunOutcome RunOne(const Campaign& cp, FuzzCell& cell, int index) {
 }  // namespace
 
 FuzzCell::FuzzCell(const kinematics::RobotModel& robot, const safety::SafetyConfig& safety)
-    : robot_(&robot) {
-  // judged by the cell's own rules (even when a fixture turns a stage off)
-  safety::SafetyConfig judge = safety;
-  judge.zones_enabled = judge.self_collision_enabled = true;
-  self_margin_ = judge.self_margin;
-  filter_.Configure(robot, judge, 0.004);
+    : robot_(&robot), safety_(&safety) {
   for (int i = 0; i < kNumJoints; ++i)
     range_deg_[i] = {(robot.lower()[i] + kStartMargin) / kDeg, (robot.upper()[i] - kStartMargin) / kDeg};
   for (const safety::Wall& w : safety.walls) zones_.push_back({"wall:" + w.name, false, w.point, w.normal});
   for (const safety::KeepOutBox& b : safety.boxes) zones_.push_back({"box:" + b.name, true, b.min, b.max});
 }
 
-void FuzzCell::ResetAt(const Pose& deg) {
-  RobotState s;
-  for (int i = 0; i < kNumJoints; ++i) s.position[i] = deg[i] * kDeg;
-  filter_.Reset(s);
+safety::ZoneReach FuzzCell::Reach(const Pose& deg) const {
+  // judged by the cell's geometry whatever stages a fixture turns off, the gripper
+  // open and holding nothing, as every run starts
+  Vector6d q;
+  for (int i = 0; i < kNumJoints; ++i) q[i] = deg[i] * kDeg;
+  kinematics::ChainFrames frames;
+  kinematics::ComputeFrames(*robot_, q, &frames);
+  const std::array<bool, safety::kMaxZones> holding{};
+  return safety::MeasureReach(*safety_, frames, /*gripper_open=*/true, holding.data());
 }
 
-double FuzzCell::ZoneClearance(const Pose& deg) {
-  ResetAt(deg);
-  return filter_.zone_clearance();
-}
+double FuzzCell::ZoneClearance(const Pose& deg) const { return Reach(deg).zone; }
 
-bool FuzzCell::StartOk(const Pose& deg) {
+bool FuzzCell::StartOk(const Pose& deg) const {
   for (int i = 0; i < kNumJoints; ++i)
     if (!(deg[i] >= range_deg_[i][0] && deg[i] <= range_deg_[i][1])) return false;
-  ResetAt(deg);
-  return filter_.zone_clearance() > 0.02 && filter_.self_clearance() > self_margin_;
+  const safety::ZoneReach r = Reach(deg);
+  return r.zone > 0.02 && r.self > safety_->self_margin;
 }
 
 Vector3d FuzzCell::Tcp(const Pose& deg) const {

@@ -19,7 +19,7 @@
 #include "core/types.h"
 #include "kinematics/robot_model.h"
 #include "safety/safety_config.h"
-#include "safety/safety_filter.h"
+#include "safety/limits.h"
 
 namespace handjog::scenario {
 
@@ -92,9 +92,10 @@ struct FuzzZone {
   Vector3d b = Vector3d::Zero();
 };
 
-// The cell as the generator sees it, judged by the safety layer itself (zones and
-// self-collision on, even when a fixture config turns a stage off). Holds a
-// SafetyFilter of its own: one FuzzCell per thread.
+// The cell as the generator sees it, judged by the safety layer's own geometry
+// (safety::MeasureReach: every shape against every zone and each other, whatever
+// stages a fixture config turns off). Immutable once built: threads may share one.
+// Holds pointers to the robot and the config, which must outlive it.
 class FuzzCell {
  public:
   FuzzCell(const kinematics::RobotModel& robot, const safety::SafetyConfig& safety);
@@ -102,20 +103,20 @@ class FuzzCell {
   // The joint ranges start poses are drawn from: the URDF's minus 0.12 rad (deg).
   const std::array<std::array<double, 2>, kNumJoints>& range_deg() const { return range_deg_; }
   const std::vector<FuzzZone>& zones() const { return zones_; }
-  // Smallest clearance of the robot's safety shapes to the zones at pose `deg` (m).
-  double ZoneClearance(const std::array<double, kNumJoints>& deg);
+  // Smallest clearance of the robot's safety shapes to the zones at pose `deg` (m),
+  // the gripper open: safety::MeasureReach, every pair exactly.
+  double ZoneClearance(const std::array<double, kNumJoints>& deg) const;
   // An acceptable start: inside range_deg, more than 20 mm from every zone and more
   // than the self-collision margin between the robot's own shapes.
-  bool StartOk(const std::array<double, kNumJoints>& deg);
+  bool StartOk(const std::array<double, kNumJoints>& deg) const;
   // The TCP position at pose `deg` (m, base frame).
   Vector3d Tcp(const std::array<double, kNumJoints>& deg) const;
 
  private:
-  void ResetAt(const std::array<double, kNumJoints>& deg);
+  safety::ZoneReach Reach(const std::array<double, kNumJoints>& deg) const;
 
   const kinematics::RobotModel* robot_;
-  double self_margin_ = 0.0;
-  safety::SafetyFilter filter_;
+  const safety::SafetyConfig* safety_;
   std::array<std::array<double, 2>, kNumJoints> range_deg_{};
   std::vector<FuzzZone> zones_;
 };
