@@ -5,6 +5,8 @@
 #include <exception>
 #include <vector>
 
+#include "core/check.h"
+
 namespace handjog::labcomm {
 
 const ProjectSamples& Samples() {
@@ -17,7 +19,7 @@ const ProjectSamples& Samples() {
       std::fprintf(stderr, "handjog: invalid built-in LabComm samples: %s\n", e.what());
       std::abort();
     }
-    if (d.size() != 4) std::abort();
+    HANDJOG_CHECK(d.size() == 4, "the built-in LabComm samples must declare 4 samples");
     return ProjectSamples{d[0], d[1], d[2], d[3]};
   }();
   return samples;

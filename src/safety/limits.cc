@@ -116,22 +116,6 @@ ZoneReach MeasureReach(const SafetyConfig& c, const kinematics::ChainFrames& fra
   return r;
 }
 
-bool ProjectOntoConstraints(const JointConstraint* c, int n, int passes, Vector6d* qd) noexcept {
-  bool changed = false;
-  for (int pass = 0; pass < passes; ++pass) {
-    for (int i = 0; i < n; ++i) {
-      const double gg = c[i].g.squaredNorm();
-      if (gg < 1e-12) continue;
-      const double deficit = -c[i].allowed - c[i].g.dot(*qd);
-      if (deficit > 0.0) {
-        *qd += c[i].g * (deficit / gg);
-        changed = true;
-      }
-    }
-  }
-  return changed;
-}
-
 double ConstraintScale(const JointConstraint* c, int n, const Vector6d& qd) noexcept {
   double scale = 1.0;
   for (int i = 0; i < n; ++i) {

@@ -82,10 +82,35 @@ struct JointConstraint {
   double allowed = 0.0;
 };
 
-// Projects qd onto each violated constraint in turn (`passes` sweeps): the least
-// change that satisfies it, so motion along the obstacle stays free. Returns true
-// if qd changed.
-bool ProjectOntoConstraints(const JointConstraint* c, int n, int passes, Vector6d* qd) noexcept;
+// Projects qd onto each violated constraint in turn (`passes` sweeps), along
+// direction(i): the change of qd that removes one unit (m/s) of constraint i's
+// approach (c[i].g . direction(i) = 1). corrected(i) is called for each correction.
+// Constraints without a gradient are skipped. Returns true if qd changed.
+template <class Direction, class Corrected>
+bool ProjectOntoConstraints(const JointConstraint* c, int n, int passes, Vector6d* qd,
+                            Direction&& direction, Corrected&& corrected) noexcept {
+  bool changed = false;
+  for (int pass = 0; pass < passes; ++pass) {
+    for (int i = 0; i < n; ++i) {
+      if (c[i].g.squaredNorm() < 1e-12) continue;
+      const double deficit = -c[i].allowed - c[i].g.dot(*qd);
+      if (deficit <= 0.0) continue;
+      *qd += direction(i) * deficit;
+      corrected(i);
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+// The same along the least change of qd, g / |g|^2: motion along the obstacle stays
+// free.
+inline bool ProjectOntoConstraints(const JointConstraint* c, int n, int passes,
+                                   Vector6d* qd) noexcept {
+  return ProjectOntoConstraints(
+      c, n, passes, qd, [c](int i) -> Vector6d { return c[i].g / c[i].g.squaredNorm(); },
+      [](int) {});
+}
 
 // The largest common factor in [0, 1] by which qd satisfies every constraint.
 double ConstraintScale(const JointConstraint* c, int n, const Vector6d& qd) noexcept;

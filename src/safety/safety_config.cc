@@ -114,6 +114,7 @@ SafetyConfig ParseSafetyConfig(const std::string& yaml, const std::string& origi
   if (r.Integer(top.Require("version"), "version", 1, 1) != 1) r.Fail(root, "version must be 1");
 
   SafetyConfig c;
+  c.origin = origin;
   if (const YAML::Node* walls = top.Find("walls")) {
     if (!walls->IsSequence()) r.Fail(*walls, "walls must be a list, not " + config::Quote(*walls));
     std::set<std::string> names;
@@ -159,6 +160,7 @@ SafetyConfig ParseSafetyConfig(const std::string& yaml, const std::string& origi
           const YamlFields jf(r, j, "a crossing joint",
                               {"joint", "angle_deg", "band_deg", "speed_radps"});
           CrossingJoint cj;
+          cj.line = j.Mark().line + 1;
           cj.joint = r.Integer(jf.Require("joint"), "joint", 1, kNumJoints) - 1;
           cj.angle = r.InRange(jf.Require("angle_deg"), "angle_deg", -360, 360) * kDegToRad;
           cj.band = r.InRange(jf.Require("band_deg"), "band_deg", 0.01, 20) * kDegToRad;

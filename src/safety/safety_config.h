@@ -41,9 +41,11 @@ struct CrossingJoint {
   double angle = 0.0;         // rad, the singular angle
   double band = 0.05;         // rad, half-width of the band around it
   double speed = 0.8;         // rad/s, the least speed while inside the band
+  int line = 0;               // where the config gives it (0: not from a file)
 };
 
 struct SafetyConfig {
+  std::string origin;                // the file it was read from, for messages
   std::vector<Wall> walls;
   std::vector<KeepOutBox> boxes;
   // the robot's safety geometry, for zones and self-collision alike (geometry.h);

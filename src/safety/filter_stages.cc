@@ -1,0 +1,589 @@
+#include "safety/filter_stages.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/check.h"
+#include "core/errors.h"
+
+namespace handjog::safety {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// m/s: slack on the per-link speed bounds (rounding, the Jacobian's change in a cycle)
+constexpr double kSpeedBoundSlack = 1e-3;
+// standstill: joint speeds under 1e-4 rad/s (issue 5's definition)
+constexpr double kStandstillRadps = 1e-4;
+// a crossing reversed within this many cycles means the motion turns at the
+// singularity (the reach boundary): the band then acts as a limit
+constexpr long kTurnaroundCycles = 125;
+// m/s: approach speeds this small are rounding, not motion (after a projection)
+constexpr double kApproachTolerance = 1e-9;
+// The TCP speed cap is approached, never stepped onto: per cycle the commanded TCP
+// speed may rise by at most this fraction of what is left below the cap. The axis
+// drives follow a velocity step with a lag of about half a cycle and then recover
+// the position they lost, so a command that ramps at a TCP acceleration a and stops
+// rising at the cap overshoots it by roughly a * dt / 2 (measured on the twin: 20
+// mm/s per cycle gave 256.7 mm/s against 250). Halving the headroom each cycle makes
+// the last steps before the cap small (250 - s halves: 2 mm/s below the cap the step
+// is 1 mm/s) while leaving starts from rest untouched (the joint acceleration bound
+// is far tighter there).
+constexpr double kCapApproach = 0.5;
+// A turnaround at a singular band stops this far outside the band (rad, 0.5 deg):
+// the drives' standstill tracking error (~1e-5 rad) must not leave the joint
+// resting on the band's edge, i.e. numerically inside it.
+constexpr double kBandStopMargin = 0.5 * M_PI / 180.0;
+// A tool shape's constraint is met by a TCP translation only while a unit
+// translation along the normal still moves its point at least this much outward
+// (1 away from singularities; the damping shrinks it near one).
+constexpr double kMinTranslationGain = 0.2;
+// m: a point this close to a joint's axis turns with it but does not move
+constexpr double kOnAxisTolerance = 1e-9;
+// Points of a shape within this of its deepest point toward a wall or box (the other
+// end of a capsule along it, the other corners of a box face parallel to it) get a
+// constraint of their own, at most kMaxTiePoints of them: a rotation about the
+// deepest point would otherwise bring them in unchecked for a cycle.
+constexpr double kTie = 0.005;
+constexpr int kMaxTiePoints = 3;
+// sweeps of the zone projection over the constraints (each meets one, a later one
+// may undo a little of it)
+constexpr int kProjectionPasses = 3;
+
+// Largest speed (rad/s, >= 0) from which a joint braking by accel * dt per cycle stops
+// within `room` (rad): it travels about v^2 / (2 accel) + v dt / 2 while braking.
+double BrakingSpeed(double room, double accel, double dt) noexcept {
+  if (!(room > 0.0)) return 0.0;
+  const double h = 0.5 * accel * dt;
+  return std::sqrt(2.0 * accel * room + h * h) - h;
+}
+
+int Sign(double v) noexcept { return v > 1e-9 ? 1 : (v < -1e-9 ? -1 : 0); }
+
+Vector3d ShapeCentre(const Shape& s) noexcept {
+  return s.kind == ShapeKind::kCapsule ? Vector3d(0.5 * (s.a + s.b)) : s.center;
+}
+
+// The joint velocities of unit TCP translations along base x, y, z with the tool's
+// orientation kept (damped least squares; joints crossing a singular band held).
+Eigen::Matrix<double, 6, 3> TranslationColumns(const FilterModel& m, const FilterState& s,
+                                               const Matrix6d& jac, double lambda) noexcept {
+  // a joint inside its singular band keeps the crossing speed: it takes no part
+  Matrix6d free = jac;
+  for (int k = 0; k < kNumJoints; ++k)
+    if (s.cross_dir[k] != 0) free.col(k).setZero();
+  // damped like the DLS stage, never less than the crossing stage's damping when
+  // a column is gone (the rest of the arm may then be singular)
+  const bool crossing = free != jac;
+  const double damping = crossing ? std::max(lambda, m.config.singularity_lambda) : lambda;
+  Eigen::Matrix<double, 6, 3> cols;
+  for (int a = 0; a < 3; ++a) {
+    Vector6d twist = Vector6d::Zero();
+    twist[a] = 1.0;
+    cols.col(a) = kinematics::DampedLeastSquares(free, twist, damping);
+  }
+  return cols;
+}
+
+// The zone constraint of shape k at point p (base frame) along the zone normal.
+void AddZoneConstraint(const FilterModel& m, FilterScratch* x, int k, const Vector3d& p,
+                       const Vector3d& normal, double distance) noexcept {
+  const Shape& s = m.config.shapes[static_cast<std::size_t>(k)];
+  const Eigen::Matrix<double, 3, 6> jp = kinematics::PointJacobian(m.robot, x->frames, s.link, p);
+  const double allowed = RampedApproachSpeed(distance, m.config.wall_stop, m.config.wall_margin,
+                                             m.config.cartesian_speed, m.period_s);
+  x->constraints.Add(jp.transpose() * normal, allowed, false,
+                     m.shape_tool[static_cast<std::size_t>(k)], normal);
+}
+
+}  // namespace
+
+FilterModel MakeFilterModel(const kinematics::RobotModel& robot, const SafetyConfig& config,
+                            double period_s) {
+  const std::string& from = config.origin;
+  if (!(period_s > 0.0))
+    throw InputError("period_s: the control period must be positive, not " + std::to_string(period_s) + " s");
+  if (config.shapes.size() > kMaxShapes)
+    throw InputError(from, 0, "geometry.shapes: " + std::to_string(config.shapes.size()) +
+                                  " shapes, at most " + std::to_string(kMaxShapes));
+  if (config.walls.size() + config.boxes.size() > kMaxZones)
+    throw InputError(from, 0, "walls and zones.boxes: " +
+                                  std::to_string(config.walls.size() + config.boxes.size()) +
+                                  " together, at most " + std::to_string(kMaxZones));
+  FilterModel m;
+  m.robot = robot;
+  m.config = config;
+  m.period_s = period_s;
+  m.joint_speed_limit = robot.max_velocity() * config.joint_speed_scale;
+  // the commanded caps leave the drives' tracking its headroom under the real ones
+  m.linear_cap = config.cartesian_speed * (1.0 - config.tracking_headroom);
+  m.angular_cap = config.angular_speed * (1.0 - config.tracking_headroom);
+  for (const CrossingJoint& c : config.crossings) {
+    const std::string where = "singularity.crossing.joints: joint " + std::to_string(c.joint + 1);
+    if (c.joint < 0 || c.joint >= kNumJoints)
+      throw InputError(from, c.line, where + " is not a joint of the arm (1..6)");
+    if (!(c.band > 0.0) || !(c.speed > 0.0))
+      throw InputError(from, c.line, where + ": band_deg and speed_radps must be positive");
+    if (c.speed > m.joint_speed_limit[c.joint])
+      throw InputError(from, c.line, where + ": speed_radps " + std::to_string(c.speed) +
+                                         " exceeds the joint's speed limit " +
+                                         std::to_string(m.joint_speed_limit[c.joint]) + " rad/s");
+  }
+  // shapes rigid with the tool: on link 6, or centred on every later joint's axis
+  // (link 5's, about the wrist centre), checked at q = 0 (rotating a joint moves the
+  // later axes and a point on its own axis alike, so the relation holds at every q)
+  kinematics::ChainFrames home;
+  kinematics::ComputeFrames(robot, Vector6d::Zero(), &home);
+  int zone_shapes = 0;
+  for (std::size_t k = 0; k < config.shapes.size(); ++k) {
+    const Shape& s = config.shapes[k];
+    if (s.zones) ++zone_shapes;
+    for (std::size_t j = k + 1; j < config.shapes.size(); ++j)
+      if (std::abs(config.shapes[j].link - s.link) >= 2)
+        m.self_pairs.push_back({static_cast<int>(k), static_cast<int>(j)});
+    if (s.link < 0) continue;
+    const Vector3d p = home.joint[s.link] * ShapeCentre(s);
+    bool rigid = true;
+    for (int j = s.link + 1; j < kNumJoints; ++j) {
+      const Vector3d axis = home.joint[j].linear() * robot.joints()[j].axis;
+      const Vector3d off = p - home.joint[j].translation();
+      if (off.cross(axis).norm() > kOnAxisTolerance) rigid = false;
+    }
+    m.shape_tool[k] = rigid;
+  }
+  // each link's bounding sphere (link frame): about the mean of its shapes' centres
+  for (int link = -1; link < kNumJoints; ++link) {
+    const auto l = static_cast<std::size_t>(link + 1);
+    int count = 0;
+    for (const Shape& s : config.shapes)
+      if (s.link == link) {
+        m.link_centre[l] += ShapeCentre(s);
+        ++count;
+      }
+    if (count == 0) continue;
+    m.link_centre[l] /= count;
+    for (const Shape& s : config.shapes)
+      if (s.link == link)
+        m.link_radius[l] = std::max(m.link_radius[l],
+                                    (ShapeCentre(s) - m.link_centre[l]).norm() + BoundingRadius(s));
+  }
+  // room for every pair's constraint and a zone pair's tie points
+  m.constraint_capacity =
+      static_cast<std::size_t>(zone_shapes) * (config.walls.size() + config.boxes.size()) *
+          (1 + kMaxTiePoints) +
+      m.self_pairs.size();
+  return m;
+}
+
+void Constraints::Reserve(std::size_t capacity) {
+  c.assign(capacity, JointConstraint{});
+  self.assign(capacity, 0);
+  tool.assign(capacity, 0);
+  normal.assign(capacity, Vector3d::Zero());
+  n = 0;
+}
+
+void Constraints::Add(const Vector6d& g, double allowed, bool is_self, bool is_tool,
+                      const Vector3d& n_unit) noexcept {
+  HANDJOG_CHECK(n < static_cast<int>(c.size()), "more constraints than the filter made room for");
+  const auto i = static_cast<std::size_t>(n);
+  c[i].g = g;
+  c[i].allowed = allowed;
+  self[i] = is_self;
+  tool[i] = is_tool;
+  normal[i] = n_unit;
+  ++n;
+}
+
+void ResetState(const FilterModel& m, const RobotState& robot, FilterState* s,
+                FilterScratch* x) noexcept {
+  *s = FilterState{};
+  // start inside the range even if the robot reports a pose just outside it
+  s->q_ref = robot.position.cwiseMax(m.robot.lower()).cwiseMin(m.robot.upper());
+  s->gripper_ref = robot.gripper;
+  kinematics::ComputeFrames(m.robot, s->q_ref, &x->frames);
+  UpdateHolding(m, x->frames, s);  // a robot that starts closed around the object holds it
+  BuildConstraints(m, *s, x);
+}
+
+void PrepareCycle(const FilterModel& m, const FilterState& s, FilterScratch* x) noexcept {
+  // frames and the TCP Jacobian of the reference, once for every stage of the cycle
+  kinematics::ComputeFrames(m.robot, s.q_ref, &x->frames);
+  BuildConstraints(m, s, x);
+  x->jac = kinematics::JacobianFromFrames(m.robot, x->frames);
+}
+
+void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch* x) noexcept {
+  x->constraints.n = 0;
+  x->zone_clearance = kInf;
+  x->self_clearance = kInf;
+  const int ns = static_cast<int>(m.config.shapes.size());
+  for (int k = 0; k < ns; ++k) {
+    const Shape& sh = m.config.shapes[static_cast<std::size_t>(k)];
+    PlaceShape(sh, LinkFrame(x->frames, sh.link), &x->placed[static_cast<std::size_t>(k)]);
+  }
+  // A pair needs a constraint only if the ramp could bind it this cycle: no joint
+  // moves faster than |qd_prev| + accel dt after this cycle's stages (the
+  // acceleration bound, and later stages only slow), so no point of link k moves
+  // faster than V_k = sum_i (|qd_prev_i| + accel dt) (|c_k - o_i| + r_k) over the
+  // joints i before it (c_k, r_k: the link's bounding sphere, o_i: joint i's
+  // origin); the ramp allows at least V at room V max(margin / cap, dt) past the
+  // stop. Pairs farther apart (by their bounding spheres) than that are left out:
+  // exactly the ones whose constraint could not bind.
+  std::array<double, kNumJoints + 1> link_speed{};   // index link + 1 (0: the base)
+  for (int k = 0; k < kNumJoints; ++k) {
+    const Vector3d c = x->frames.joint[k] * m.link_centre[static_cast<std::size_t>(k + 1)];
+    double v = kSpeedBoundSlack;
+    for (int i = 0; i <= k; ++i)
+      v += (std::abs(s.qd_prev[i]) + m.config.joint_accel * m.period_s) *
+           ((c - x->frames.joint[i].translation()).norm() + m.link_radius[static_cast<std::size_t>(k + 1)]);
+    link_speed[static_cast<std::size_t>(k + 1)] = v;
+  }
+  auto speed_of = [&](int link) { return link_speed[static_cast<std::size_t>(link + 1)]; };
+  const double zone_time = std::max(m.config.wall_margin / m.config.cartesian_speed, m.period_s);
+  const double self_time = std::max(m.config.self_margin / m.config.self_speed, m.period_s);
+  // clearances are measured even with a stage off (tests and overlays see them)
+  const bool open = s.gripper_ref < kGripperClosedAt;
+  Vector3d tied[kMaxTiePoints];
+  // the constraint at the closest point, and at the points tied with it
+  auto constrain = [&](int k, const Proximity& p, double distance) {
+    x->zone_clearance = std::min(x->zone_clearance, distance);
+    if (!m.config.zones_enabled) return;
+    AddZoneConstraint(m, x, k, p.on_a, p.normal, distance);
+    const PlacedShape& ps = x->placed[static_cast<std::size_t>(k)];
+    const int n = TiedPlanePoints(ps, p.normal, p.on_a, kTie, tied);
+    for (int i = 0; i < n; ++i)
+      AddZoneConstraint(m, x, k, tied[i], p.normal, distance + p.normal.dot(tied[i] - p.on_a));
+  };
+  for (int k = 0; k < ns; ++k) {
+    const Shape& sh = m.config.shapes[static_cast<std::size_t>(k)];
+    if (!sh.zones) continue;
+    const PlacedShape& ps = x->placed[static_cast<std::size_t>(k)];
+    const double far = m.config.wall_stop + speed_of(sh.link) * zone_time;
+    for (const Wall& w : m.config.walls) {
+      const double bound = BoundPlane(ps, w.point, w.normal);
+      if (bound > far) {
+        x->zone_clearance = std::min(x->zone_clearance, bound);
+        continue;
+      }
+      const Proximity p = ShapePlane(ps, w.point, w.normal);
+      constrain(k, p, p.distance);
+    }
+    // an object to be gripped: the open gripper may enclose it (GripRole)
+    for (std::size_t bi = 0; bi < m.config.boxes.size(); ++bi) {
+      const KeepOutBox& b = m.config.boxes[bi];
+      if (ExemptFromBox(sh, b, open, s.holding[bi])) continue;
+      const double clearance = BoxClearanceOf(sh, b, m.config.box_clearance);
+      const double bound = BoundAabb(ps, b.min, b.max) - clearance;
+      if (bound > far) {
+        x->zone_clearance = std::min(x->zone_clearance, bound);
+        continue;
+      }
+      const Proximity p = ShapeAabb(ps, b.min, b.max);
+      constrain(k, p, p.distance - clearance);
+    }
+  }
+  for (const std::array<int, 2>& pair : m.self_pairs) {
+    const PlacedShape& a = x->placed[static_cast<std::size_t>(pair[0])];
+    const PlacedShape& b = x->placed[static_cast<std::size_t>(pair[1])];
+    const int la = m.config.shapes[static_cast<std::size_t>(pair[0])].link;
+    const int lb = m.config.shapes[static_cast<std::size_t>(pair[1])].link;
+    const double bound = BoundShape(a, b);
+    if (bound > m.config.self_stop + (speed_of(la) + speed_of(lb)) * self_time) {
+      x->self_clearance = std::min(x->self_clearance, bound);
+      continue;
+    }
+    const Proximity p = ShapeShape(a, b);
+    x->self_clearance = std::min(x->self_clearance, p.distance);
+    if (!m.config.self_collision_enabled) continue;
+    const Eigen::Matrix<double, 3, 6> ja = kinematics::PointJacobian(m.robot, x->frames, la, p.on_a);
+    const Eigen::Matrix<double, 3, 6> jb = kinematics::PointJacobian(m.robot, x->frames, lb, p.on_b);
+    const double allowed = RampedApproachSpeed(p.distance, m.config.self_stop, m.config.self_margin,
+                                               m.config.self_speed, m.period_s);
+    x->constraints.Add((ja - jb).transpose() * p.normal, allowed, true, false, p.normal);
+  }
+}
+
+double Damping(const SafetyConfig& c, double sigma) noexcept {
+  if (!(sigma < c.singularity_sigma)) return 0.0;
+  const double r = std::max(0.0, sigma) / c.singularity_sigma;
+  return c.singularity_lambda * std::sqrt(1.0 - r * r);
+}
+
+Vector6d CapTwist(const FilterModel& m, const FilterScratch& x, const Vector6d& twist,
+                  StepStatus* status) noexcept {
+  Vector3d v = twist.head<3>();
+  Vector3d w = twist.tail<3>();
+  // Cartesian speed caps, direction kept
+  const double vn = v.norm();
+  if (vn > m.linear_cap) {
+    v *= m.linear_cap / vn;
+    status->Raise(SafetyCode::kScaledForSpeed);
+  }
+  const double wn = w.norm();
+  if (wn > m.angular_cap) {
+    w *= m.angular_cap / wn;
+    status->Raise(SafetyCode::kScaledForSpeed);
+  }
+  // walls on the TCP: only the excess approach speed is removed
+  const SafetyConfig& c = m.config;
+  const Vector3d p = x.frames.tcp.translation();
+  if (c.zones_enabled) {
+    for (int pass = 0; pass < 2; ++pass) {
+      for (const Wall& wall : c.walls) {
+        if (LimitTowardWall(wall, p, c.wall_stop, c.wall_margin, c.cartesian_speed, m.period_s, &v)) {
+          const bool halted = AllowedApproachSpeed(WallDistance(wall, p), c.wall_stop, c.wall_margin,
+                                                   c.cartesian_speed, m.period_s) == 0.0;
+          status->Raise(halted ? SafetyCode::kHaltWall : SafetyCode::kScaledForWall);
+        }
+      }
+    }
+  }
+  Vector6d out;
+  out << v, w;
+  return out;
+}
+
+void CrossSingularities(const FilterModel& m, FilterState* s, const Matrix6d& jac,
+                        const Vector6d& twist, double lambda, Vector6d* qd,
+                        StepStatus* status) noexcept {
+  const SafetyConfig& cfg = m.config;
+  if (!cfg.crossing_enabled) return;
+  Matrix6d rest = jac;
+  Vector6d forced = Vector6d::Zero();
+  bool any = false;
+  for (const CrossingJoint& c : cfg.crossings) {
+    const int k = c.joint;
+    const double off = s->q_ref[k] - c.angle;
+    const double v = (*qd)[k];
+    if (std::abs(off) < c.band) {
+      // inside the band: keep going at no less than the crossing speed until out
+      if (s->cross_dir[k] == 0) {
+        int dir = Sign(v);
+        if (dir == 0) dir = Sign(s->qd_prev[k]);
+        if (dir == 0 || s->blocked[k]) dir = off >= 0.0 ? 1 : -1;  // out the near side
+        s->cross_dir[k] = dir;
+      }
+      const int dir = s->cross_dir[k];
+      forced[k] = dir * std::max(c.speed, dir * v);
+      rest.col(k).setZero();
+      any = true;
+      continue;
+    }
+    if (s->cross_dir[k] != 0) {  // just left the band
+      s->last_exit_dir[k] = s->cross_dir[k];
+      s->last_exit_cycle[k] = s->cycle;
+      s->cross_dir[k] = 0;
+    }
+    const int into = off > 0.0 ? -Sign(v) : Sign(v);  // +1: heading into the band
+    if (into > 0 && s->last_exit_dir[k] != 0 && Sign(v) == -s->last_exit_dir[k] &&
+        s->cycle - s->last_exit_cycle[k] < kTurnaroundCycles)
+      s->blocked[k] = true;
+    if (into < 0) s->blocked[k] = false;
+    if (s->blocked[k] && into > 0) {
+      // the motion turns here: stop short of the band like at a joint limit, braking
+      // at half the acceleration bound a (so that bound never has to undo the stop:
+      // v = sqrt(2 (a / 2) room) stops within room) and never crossing the stop in
+      // a cycle
+      const double room = std::abs(off) - c.band - kBandStopMargin;
+      const double allowed =
+          room > 0.0 ? std::min({m.joint_speed_limit[k], room / m.period_s,
+                                 std::sqrt(cfg.joint_accel * room)})
+                     : 0.0;
+      if (std::abs(v) > allowed) {
+        (*qd)[k] = std::copysign(allowed, v);
+        status->Raise(SafetyCode::kScaledForSingularity);
+      }
+    }
+  }
+  if (!any) return;
+  // the other joints keep the requested twist as well as they can
+  const Vector6d residual = twist - jac * forced;
+  *qd = kinematics::DampedLeastSquares(rest, residual, std::max(lambda, cfg.singularity_lambda)) +
+        forced;
+  status->Raise(SafetyCode::kCrossingSingularity);
+}
+
+void ProjectZones(const FilterModel& m, const FilterState& s, const FilterScratch& x,
+                  double lambda, Vector6d* qd, StepStatus* status) noexcept {
+  const Constraints& cs = x.constraints;
+  // the translation columns only once a tool shape needs them
+  Eigen::Matrix<double, 6, 3> shift = Eigen::Matrix<double, 6, 3>::Zero();
+  bool have_shift = false;
+  auto direction = [&](int i) -> Vector6d {
+    const auto k = static_cast<std::size_t>(i);
+    const JointConstraint& c = cs.c[k];
+    // a tool shape: the joint velocity of a unit TCP translation along the normal,
+    // scaled so that one unit of it removes one unit of approach (g.u = 1 away from
+    // singularities, where the damped translation still moves the point outward)
+    if (cs.tool[k]) {
+      if (!have_shift) {
+        shift = TranslationColumns(m, s, x.jac, lambda);
+        have_shift = true;
+      }
+      const Vector6d u = shift * cs.normal[k];
+      const double gu = c.g.dot(u);
+      if (gu > kMinTranslationGain) return u / gu;
+    }
+    // anything else, or a tool point the damped translation barely moves: the least
+    // change of qd
+    return c.g / c.g.squaredNorm();
+  };
+  auto corrected = [&](int i) {
+    status->Raise(cs.self[static_cast<std::size_t>(i)] ? SafetyCode::kScaledForCollision
+                                                       : SafetyCode::kScaledForWall);
+  };
+  ProjectOntoConstraints(cs.c.data(), cs.n, kProjectionPasses, qd, direction, corrected);
+}
+
+void LimitJointSpeeds(const FilterModel& m, Vector6d* qd, StepStatus* status) noexcept {
+  // one common factor keeps the direction of motion
+  const double scale = CommonSpeedScale(*qd, m.joint_speed_limit);
+  if (scale < 1.0) {
+    *qd *= scale;
+    status->Raise(SafetyCode::kScaledForSpeed);
+  }
+}
+
+void LimitJointPositions(const FilterModel& m, const FilterState& s, Vector6d* qd,
+                         StepStatus* status) noexcept {
+  // Without the braking bound the ramp asks for cap^2 / margin (122 rad/s^2 for
+  // joint 1), the acceleration stage refuses it, and the reference hits the stop
+  // band's clamp at full speed: the fuzz found joint 1 overshooting its range by
+  // 1.1 deg that way (seed 1, run 715).
+  const SafetyConfig& c = m.config;
+  for (int i = 0; i < kNumJoints; ++i) {
+    const double v = (*qd)[i];
+    if (v == 0.0) continue;
+    const double room = v > 0.0 ? m.robot.upper()[i] - s.q_ref[i] : s.q_ref[i] - m.robot.lower()[i];
+    double allowed = std::min(AllowedJointApproach(room, c.joint_stop, c.joint_margin,
+                                                   m.joint_speed_limit[i], m.period_s),
+                              BrakingSpeed(room - c.joint_stop, c.joint_accel, m.period_s));
+    // the braking ramp only tends to zero at the stop: below standstill speed the
+    // joint has arrived, and says so (halt, not scaled)
+    if (allowed < kStandstillRadps) allowed = 0.0;
+    if (std::abs(v) > allowed) {
+      (*qd)[i] = std::copysign(allowed, v);
+      status->Raise(allowed == 0.0 ? SafetyCode::kHaltJointLimit : SafetyCode::kScaledForJointLimit);
+    }
+  }
+}
+
+void LimitJointAcceleration(const FilterModel& m, const FilterState& s, Vector6d* qd,
+                            StepStatus* status) noexcept {
+  if (LimitAcceleration(s.qd_prev, m.config.joint_accel, m.period_s, qd) < 1.0)
+    status->Raise(SafetyCode::kScaledForAcceleration);
+}
+
+void RecheckCartesian(const FilterModel& m, const FilterState& s, const FilterScratch& x,
+                      Vector6d* qd, StepStatus* status) noexcept {
+  const Matrix6d& jac = x.jac;
+  const SafetyConfig& config = m.config;
+  const Constraints& cs = x.constraints;
+  // what the joint motion really does at the TCP and the flange, after IK and joint
+  // limits: v_flange = v_tcp + w x (p_flange - p_tcp)
+  const Vector3d v = jac.topRows<3>() * *qd;
+  const Vector3d w = jac.bottomRows<3>() * *qd;
+  const Vector3d p = x.frames.tcp.translation();
+  const Vector3d lever = x.frames.tool0.translation() - p;
+  const Vector3d v_prev = jac.topRows<3>() * s.qd_prev;
+  const Vector3d w_prev = jac.bottomRows<3>() * s.qd_prev;
+  // each cap approached by halving the headroom left by last cycle's speed
+  auto ramp = [](double prev, double cap) {
+    return prev >= cap ? cap : prev + kCapApproach * (cap - prev);
+  };
+  double scale = 1.0;
+  auto cap_at = [&](double speed, double prev, double cap) {
+    const double now = ramp(prev, cap);
+    if (speed > now) {
+      scale = std::min(scale, now / speed);
+      status->Raise(SafetyCode::kScaledForSpeed);
+    }
+  };
+  cap_at(v.norm(), v_prev.norm(), m.linear_cap);
+  cap_at((v + w.cross(lever)).norm(), (v_prev + w_prev.cross(lever)).norm(), m.linear_cap);
+  cap_at(w.norm(), w_prev.norm(), m.angular_cap);
+  const double speed_scale = scale;
+  if (config.zones_enabled) {
+    for (const Wall& wall : config.walls) {
+      const double toward = -wall.normal.dot(v) * scale;
+      if (toward <= 0.0) continue;
+      const double allowed = AllowedApproachSpeed(WallDistance(wall, p), config.wall_stop,
+                                                  config.wall_margin, config.cartesian_speed,
+                                                  m.period_s);
+      if (toward > allowed) scale *= allowed / toward;
+    }
+  }
+  // every zone and self-collision constraint, by the same common factor
+  double zone_scale = scale, self_scale = scale;
+  for (int i = 0; i < cs.n; ++i) {
+    const JointConstraint& c = cs.c[static_cast<std::size_t>(i)];
+    const double current = std::min(zone_scale, self_scale);
+    const double approach = -c.g.dot(*qd) * current;
+    if (approach <= c.allowed + kApproachTolerance) continue;
+    const double f = c.allowed / approach;
+    if (cs.self[static_cast<std::size_t>(i)])
+      self_scale = std::min(self_scale, current * f);
+    else
+      zone_scale = std::min(zone_scale, current * f);
+  }
+  if (zone_scale < speed_scale)
+    status->Raise(zone_scale <= 0.0 ? SafetyCode::kHaltWall : SafetyCode::kScaledForWall);
+  if (self_scale < speed_scale)
+    status->Raise(self_scale <= 0.0 ? SafetyCode::kHaltCollision : SafetyCode::kScaledForCollision);
+  scale = std::max(0.0, std::min(zone_scale, self_scale));
+  if (scale < 1.0) *qd *= scale;
+}
+
+void ControlledStop(const FilterModel& m, const FilterState& s, const FilterScratch& x,
+                    Vector6d* qd, StepStatus* status) noexcept {
+  // every joint slows by one common factor, at most stop_accel dt per cycle, so the
+  // motion keeps its direction and no point of the arm speeds up while the joints
+  // decelerate (stepping the command to zero let each drive brake at its own rate:
+  // the TCP spiked to 270 mm/s and the tool's rotation to 1.19 rad/s as the joints'
+  // motions stopped cancelling); the limits, caps and zones still apply
+  qd->setZero();
+  LimitAcceleration(s.qd_prev, m.config.stop_accel, m.period_s, qd);
+  LimitJointPositions(m, s, qd, status);
+  RecheckCartesian(m, s, x, qd, status);
+  if (!qd->allFinite()) qd->setZero();
+}
+
+void Integrate(const FilterModel& m, FilterState* s, Vector6d* qd,
+               JointCommand* command) noexcept {
+  // never leaving the stop band of a limit
+  const Vector6d lo = m.robot.lower().array() + m.config.joint_stop;
+  const Vector6d hi = m.robot.upper().array() - m.config.joint_stop;
+  Vector6d next = s->q_ref + *qd * m.period_s;
+  for (int i = 0; i < kNumJoints; ++i) {
+    // a reference already outside the band may only move back toward it
+    const double lo_i = std::min(lo[i], s->q_ref[i]);
+    const double hi_i = std::max(hi[i], s->q_ref[i]);
+    next[i] = std::clamp(next[i], lo_i, hi_i);
+  }
+  *qd = (next - s->q_ref) / m.period_s;
+  // the command starts at this cycle's reference and reaches `next` after one
+  // period at velocity qd: the axis computer interpolates between the two
+  command->position = s->q_ref;
+  command->velocity = *qd;
+  s->q_ref = next;
+  s->qd_prev = *qd;
+}
+
+void UpdateGripper(const FilterModel& m, const MotionRequest& request, const FilterScratch& x,
+                   FilterState* s) noexcept {
+  const bool was_open = s->gripper_ref < kGripperClosedAt;
+  if (request.gripper == GripperCommand::kGrab) s->gripper_ref = 1.0;
+  if (request.gripper == GripperCommand::kRelease) s->gripper_ref = 0.0;
+  if (was_open != (s->gripper_ref < kGripperClosedAt)) UpdateHolding(m, x.frames, s);
+}
+
+void UpdateHolding(const FilterModel& m, const kinematics::ChainFrames& frames,
+                   FilterState* s) noexcept {
+  s->holding.fill(false);
+  if (s->gripper_ref < kGripperClosedAt) return;
+  for (std::size_t b = 0; b < m.config.boxes.size(); ++b)
+    s->holding[b] = ClosesOn(m.config, m.config.boxes[b], frames);
+}
+
+}  // namespace handjog::safety

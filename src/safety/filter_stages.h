@@ -1,0 +1,158 @@
+#pragma once
+// The SafetyFilter's stages (safety_filter.h), Pinocchio's Model/Data split: an
+// immutable FilterModel built at configure time, a FilterState carried from cycle to
+// cycle, and a FilterScratch that one cycle fills and the next overwrites. Each stage
+// is a free function of them, so tests call any stage alone with exact numbers;
+// SafetyFilter::Filter is their sequence. All stages are noexcept and allocation-free.
+
+#include <array>
+#include <vector>
+
+#include "core/motion.h"
+#include "core/status.h"
+#include "kinematics/kinematics.h"
+#include "kinematics/robot_model.h"
+#include "safety/geometry.h"
+#include "safety/limits.h"
+#include "safety/safety_config.h"
+
+namespace handjog::safety {
+
+// What never changes after configure: the arm, the rules, and what follows from them.
+struct FilterModel {
+  kinematics::RobotModel robot;
+  SafetyConfig config;
+  double period_s = 0.004;                // s, the control period
+  Vector6d joint_speed_limit = Vector6d::Zero();  // rad/s, URDF limit x joint_speed_scale
+  double linear_cap = 0.0;     // m/s: the TCP and flange speed the filter commands at most
+  double angular_cap = 0.0;    // rad/s: the tool's rotation it commands at most
+  std::array<bool, kMaxShapes> shape_tool{};      // shape k rigid with the tool
+  std::vector<std::array<int, 2>> self_pairs;     // shapes on links >= 2 apart
+  // per link (index link + 1, 0: the base) a sphere holding its shapes, link frame
+  std::array<Vector3d, kNumJoints + 1> link_centre{};
+  std::array<double, kNumJoints + 1> link_radius{};
+  std::size_t constraint_capacity = 0;    // every pair's constraint and tie points
+};
+
+// Builds the model. Throws InputError naming the safety config's origin and the key
+// (or the stack setting) that is wrong. Not real-time.
+FilterModel MakeFilterModel(const kinematics::RobotModel& robot, const SafetyConfig& config,
+                            double period_s);
+
+// What one cycle hands the next.
+struct FilterState {
+  Vector6d q_ref = Vector6d::Zero();     // rad, the reference the filter integrates
+  Vector6d qd_prev = Vector6d::Zero();   // rad/s, the last cycle's commanded velocity
+  double gripper_ref = 0.0;              // 0 open .. 1 closed
+  std::array<bool, kMaxZones> holding{};  // per keep-out box (graspable ones only)
+  std::array<int, kNumJoints> cross_dir{};   // direction of a crossing under way (0: none)
+  std::array<bool, kNumJoints> blocked{};    // turnaround: the band acts as a limit
+  std::array<int, kNumJoints> last_exit_dir{};
+  std::array<long, kNumJoints> last_exit_cycle{};
+  long cycle = 0;
+};
+
+// The zone and self-collision constraints of one cycle, sized once.
+struct Constraints {
+  std::vector<JointConstraint> c;
+  std::vector<char> self;             // between two shapes of the robot
+  std::vector<char> tool;             // of a shape rigid with the tool
+  std::vector<Vector3d> normal;       // the zone normal (unit)
+  int n = 0;
+  void Reserve(std::size_t capacity);
+  // Appends one; the capacity is an invariant (checked, aborts when broken).
+  void Add(const Vector6d& g, double allowed, bool is_self, bool is_tool,
+           const Vector3d& n_unit) noexcept;
+};
+
+// What one cycle computes and its stages share.
+struct FilterScratch {
+  kinematics::ChainFrames frames{};      // of the reference q_ref
+  Matrix6d jac = Matrix6d::Zero();       // the TCP Jacobian there
+  std::array<PlacedShape, kMaxShapes> placed{};
+  Constraints constraints;
+  double zone_clearance = 0.0;           // m, least shape-zone clearance seen
+  double self_clearance = 0.0;           // m, least shape-shape clearance seen
+  double lambda = 0.0;                   // the DLS damping of the last twist cycle
+};
+
+// A fresh state at the measured robot state (the reference clamped into the joint
+// ranges, nothing under way), its holding worked out, and the scratch at that pose.
+void ResetState(const FilterModel& m, const RobotState& robot, FilterState* s,
+                FilterScratch* x) noexcept;
+
+// --- stages, in the order SafetyFilter::Filter runs them -------------------------
+
+// Frames, the TCP Jacobian and the constraints at the reference.
+void PrepareCycle(const FilterModel& m, const FilterState& s, FilterScratch* x) noexcept;
+
+// The zone and self-collision constraints at the reference (frames in x): every
+// shape against every wall and keep-out box (grip rules applied), and the shapes of
+// links at least two apart, each at the closest point (and the points tied with it)
+// through that point's Jacobian. Pairs whose constraint could not bind this cycle
+// (farther apart than the ramp allows for the link's speed bound) are left out and
+// count in the clearances with their bounding spheres' distance.
+void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch* x) noexcept;
+
+// DLS damping for the smallest singular value sigma: 0 at or above
+// singularity_sigma, then singularity_lambda sqrt(1 - (sigma / sigma0)^2).
+double Damping(const SafetyConfig& c, double sigma) noexcept;
+
+// The Cartesian caps on a requested twist (direction kept) and the TCP walls with
+// the one-cycle prediction: motion along a wall stays free.
+Vector6d CapTwist(const FilterModel& m, const FilterScratch& x, const Vector6d& twist,
+                  StepStatus* status) noexcept;
+
+// The singularity crosser: a joint inside its singular band keeps at least its
+// crossing speed until out; a motion that turns at the band stops short of it; the
+// other joints keep the twist as well as they can.
+void CrossSingularities(const FilterModel& m, FilterState* s, const Matrix6d& jac,
+                        const Vector6d& twist, double lambda, Vector6d* qd,
+                        StepStatus* status) noexcept;
+
+// The zone and self-collision constraints met by projection, so that sliding stays
+// free: a shape rigid with the tool gives up its approach by a TCP translation along
+// the zone normal (tool orientation and tangential motion kept), any other by the
+// least change of qd.
+void ProjectZones(const FilterModel& m, const FilterState& s, const FilterScratch& x,
+                  double lambda, Vector6d* qd, StepStatus* status) noexcept;
+
+// One common factor bringing every joint under its speed limit.
+void LimitJointSpeeds(const FilterModel& m, Vector6d* qd, StepStatus* status) noexcept;
+
+// Per joint, only the approach toward a position limit, ramped across the margin and
+// never faster than the joint can brake at the acceleration bound before the stop.
+void LimitJointPositions(const FilterModel& m, const FilterState& s, Vector6d* qd,
+                         StepStatus* status) noexcept;
+
+// The change of joint velocity bounded by joint_accel (one common factor).
+void LimitJointAcceleration(const FilterModel& m, const FilterState& s, Vector6d* qd,
+                            StepStatus* status) noexcept;
+
+// What the joint motion really does: the TCP and flange speeds and the tool's
+// rotation approach their caps (halving the headroom left by the last cycle), and
+// the TCP walls, the zones and self-collision hold by one common factor.
+void RecheckCartesian(const FilterModel& m, const FilterState& s, const FilterScratch& x,
+                      Vector6d* qd, StepStatus* status) noexcept;
+
+// A hold's controlled stop along the path at stop_accel (one common factor), the
+// limits, caps and zones still applied.
+void ControlledStop(const FilterModel& m, const FilterState& s, const FilterScratch& x,
+                    Vector6d* qd, StepStatus* status) noexcept;
+
+// Integrates qd to the position reference, never leaving the stop band of a limit,
+// and writes the command (it starts at this cycle's reference). qd becomes what the
+// reference really does.
+void Integrate(const FilterModel& m, FilterState* s, Vector6d* qd,
+               JointCommand* command) noexcept;
+
+// The gripper reference: grab closes, release opens; on a change, which graspable
+// objects it now holds.
+void UpdateGripper(const FilterModel& m, const MotionRequest& request, const FilterScratch& x,
+                   FilterState* s) noexcept;
+
+// Which graspable objects a gripper in the state's gripper_ref holds at `frames`.
+void UpdateHolding(const FilterModel& m, const kinematics::ChainFrames& frames,
+                   FilterState* s) noexcept;
+
+}  // namespace handjog::safety
