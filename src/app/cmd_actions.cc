@@ -28,6 +28,7 @@
 #include "kinematics/kinematics.h"
 #include "kinematics/robot_model.h"
 #include "safety/safety_config.h"
+#include "safety/safety_config_yaml.h"
 #include "safety/safety_filter.h"
 #include "scenario/monitors_safety.h"
 #include "teach/action_library.h"

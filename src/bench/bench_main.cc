@@ -40,6 +40,7 @@
 #include "kinematics/kinematics.h"
 #include "render/offscreen_renderer.h"
 #include "safety/safety_config.h"
+#include "safety/safety_config_yaml.h"
 #include "scenario/closed_loop.h"
 #include "scenario/frame_writer.h"
 #include "scenario/monitors.h"

@@ -1,6 +1,7 @@
 #pragma once
 // SafetyConfig: the cell's safety rules (models/cell_safety.yaml), immutable once
-// loaded. Walls are planes with an inward normal: the safe side is n . (p - point) >= 0.
+// loaded (safety/safety_config_yaml.h reads it from YAML, in a target of its own so
+// the real-time safety target has no YAML in it). Walls are planes with an inward normal: the safe side is n . (p - point) >= 0.
 
 #include <string>
 #include <vector>
@@ -90,10 +91,5 @@ inline double BoxClearanceOf(const Shape& s, const KeepOutBox& b,
 }
 // The gripper reference (0 open .. 1 closed) counts as open below this.
 inline constexpr double kGripperClosedAt = 0.5;
-
-// Loads the YAML config; throws InputError("FILE:LINE: what") on bad content.
-SafetyConfig LoadSafetyConfig(const std::string& path);
-// Same from text; `origin` names the source in messages.
-SafetyConfig ParseSafetyConfig(const std::string& yaml, const std::string& origin);
 
 }  // namespace handjog::safety

@@ -18,6 +18,7 @@
 #include "hand/trace_source.h"
 #include "kinematics/kinematics.h"
 #include "kinematics/robot_model.h"
+#include "safety/safety_config_yaml.h"
 #include "scenario/closed_loop.h"
 #include "scenario/frame_writer.h"
 #include "scenario/labcomm_loop.h"

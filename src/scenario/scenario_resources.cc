@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <system_error>
 
+#include "safety/safety_config_yaml.h"
+
 namespace handjog::scenario {
 namespace fs = std::filesystem;
 namespace {

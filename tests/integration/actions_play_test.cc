@@ -21,6 +21,7 @@
 #include "kinematics/kinematics.h"
 #include "kinematics/robot_model.h"
 #include "safety/safety_config.h"
+#include "safety/safety_config_yaml.h"
 #include "teach/action_library.h"
 #include "teach/trajectory.h"
 

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "core/allocation_counter.h"  // replaces operator new: this binary only
+#include "safety/safety_config_yaml.h"
 #include "safety/safety_filter.h"
 
 namespace handjog::safety {

@@ -2,6 +2,7 @@
 // numbers: each is a function of the filter's model, state and scratch.
 
 #include "safety/filter_stages.h"
+#include "safety/safety_config_yaml.h"
 
 #include <cmath>
 #include <string>

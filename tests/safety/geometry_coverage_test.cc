@@ -29,6 +29,7 @@
 #include "safety/geometry.h"
 #include "safety/limits.h"
 #include "safety/safety_config.h"
+#include "safety/safety_config_yaml.h"
 
 namespace handjog::safety {
 namespace {

@@ -16,6 +16,7 @@
 #include "kinematics/kinematics.h"
 #include "kinematics/robot_model.h"
 #include "safety/limits.h"
+#include "safety/safety_config_yaml.h"
 
 namespace handjog::safety {
 namespace {

@@ -12,6 +12,7 @@
 
 #include "kinematics/kinematics.h"
 #include "safety/limits.h"
+#include "safety/safety_config_yaml.h"
 
 namespace handjog::safety {
 namespace {

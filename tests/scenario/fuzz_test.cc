@@ -16,6 +16,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "hand/trace.h"
+#include "safety/safety_config_yaml.h"
 #include "scenario/runner.h"
 #include "scenario/scenario_spec.h"
 

@@ -18,6 +18,7 @@
 #include "core/allocation_counter.h"  // replaces operator new: this binary only
 #include "core/errors.h"
 #include "safety/safety_config.h"
+#include "safety/safety_config_yaml.h"
 #include "scenario/runner.h"
 #include "scenario/scenario_spec.h"
 

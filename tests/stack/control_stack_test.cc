@@ -15,6 +15,7 @@
 #include "hand/trace.h"
 #include "kinematics/kinematics.h"
 #include "safety/safety_config.h"
+#include "safety/safety_config_yaml.h"
 
 namespace handjog::stack {
 namespace {

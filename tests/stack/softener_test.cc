@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "hand/trace.h"
+#include "safety/safety_config_yaml.h"
 #include "stack/control_stack.h"
 #include "safety/safety_config.h"
 

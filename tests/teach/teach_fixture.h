@@ -10,6 +10,7 @@
 
 #include "kinematics/robot_model.h"
 #include "safety/safety_config.h"
+#include "safety/safety_config_yaml.h"
 #include "teach/action.h"
 #include "teach/trajectory.h"
 

@@ -1,4 +1,4 @@
-#include "safety/safety_config.h"
+#include "safety/safety_config_yaml.h"
 
 #include <set>
 
