@@ -37,62 +37,155 @@ if(HANDJOG_WERROR)
   list(APPEND HANDJOG_WARNINGS -Werror)
 endif()
 
-# handjog_module(NAME DIRS DEPS...): one static library per source folder, target
-# handjog_NAME with alias handjog::NAME, every .cc of DIRS (a ;-list, not recursing),
-# the same warnings everywhere. Headers are included as "src-relative/file.h".
-function(handjog_module name dirs)
+# ---- the modules, and the graph the build enforces -------------------------------
+# handjog_module(NAME FILES <glob>... [PUBLIC <target>...] [PRIVATE <target>...])
+# One static library per module: target handjog_NAME, alias handjog::NAME, built from
+# the .cc files FILES match (globs relative to the checkout: "src/core/*"). Headers are
+# included as "core/types.h", "render/image.h": relative to src/, or to the checkout for
+# render/. A module sees its own headers and those of the modules it links, nothing
+# else. Each module has its own include root, build/include/NAME/, holding one symlink
+# per header the module owns; linking a module (PUBLIC or PRIVATE) brings its root, so
+# including a header of a module you do not depend on fails to compile ("No such
+# file"), which the build_graph.* tests below check. PUBLIC are the modules and
+# packages the module's headers include; PRIVATE those only its .cc files use. Every
+# file under src/ and render/ belongs to exactly one module (checked after the list).
+function(handjog_module name)
+  cmake_parse_arguments(M "" "" "FILES;PUBLIC;PRIVATE" ${ARGN})
+  set(_root ${CMAKE_BINARY_DIR}/include/${name})
+  file(REMOVE_RECURSE ${_root})
+  file(MAKE_DIRECTORY ${_root})
   set(_srcs)
-  foreach(_d ${dirs})
-    file(GLOB _s CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${_d}/*.cc)
-    list(APPEND _srcs ${_s})
+  foreach(_g ${M_FILES})
+    file(GLOB _files CONFIGURE_DEPENDS RELATIVE ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/${_g})
+    foreach(_f ${_files})
+      if(NOT _f MATCHES "\\.(h|cc)$")
+        continue()
+      endif()
+      get_property(_owner GLOBAL PROPERTY HANDJOG_OWNER_${_f})
+      if(_owner)
+        message(FATAL_ERROR "${_f} is matched by both handjog_${_owner} and handjog_${name}")
+      endif()
+      set_property(GLOBAL PROPERTY HANDJOG_OWNER_${_f} ${name})
+      set_property(GLOBAL APPEND PROPERTY HANDJOG_OWNED ${_f})
+      if(_f MATCHES "\\.cc$")
+        list(APPEND _srcs ${CMAKE_SOURCE_DIR}/${_f})
+      else()
+        string(REGEX REPLACE "^src/" "" _inc ${_f})
+        get_filename_component(_dir ${_root}/${_inc} DIRECTORY)
+        file(MAKE_DIRECTORY ${_dir})
+        file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${_f} ${_root}/${_inc} SYMBOLIC)
+      endif()
+    endforeach()
   endforeach()
   if(_srcs)
-    set(_kind PUBLIC)
     add_library(handjog_${name} STATIC ${_srcs})
     target_compile_options(handjog_${name} PRIVATE ${HANDJOG_WARNINGS})
+    target_include_directories(handjog_${name} PUBLIC ${_root})
+    target_link_libraries(handjog_${name} PUBLIC ${M_PUBLIC} PRIVATE ${M_PRIVATE})
   else()
-    # a folder still being written has no sources yet: headers only
-    set(_kind INTERFACE)
+    # headers only: what its headers include is all there is
     add_library(handjog_${name} INTERFACE)
+    target_include_directories(handjog_${name} INTERFACE ${_root})
+    target_link_libraries(handjog_${name} INTERFACE ${M_PUBLIC})
   endif()
   add_library(handjog::${name} ALIAS handjog_${name})
-  target_include_directories(handjog_${name} ${_kind} ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
-  target_compile_definitions(handjog_${name} ${_kind}
-    HANDJOG_SOURCE_DIR="${HANDJOG_SOURCE_DIR}")
-  target_link_libraries(handjog_${name} ${_kind} ${ARGN})
 endfunction()
 
-handjog_module(core       src/core       Eigen3::Eigen)
-handjog_module(config     src/config     handjog::core yaml-cpp)
-handjog_module(kinematics src/kinematics handjog::core urdfdom::urdfdom_model)
-handjog_module(hand       src/hand       handjog::core handjog::config nlohmann_json::nlohmann_json Boost::headers Threads::Threads)
-handjog_module(gesture    src/gesture    handjog::core)
-handjog_module(teleop     src/teleop     handjog::core handjog::kinematics)
-handjog_module(safety     src/safety     handjog::core handjog::kinematics handjog::config)
-handjog_module(teach      src/teach      handjog::core handjog::kinematics handjog::safety
-                                         nlohmann_json::nlohmann_json)
-handjog_module(stack      src/stack      handjog::core handjog::kinematics handjog::gesture
-                                         handjog::teach
-                                         handjog::teleop handjog::safety yaml-cpp)
-handjog_module(labcomm    src/labcomm    handjog::core)
-handjog_module(backend    "src/backend/sim;src/backend/labcomm"
-                                         handjog::core handjog::labcomm mujoco::mujoco
-                                         Boost::headers Threads::Threads)
-handjog_module(render     render         handjog::core mujoco::mujoco ${OSMESA_LIBRARY} PNG::PNG glfw)
-get_target_property(_rtype handjog_render TYPE)
-if(_rtype STREQUAL "INTERFACE_LIBRARY")
-  target_include_directories(handjog_render INTERFACE ${OSMESA_INCLUDE_DIR})
-else()
-  target_include_directories(handjog_render PUBLIC ${OSMESA_INCLUDE_DIR})
-endif()
-handjog_module(scenario   src/scenario   handjog::stack handjog::hand handjog::backend
-                                         handjog::render handjog::config nlohmann_json::nlohmann_json)
+# bottom to top; DESIGN.md draws the same graph
+handjog_module(core        FILES src/core/*
+                           PUBLIC Eigen3::Eigen)
+handjog_module(config      FILES src/config/*
+                           PUBLIC handjog::core yaml-cpp)
+handjog_module(kinematics  FILES src/kinematics/*
+                           PUBLIC handjog::core PRIVATE urdfdom::urdfdom_model)
+handjog_module(gesture     FILES src/gesture/*
+                           PUBLIC handjog::core)
+handjog_module(teleop      FILES src/teleop/*
+                           PUBLIC handjog::core)
+# the real-time safety layer links no YAML; safety_yaml reads its config
+handjog_module(safety      FILES src/safety/filter_stages.* src/safety/geometry.*
+                                 src/safety/limits.* src/safety/safety_config.h
+                                 src/safety/safety_filter.* src/safety/input_watchdog.*
+                           PUBLIC handjog::core handjog::kinematics)
+handjog_module(safety_yaml FILES src/safety/safety_config_yaml.*
+                           PUBLIC handjog::safety PRIVATE handjog::config)
+handjog_module(teach       FILES src/teach/*
+                           PUBLIC handjog::core handjog::kinematics handjog::safety
+                           PRIVATE nlohmann_json::nlohmann_json)
+handjog_module(stack       FILES src/stack/*
+                           PUBLIC handjog::core handjog::gesture handjog::kinematics
+                                  handjog::safety handjog::teach handjog::teleop)
+# hand sources and traces; hand_net the Leap WebSocket client and server (Beast)
+handjog_module(hand        FILES src/hand/hand_* src/hand/leap_frame_parser.*
+                                 src/hand/leap_json.* src/hand/leap_recording.*
+                                 src/hand/trace*
+                           PUBLIC handjog::core handjog::config
+                           PRIVATE nlohmann_json::nlohmann_json)
+handjog_module(hand_net    FILES src/hand/leap_websocket_source.* src/hand/leap_service.*
+                                 src/hand/latest_mailbox.h
+                           PUBLIC handjog::hand Threads::Threads
+                           PRIVATE handjog::config Boost::headers nlohmann_json::nlohmann_json)
+handjog_module(labcomm     FILES src/labcomm/*
+                           PRIVATE handjog::core)
+handjog_module(backend     FILES src/backend/* src/backend/sim/* src/backend/labcomm/*
+                           PUBLIC handjog::core handjog::labcomm mujoco::mujoco
+                                  Threads::Threads
+                           PRIVATE Boost::headers)
+handjog_module(render      FILES render/*
+                           PUBLIC mujoco::mujoco
+                           PRIVATE ${OSMESA_LIBRARY} PNG::PNG glfw)
+target_include_directories(handjog_render PRIVATE ${OSMESA_INCLUDE_DIR})
+# the scenario layer in four: the loops; the spec and the monitors that judge a run;
+# what a run leaves (frames, video, plots, series, the live view); the runner with the
+# suite page; and the fuzz campaign on top
+handjog_module(scenario_loop     FILES src/scenario/closed_loop.* src/scenario/live_loop.*
+                                       src/scenario/labcomm_loop.*
+                                 PUBLIC handjog::backend handjog::hand handjog::stack
+                                 PRIVATE handjog::kinematics)
+handjog_module(scenario_monitors FILES src/scenario/scenario_spec.* src/scenario/monitor*
+                                       src/scenario/geom_distance.*
+                                       src/scenario/cell_ground_truth.*
+                                       src/scenario/expectation_kinds.*
+                                 PUBLIC handjog::scenario_loop handjog::config
+                                 PRIVATE handjog::teleop)
+# (transitional: the spec resolves relative paths against the checkout too)
+target_compile_definitions(handjog_scenario_monitors PRIVATE
+                           HANDJOG_SOURCE_DIR="${HANDJOG_SOURCE_DIR}")
+handjog_module(scenario_report   FILES src/scenario/*recorder.* src/scenario/scenario_plots.*
+                                       src/scenario/frame_writer.* src/scenario/video_observer.*
+                                       src/scenario/hand_view.* src/scenario/live_view.*
+                                 PUBLIC handjog::scenario_monitors handjog::render)
+handjog_module(scenario          FILES src/scenario/runner.* src/scenario/scenario_resources.*
+                                       src/scenario/suite_report.* src/scenario/teach_hook.*
+                                 PUBLIC handjog::scenario_report
+                                 PRIVATE handjog::safety_yaml nlohmann_json::nlohmann_json)
+handjog_module(scenario_fuzz     FILES src/scenario/fuzz.*
+                                 PUBLIC handjog::scenario
+                                 PRIVATE handjog::safety_yaml)
 
+# every file of the modules' folders has exactly one home
+file(GLOB_RECURSE _all CONFIGURE_DEPENDS RELATIVE ${CMAKE_SOURCE_DIR}
+     ${CMAKE_SOURCE_DIR}/src/*.h ${CMAKE_SOURCE_DIR}/src/*.cc
+     ${CMAKE_SOURCE_DIR}/render/*.h ${CMAKE_SOURCE_DIR}/render/*.cc)
+get_property(_owned GLOBAL PROPERTY HANDJOG_OWNED)
+foreach(_f ${_all})
+  if(NOT _f MATCHES "^src/(app|bench)/" AND NOT _f IN_LIST _owned)
+    message(FATAL_ERROR "${_f} belongs to no module: add it to a handjog_module() FILES")
+  endif()
+endforeach()
+
+# the programs see every module; app/ and bench/ headers are their own
 file(GLOB _app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cc)
 if(_app_srcs)
   add_executable(handjog ${_app_srcs})
   target_compile_options(handjog PRIVATE ${HANDJOG_WARNINGS})
-  target_link_libraries(handjog PRIVATE handjog::scenario CLI11::CLI11)
+  file(REMOVE_RECURSE ${CMAKE_BINARY_DIR}/include/app)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/include/app)
+  file(CREATE_LINK ${CMAKE_SOURCE_DIR}/src/app ${CMAKE_BINARY_DIR}/include/app/app SYMBOLIC)
+  target_include_directories(handjog PRIVATE ${CMAKE_BINARY_DIR}/include/app)
+  target_compile_definitions(handjog PRIVATE HANDJOG_SOURCE_DIR="${HANDJOG_SOURCE_DIR}")
+  target_link_libraries(handjog PRIVATE handjog::scenario_fuzz handjog::hand_net
+                        handjog::safety_yaml CLI11::CLI11)
 endif()
 
 # the benchmark suite (Google Benchmark, and Orocos KDL for the side-by-side), a
@@ -103,7 +196,8 @@ find_library(KDL_PARSER_LIBRARY kdl_parser REQUIRED)
 file(GLOB _bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/bench/*.cc)
 add_executable(handjog-bench ${_bench_srcs})
 target_compile_options(handjog-bench PRIVATE ${HANDJOG_WARNINGS})
-target_link_libraries(handjog-bench PRIVATE handjog::scenario benchmark::benchmark
+target_compile_definitions(handjog-bench PRIVATE HANDJOG_SOURCE_DIR="${HANDJOG_SOURCE_DIR}")
+target_link_libraries(handjog-bench PRIVATE handjog::scenario handjog::safety_yaml benchmark::benchmark
                       ${KDL_PARSER_LIBRARY} ${KDL_LIBRARY})
 if(TARGET handjog)
   add_dependencies(handjog handjog-bench)
@@ -121,6 +215,8 @@ if(HANDJOG_BUILD_TESTS)
     endif()
     add_executable(${name}_tests ${_srcs})
     target_compile_options(${name}_tests PRIVATE ${HANDJOG_WARNINGS})
+    # tests read the checkout's files (fixtures too)
+    target_compile_definitions(${name}_tests PRIVATE HANDJOG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     target_link_libraries(${name}_tests PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
     set(_filter "")
     if(DEFINED HANDJOG_TESTS_FILTER_${name})
@@ -132,19 +228,19 @@ if(HANDJOG_BUILD_TESTS)
   handjog_tests(core        handjog::core)
   handjog_tests(config      handjog::config)
   handjog_tests(kinematics  handjog::kinematics mujoco::mujoco)
-  handjog_tests(hand        handjog::hand)
+  handjog_tests(hand        handjog::hand_net)
   handjog_tests(gesture     handjog::gesture)
   handjog_tests(teleop      handjog::teleop)
-  handjog_tests(safety      handjog::safety mujoco::mujoco)
-  handjog_tests(stack       handjog::stack handjog::hand)
-  handjog_tests(teach       handjog::teach)
+  handjog_tests(safety      handjog::safety_yaml mujoco::mujoco)
+  handjog_tests(stack       handjog::stack handjog::hand handjog::safety_yaml)
+  handjog_tests(teach       handjog::teach handjog::safety_yaml)
   handjog_tests(labcomm     handjog::labcomm)
   handjog_tests(backend     handjog::backend)
-  handjog_tests(render      handjog::render)
+  handjog_tests(render      handjog::render handjog::core)
   # SuiteTest judges the suite the scenario.* tests below write into scenario-out
   # (its cases share one SetUpTestSuite): one process, after all of them
   set(HANDJOG_TESTS_FILTER_scenario "-SuiteTest.*")
-  handjog_tests(scenario    handjog::scenario)
+  handjog_tests(scenario    handjog::scenario_fuzz handjog::safety_yaml)
   if(TARGET scenario_tests)
     add_test(NAME SuiteTest.EveryScenarioInOneReport
              COMMAND scenario_tests --gtest_filter=SuiteTest.*
@@ -153,12 +249,15 @@ if(HANDJOG_BUILD_TESTS)
                          ENVIRONMENT HANDJOG_SUITE_DIR=${CMAKE_BINARY_DIR}/scenario-out
                          FIXTURES_REQUIRED scenario_runs)
   endif()
-  handjog_tests(integration handjog::scenario)
+  handjog_tests(integration handjog::scenario_fuzz handjog::hand_net handjog::safety_yaml)
   if(TARGET integration_tests)
     # the end-to-end tests run the real binary
     target_compile_definitions(integration_tests PRIVATE HANDJOG_BINARY="$<TARGET_FILE:handjog>")
     add_dependencies(integration_tests handjog)
   endif()
+
+  # the module graph, checked by the compiler (build_graph.* tests)
+  include(tests/build_graph/probes.cmake)
 
   # every scenario file is a test of its own: the runner's exit code is the verdict
   file(GLOB _scenarios CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
