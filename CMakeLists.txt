@@ -26,8 +26,12 @@ find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 find_package(glfw3 3.3 REQUIRED)  # the live window (render/window_viewer.h)
 
-# the source tree's root, so tools and tests find models/ scenarios/ traces/
-set(HANDJOG_SOURCE_DIR ${CMAKE_SOURCE_DIR})
+# The binaries find models/ scenarios/ traces/ at run time (src/core/data_paths.h):
+# installed, in PREFIX/share/handjog beside PREFIX/bin; in the build tree, in the
+# checkout this one-line file names. It is never installed, and no source path is
+# compiled into the code.
+file(CONFIGURE OUTPUT ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/handjog-data-dir.txt
+     CONTENT "${CMAKE_SOURCE_DIR}\n")
 
 # GCC 12's middle-end reports false positives from inside Eigen 3.4
 # (-Wmaybe-uninitialized) and yaml-cpp 0.7 (-Wdangling-pointer) even though they are
@@ -57,8 +61,6 @@ function(handjog_module name dirs)
   endif()
   add_library(handjog::${name} ALIAS handjog_${name})
   target_include_directories(handjog_${name} ${_kind} ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
-  target_compile_definitions(handjog_${name} ${_kind}
-    HANDJOG_SOURCE_DIR="${HANDJOG_SOURCE_DIR}")
   target_link_libraries(handjog_${name} ${_kind} ${ARGN})
 endfunction()
 
@@ -121,6 +123,8 @@ if(HANDJOG_BUILD_TESTS)
     endif()
     add_executable(${name}_tests ${_srcs})
     target_compile_options(${name}_tests PRIVATE ${HANDJOG_WARNINGS})
+    # tests read the checkout's files (fixtures too), the binaries never do
+    target_compile_definitions(${name}_tests PRIVATE HANDJOG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     target_link_libraries(${name}_tests PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
     set(_filter "")
     if(DEFINED HANDJOG_TESTS_FILTER_${name})

@@ -24,6 +24,7 @@
 
 #include "app/commands.h"
 #include "backend/sim/sim_backend.h"
+#include "core/data_paths.h"
 #include "core/errors.h"
 #include "kinematics/kinematics.h"
 #include "kinematics/robot_model.h"
@@ -52,13 +53,8 @@ struct ActionsArgs {
   std::vector<double> from_deg{0, 0, 0, 0, 90, 0};
 };
 
-// A model file: as given, else in the source tree.
-std::string Model(const std::string& p) {
-  if (fs::exists(p)) return p;
-  const fs::path in_src = fs::path(HANDJOG_SOURCE_DIR) / p;
-  if (fs::exists(in_src)) return in_src.string();
-  throw InputError(p, 0, "no such file (looked here and in " + std::string(HANDJOG_SOURCE_DIR) + ")");
-}
+// A model file: as given, else in the data folder.
+std::string Model(const std::string& p) { return ResolveDataPath(p); }
 
 std::string CellName(const ActionsArgs& a) { return fs::path(a.cell).stem().string(); }
 

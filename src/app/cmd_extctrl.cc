@@ -11,7 +11,6 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,6 +19,7 @@
 #include "backend/labcomm/extctrl_twin.h"
 #include "backend/labcomm/link_backend.h"
 #include "backend/sim/sim_backend.h"
+#include "core/data_paths.h"
 #include "core/errors.h"
 
 namespace handjog::app {
@@ -60,11 +60,8 @@ int RunExtctrl(const ExtctrlArgs& a) {
   }
   backend::DriveConfig drive;
   drive.watchdog_s = 3 * a.period_s;  // three missed cycles, then decelerate
-  // a relative model path falls back to the source tree, as scenario files do
-  std::string cell = a.cell;
-  if (!std::filesystem::exists(cell) && std::filesystem::path(cell).is_relative() &&
-      std::filesystem::exists(std::filesystem::path(HANDJOG_SOURCE_DIR) / cell))
-    cell = (std::filesystem::path(HANDJOG_SOURCE_DIR) / cell).string();
+  // a relative model path falls back to the data folder, as scenario files do
+  const std::string cell = ResolveDataPath(a.cell);
   std::unique_ptr<backend::SimBackend> sim = backend::SimBackend::Load(cell, drive);
   sim->Reset(q, 0.0);
   backend::ExtctrlTwin twin(*sim, o);

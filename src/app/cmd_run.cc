@@ -23,6 +23,7 @@
 #include "app/stop_signal.h"
 #include "backend/labcomm/link_backend.h"
 #include "backend/sim/sim_backend.h"
+#include "core/data_paths.h"
 #include "core/errors.h"
 #include "hand/leap_websocket_source.h"
 #include "hand/trace.h"
@@ -43,9 +44,9 @@ struct RunArgs {
   std::string backend = "sim";
   double duration_s = 0.0;
   std::string out;
-  std::string cell = std::string(HANDJOG_SOURCE_DIR) + "/models/lab_cell.xml";
-  std::string robot = std::string(HANDJOG_SOURCE_DIR) + "/models/irb140.urdf";
-  std::string safety = std::string(HANDJOG_SOURCE_DIR) + "/models/cell_safety.yaml";
+  std::string cell = InDataDir("models/lab_cell.xml");
+  std::string robot = InDataDir("models/irb140.urdf");
+  std::string safety = InDataDir("models/cell_safety.yaml");
   std::string mode = "linear";
   std::string speed = "medium";
   int joint = 1;

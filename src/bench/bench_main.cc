@@ -35,6 +35,7 @@
 #include "core/allocation_counter.h"  // replaces operator new: this binary only
 #include "backend/labcomm/link_bench.h"
 #include "backend/sim/sim_backend.h"
+#include "core/data_paths.h"
 #include "hand/trace.h"
 #include "hand/trace_source.h"
 #include "kinematics/kinematics.h"
@@ -51,7 +52,12 @@ namespace handjog::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-const std::string kRoot = HANDJOG_SOURCE_DIR;
+// the data folder (core/data_paths.h); without one, the current directory, so a
+// missing file is named as the user would look for it
+const std::string kRoot = [] {
+  const DataDir d = FindDataDir();
+  return d.origin == DataOrigin::kNone ? std::string(".") : d.path.string();
+}();
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 

@@ -65,7 +65,7 @@ struct FuzzOptions {
   int traces = 100;
   std::uint64_t seed = 1;
   std::string out_dir = "out/fuzz";
-  // paths are resolved like a scenario's (cwd, then the source tree)
+  // paths are resolved like a scenario's (cwd, then the data folder)
   std::string cell = "models/lab_cell.xml";
   std::string robot = "models/irb140.urdf";
   std::string safety = "models/cell_safety.yaml";

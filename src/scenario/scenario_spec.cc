@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "config/yaml_reader.h"
+#include "core/data_paths.h"
 #include "core/errors.h"
 #include "scenario/monitors.h"
 
@@ -22,18 +23,7 @@ constexpr double kDegToRad = M_PI / 180.0;
 }  // namespace
 
 std::string ResolvePath(const std::string& name, const std::string& from_file, int line) {
-  const fs::path p(name);
-  if (p.is_absolute()) {
-    if (fs::exists(p)) return p.string();
-    throw InputError(from_file, line, "file '" + name + "' does not exist");
-  }
-  const fs::path candidates[] = {p, fs::path(from_file).parent_path() / p,
-                                 fs::path(HANDJOG_SOURCE_DIR) / p};
-  for (const auto& c : candidates)
-    if (fs::exists(c)) return c.lexically_normal().string();
-  throw InputError(from_file, line,
-                   "file '" + name + "' not found (looked in the current directory, beside " +
-                       from_file + " and in " + HANDJOG_SOURCE_DIR + ")");
+  return ResolveDataPath(name, from_file, line);
 }
 
 ScenarioSpec LoadScenario(const std::string& path) {

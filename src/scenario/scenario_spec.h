@@ -65,7 +65,8 @@ struct ScenarioSpec {
 };
 
 // Parses a scenario file. Relative paths inside it are looked up in the current
-// directory, then beside the scenario file, then in the source tree.
+// directory, then beside the scenario file, then in the data folder
+// (core/data_paths.h).
 // Throws InputError("FILE:LINE: what") on any problem.
 ScenarioSpec LoadScenario(const std::string& path);
 
