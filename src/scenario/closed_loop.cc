@@ -32,7 +32,7 @@ LoopStats RunClosedLoop(stack::ControlStack& stack, hand::HandSource& source,
     for (LoopObserver* o : observers) o->OnPhysicsStep(twin);
   }
   // derived quantities consistent with the final state
-  mj_forward(twin.model(), twin.mutable_data());
+  twin.Forward();
   return stats;
 }
 

@@ -74,7 +74,7 @@ LiveStats RunLiveLoop(stack::ControlStack& stack, hand::HandSource& source,
       deadline += missed * options.period;
     }
   }
-  mj_forward(twin.model(), twin.mutable_data());
+  twin.Forward();
   return stats;
 }
 

@@ -419,7 +419,10 @@ class PhysicsOk final : public Monitor {
     r.detail = !finite_ ? "the state became non-finite"
                         : (sim.warning_count() == 0 ? "no MuJoCo warning"
                                                     : std::to_string(sim.warning_count()) +
-                                                          " MuJoCo warnings");
+                                                          " MuJoCo warnings" +
+                                                          (sim.warnings().size() > 0
+                                                               ? ": " + sim.warnings().Joined()
+                                                               : ""));
     return r;
   }
 

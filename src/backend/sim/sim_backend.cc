@@ -21,6 +21,7 @@ int RequireId(const mjModel* m, mjtObj type, const std::string& name, const std:
 }  // namespace
 
 MjModelPtr LoadMjcf(const std::string& mjcf_path) {
+  InstallMujocoHandlers();
   char error[1024] = "";
   MjModelPtr m(mj_loadXML(mjcf_path.c_str(), nullptr, error, sizeof(error)));
   if (!m) throw InputError(mjcf_path, 0, std::string("cannot load MJCF: ") + error);
@@ -46,6 +47,7 @@ std::unique_ptr<SimBackend> SimBackend::Share(const mjModel* model, const std::s
 }
 
 void SimBackend::Init(const std::string& origin, const DriveConfig& drive) {
+  InstallMujocoHandlers();
   data_ = mj_makeData(model_);
   if (!data_) throw InputError(origin, 0, "cannot allocate the MuJoCo data");
   drive_ = drive;
@@ -80,6 +82,9 @@ SimBackend::~SimBackend() {
 }
 
 void SimBackend::Reset(const Vector6d& q, double gripper) {
+  // MuJoCo forgets its warnings on reset, and so do we
+  warnings_.Clear();
+  const WarningCapture capture(&warnings_);
   mj_resetData(model_, data_);
   for (int i = 0; i < kNumJoints; ++i) data_->qpos[qpos_adr_[i]] = q[i];
   if (finger_qpos_ >= 0) {
@@ -147,6 +152,8 @@ void SimBackend::WriteCommand(const JointCommand& command) noexcept {
 }
 
 void SimBackend::Step() noexcept {
+  // what MuJoCo warns about during this step is this twin's
+  const WarningCapture capture(&warnings_);
   // positions and velocities first, so the bias forces are those of this state
   mj_step1(model_, data_);
   // interpolate the reference like an axis computer; past the watchdog the
@@ -191,6 +198,11 @@ bool SimBackend::IsRobotGeom(int geom) const {
     body = model_->body_parentid[body];
   }
   return body == robot_root_body_;
+}
+
+void SimBackend::Forward() noexcept {
+  const WarningCapture capture(&warnings_);
+  mj_forward(model_, data_);
 }
 
 int SimBackend::warning_count() const {

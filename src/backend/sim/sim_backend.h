@@ -13,6 +13,7 @@
 #include <mujoco/mujoco.h>
 
 #include "backend/robot_backend.h"
+#include "backend/sim/mujoco_messages.h"
 #include "core/types.h"
 
 namespace handjog::backend {
@@ -34,8 +35,8 @@ struct MjModelDeleter {
 };
 using MjModelPtr = std::unique_ptr<mjModel, MjModelDeleter>;
 
-// Loads an MJCF file into a model. Throws InputError naming the file when MuJoCo
-// cannot load it.
+// Loads an MJCF file into a model (installing handjog's MuJoCo handlers first:
+// mujoco_messages.h). Throws InputError naming the file when MuJoCo cannot load it.
 MjModelPtr LoadMjcf(const std::string& mjcf_path);
 
 class SimBackend final : public RobotBackend {
@@ -69,6 +70,9 @@ class SimBackend final : public RobotBackend {
 
   // One physics step of model timestep: drive law, then mj_step. Real-time safe.
   void Step() noexcept;
+  // Recomputes what derives from the current state (mj_forward), MuJoCo's warnings
+  // kept in warnings() like a step's. Real-time safe.
+  void Forward() noexcept;
 
   const mjModel* model() const { return model_; }
   // True when the model is shared (Share), not the twin's own (Load).
@@ -84,6 +88,9 @@ class SimBackend final : public RobotBackend {
   bool IsRobotGeom(int geom) const;
   // Number of the model's warnings raised so far (all kinds).
   int warning_count() const;
+  // What MuJoCo said, first of each kind, while this twin reset or stepped (cleared
+  // by Reset).
+  const MujocoWarnings& warnings() const { return warnings_; }
 
  private:
   SimBackend() = default;
@@ -112,6 +119,7 @@ class SimBackend final : public RobotBackend {
   bool has_command_ = false;
   TimeNs time_ = 0;
   TimeNs timestep_ = 0;
+  MujocoWarnings warnings_;
 };
 
 }  // namespace handjog::backend
