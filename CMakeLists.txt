@@ -11,6 +11,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(HANDJOG_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(HANDJOG_BUILD_TESTS "Build the GoogleTest suites" ON)
+set(HANDJOG_BENCH AUTO CACHE STRING
+    "Build handjog-bench: AUTO (when Google Benchmark and Orocos KDL are found), ON, OFF")
+set_property(CACHE HANDJOG_BENCH PROPERTY STRINGS AUTO ON OFF)
 
 # every dependency comes from Debian's packages (scripts/install-deps.sh)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -98,18 +101,51 @@ if(_app_srcs)
 endif()
 
 # the benchmark suite (Google Benchmark, and Orocos KDL for the side-by-side), a
-# separate binary so the main one never links KDL; `handjog bench` runs it
-find_package(benchmark REQUIRED)
-find_library(KDL_LIBRARY orocos-kdl REQUIRED)
-find_library(KDL_PARSER_LIBRARY kdl_parser REQUIRED)
-file(GLOB _bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/bench/*.cc)
-add_executable(handjog-bench ${_bench_srcs})
-target_compile_options(handjog-bench PRIVATE ${HANDJOG_WARNINGS})
-target_link_libraries(handjog-bench PRIVATE handjog::scenario benchmark::benchmark
-                      ${KDL_PARSER_LIBRARY} ${KDL_LIBRARY})
-if(TARGET handjog)
-  add_dependencies(handjog handjog-bench)
+# separate binary so the main one never links KDL; `handjog bench` runs it. Optional:
+# AUTO builds it when both are found, ON requires them, OFF skips it; without it
+# `handjog bench` says it was not built (exit 3).
+set(_bench OFF)
+if(HANDJOG_BENCH STREQUAL "ON")
+  find_package(benchmark REQUIRED)
+  find_library(KDL_LIBRARY orocos-kdl REQUIRED)
+  find_library(KDL_PARSER_LIBRARY kdl_parser REQUIRED)
+  set(_bench ON)
+elseif(HANDJOG_BENCH STREQUAL "AUTO")
+  find_package(benchmark QUIET)
+  find_library(KDL_LIBRARY orocos-kdl)
+  find_library(KDL_PARSER_LIBRARY kdl_parser)
+  if(benchmark_FOUND AND KDL_LIBRARY AND KDL_PARSER_LIBRARY)
+    set(_bench ON)
+  else()
+    message(STATUS "handjog-bench not built: Google Benchmark or Orocos KDL (kdl_parser) not found")
+  endif()
+elseif(NOT HANDJOG_BENCH STREQUAL "OFF")
+  message(FATAL_ERROR "HANDJOG_BENCH=${HANDJOG_BENCH}: expected AUTO, ON or OFF")
 endif()
+if(_bench)
+  file(GLOB _bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/bench/*.cc)
+  add_executable(handjog-bench ${_bench_srcs})
+  target_compile_options(handjog-bench PRIVATE ${HANDJOG_WARNINGS})
+  target_link_libraries(handjog-bench PRIVATE handjog::scenario benchmark::benchmark
+                        ${KDL_PARSER_LIBRARY} ${KDL_LIBRARY})
+  if(TARGET handjog)
+    add_dependencies(handjog handjog-bench)
+  endif()
+endif()
+
+# `make install PREFIX=P` (cmake --install BUILD --prefix P): the binaries in P/bin,
+# what scenarios read at run time in P/share/handjog. The layout is fixed (bin/ and
+# share/handjog/ side by side): the binary finds its data relative to itself.
+if(TARGET handjog)
+  install(TARGETS handjog RUNTIME DESTINATION bin)
+endif()
+if(TARGET handjog-bench)
+  install(TARGETS handjog-bench RUNTIME DESTINATION bin)
+endif()
+install(DIRECTORY models/ DESTINATION share/handjog/models PATTERN "*.png" EXCLUDE)
+install(DIRECTORY traces/ DESTINATION share/handjog/traces)
+file(GLOB _installed_scenarios CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
+install(FILES ${_installed_scenarios} DESTINATION share/handjog/scenarios)
 
 if(HANDJOG_BUILD_TESTS)
   enable_testing()
@@ -157,11 +193,20 @@ if(HANDJOG_BUILD_TESTS)
                          ENVIRONMENT HANDJOG_SUITE_DIR=${CMAKE_BINARY_DIR}/scenario-out
                          FIXTURES_REQUIRED scenario_runs)
   endif()
+  # the install tests share one `cmake --install` (the binaries are large): one
+  # process, registered below
+  set(HANDJOG_TESTS_FILTER_integration "-Install.*")
   handjog_tests(integration handjog::scenario)
   if(TARGET integration_tests)
-    # the end-to-end tests run the real binary
-    target_compile_definitions(integration_tests PRIVATE HANDJOG_BINARY="$<TARGET_FILE:handjog>")
+    # the end-to-end tests run the real binary; the install test installs this build
+    target_compile_definitions(integration_tests PRIVATE HANDJOG_BINARY="$<TARGET_FILE:handjog>"
+                               HANDJOG_BUILD_DIR="${CMAKE_BINARY_DIR}"
+                               HANDJOG_CMAKE="${CMAKE_COMMAND}")
     add_dependencies(integration_tests handjog)
+    add_test(NAME Install.IntoATemporaryPrefix
+             COMMAND integration_tests --gtest_filter=Install.*
+             WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(Install.IntoATemporaryPrefix PROPERTIES LABELS unit TIMEOUT 300)
   endif()
 
   # every scenario file is a test of its own: the runner's exit code is the verdict

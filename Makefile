@@ -7,7 +7,7 @@ ifeq ($(CI),true)
   CMAKE_FLAGS += -DHANDJOG_WERROR=ON
 endif
 
-.PHONY: all deps test-deps configure build test demo clean fuzz
+.PHONY: all deps test-deps configure build test demo clean fuzz install
 
 all: build
 
@@ -36,6 +36,12 @@ fuzz: deps
 	  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ >/dev/null
 	@cmake --build $(BUILD)/fuzz -j$(JOBS)
 	@bash tests/fuzz/run.sh $(BUILD)/fuzz $(FUZZ_SECONDS)
+
+# `make install PREFIX=P`: P/bin/handjog (and handjog-bench when built), the models,
+# scenarios and traces in P/share/handjog; the binary finds them relative to itself
+PREFIX ?= /usr/local
+install: build
+	@cmake --install $(BUILD) --prefix $(PREFIX)
 
 demo: build
 	@$(BUILD)/bin/handjog scenario scenarios/demo.yaml --out out/demo

@@ -1,17 +1,19 @@
 // handjog bench [--json FILE] [--cycles N] [--quick] [--only PART]: runs handjog-bench, the
 // benchmark binary built beside this one (kept separate so handjog never links
-// Google Benchmark or Orocos KDL).
+// Google Benchmark or Orocos KDL). The bench is optional: without those two at
+// configure time it is not built, and `handjog bench` says so (exit 3).
 
 #include <unistd.h>
 
-#include <climits>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "app/commands.h"
-#include "core/errors.h"
+#include "core/data_paths.h"
 
 namespace handjog::app {
 namespace {
@@ -21,13 +23,17 @@ struct BenchArgs {
 };
 
 int RunBench(const BenchArgs& a) {
-  char self[PATH_MAX];
-  const ssize_t n = readlink("/proc/self/exe", self, sizeof(self) - 1);
-  if (n <= 0) throw std::runtime_error("cannot find the handjog binary's folder");
-  self[n] = '\0';
-  const std::string bench = (std::filesystem::path(self).parent_path() / "handjog-bench").string();
-  if (!std::filesystem::exists(bench))
-    throw std::runtime_error(bench + " is missing: build the handjog-bench target");
+  const std::filesystem::path dir = ExecutableDir();
+  if (dir.empty()) throw std::runtime_error("cannot find the handjog binary's folder");
+  const std::string bench = (dir / "handjog-bench").string();
+  if (!std::filesystem::exists(bench)) {
+    std::fprintf(stderr,
+                 "handjog: bench: not built (no %s; it needs Google Benchmark and Orocos KDL "
+                 "when CMake configures)\n",
+                 bench.c_str());
+    return kExitInternal;
+  }
+  // hand over the process: handjog-bench's output and exit code are the command's
   std::vector<char*> argv;
   argv.push_back(const_cast<char*>(bench.c_str()));
   for (const auto& s : a.rest) argv.push_back(const_cast<char*>(s.c_str()));
