@@ -11,6 +11,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(HANDJOG_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(HANDJOG_BUILD_TESTS "Build the GoogleTest suites" ON)
+set(HANDJOG_BENCH AUTO CACHE STRING
+    "Build handjog-bench: AUTO (when Google Benchmark and Orocos KDL are found), ON, OFF")
+set_property(CACHE HANDJOG_BENCH PROPERTY STRINGS AUTO ON OFF)
 
 # every dependency comes from Debian's packages (scripts/install-deps.sh)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -26,8 +29,12 @@ find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 find_package(glfw3 3.3 REQUIRED)  # the live window (render/window_viewer.h)
 
-# the source tree's root, so tools and tests find models/ scenarios/ traces/
-set(HANDJOG_SOURCE_DIR ${CMAKE_SOURCE_DIR})
+# The binaries find models/ scenarios/ traces/ at run time (src/core/data_paths.h):
+# installed, in PREFIX/share/handjog beside PREFIX/bin; in the build tree, in the
+# checkout this one-line file names. It is never installed, and no source path is
+# compiled into the code.
+file(CONFIGURE OUTPUT ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/handjog-data-dir.txt
+     CONTENT "${CMAKE_SOURCE_DIR}\n")
 
 # GCC 12's middle-end reports false positives from inside Eigen 3.4
 # (-Wmaybe-uninitialized) and yaml-cpp 0.7 (-Wdangling-pointer) even though they are
@@ -148,9 +155,6 @@ handjog_module(scenario_monitors FILES src/scenario/scenario_spec.* src/scenario
                                        src/scenario/expectation_kinds.*
                                  PUBLIC handjog::scenario_loop handjog::config
                                  PRIVATE handjog::teleop)
-# (transitional: the spec resolves relative paths against the checkout too)
-target_compile_definitions(handjog_scenario_monitors PRIVATE
-                           HANDJOG_SOURCE_DIR="${HANDJOG_SOURCE_DIR}")
 handjog_module(scenario_report   FILES src/scenario/*recorder.* src/scenario/scenario_plots.*
                                        src/scenario/frame_writer.* src/scenario/video_observer.*
                                        src/scenario/hand_view.* src/scenario/live_view.*
@@ -183,25 +187,57 @@ if(_app_srcs)
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/include/app)
   file(CREATE_LINK ${CMAKE_SOURCE_DIR}/src/app ${CMAKE_BINARY_DIR}/include/app/app SYMBOLIC)
   target_include_directories(handjog PRIVATE ${CMAKE_BINARY_DIR}/include/app)
-  target_compile_definitions(handjog PRIVATE HANDJOG_SOURCE_DIR="${HANDJOG_SOURCE_DIR}")
   target_link_libraries(handjog PRIVATE handjog::scenario_fuzz handjog::hand_net
                         handjog::safety_yaml CLI11::CLI11)
 endif()
 
 # the benchmark suite (Google Benchmark, and Orocos KDL for the side-by-side), a
-# separate binary so the main one never links KDL; `handjog bench` runs it
-find_package(benchmark REQUIRED)
-find_library(KDL_LIBRARY orocos-kdl REQUIRED)
-find_library(KDL_PARSER_LIBRARY kdl_parser REQUIRED)
-file(GLOB _bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/bench/*.cc)
-add_executable(handjog-bench ${_bench_srcs})
-target_compile_options(handjog-bench PRIVATE ${HANDJOG_WARNINGS})
-target_compile_definitions(handjog-bench PRIVATE HANDJOG_SOURCE_DIR="${HANDJOG_SOURCE_DIR}")
-target_link_libraries(handjog-bench PRIVATE handjog::scenario handjog::safety_yaml benchmark::benchmark
-                      ${KDL_PARSER_LIBRARY} ${KDL_LIBRARY})
-if(TARGET handjog)
-  add_dependencies(handjog handjog-bench)
+# separate binary so the main one never links KDL; `handjog bench` runs it. Optional:
+# AUTO builds it when both are found, ON requires them, OFF skips it; without it
+# `handjog bench` says it was not built (exit 3).
+set(_bench OFF)
+if(HANDJOG_BENCH STREQUAL "ON")
+  find_package(benchmark REQUIRED)
+  find_library(KDL_LIBRARY orocos-kdl REQUIRED)
+  find_library(KDL_PARSER_LIBRARY kdl_parser REQUIRED)
+  set(_bench ON)
+elseif(HANDJOG_BENCH STREQUAL "AUTO")
+  find_package(benchmark QUIET)
+  find_library(KDL_LIBRARY orocos-kdl)
+  find_library(KDL_PARSER_LIBRARY kdl_parser)
+  if(benchmark_FOUND AND KDL_LIBRARY AND KDL_PARSER_LIBRARY)
+    set(_bench ON)
+  else()
+    message(STATUS "handjog-bench not built: Google Benchmark or Orocos KDL (kdl_parser) not found")
+  endif()
+elseif(NOT HANDJOG_BENCH STREQUAL "OFF")
+  message(FATAL_ERROR "HANDJOG_BENCH=${HANDJOG_BENCH}: expected AUTO, ON or OFF")
 endif()
+if(_bench)
+  file(GLOB _bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/bench/*.cc)
+  add_executable(handjog-bench ${_bench_srcs})
+  target_compile_options(handjog-bench PRIVATE ${HANDJOG_WARNINGS})
+  target_link_libraries(handjog-bench PRIVATE handjog::scenario handjog::safety_yaml
+                        benchmark::benchmark
+                        ${KDL_PARSER_LIBRARY} ${KDL_LIBRARY})
+  if(TARGET handjog)
+    add_dependencies(handjog handjog-bench)
+  endif()
+endif()
+
+# `make install PREFIX=P` (cmake --install BUILD --prefix P): the binaries in P/bin,
+# what scenarios read at run time in P/share/handjog. The layout is fixed (bin/ and
+# share/handjog/ side by side): the binary finds its data relative to itself.
+if(TARGET handjog)
+  install(TARGETS handjog RUNTIME DESTINATION bin)
+endif()
+if(TARGET handjog-bench)
+  install(TARGETS handjog-bench RUNTIME DESTINATION bin)
+endif()
+install(DIRECTORY models/ DESTINATION share/handjog/models PATTERN "*.png" EXCLUDE)
+install(DIRECTORY traces/ DESTINATION share/handjog/traces)
+file(GLOB _installed_scenarios CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
+install(FILES ${_installed_scenarios} DESTINATION share/handjog/scenarios)
 
 if(HANDJOG_BUILD_TESTS)
   enable_testing()
@@ -215,7 +251,7 @@ if(HANDJOG_BUILD_TESTS)
     endif()
     add_executable(${name}_tests ${_srcs})
     target_compile_options(${name}_tests PRIVATE ${HANDJOG_WARNINGS})
-    # tests read the checkout's files (fixtures too)
+    # tests read the checkout's files (fixtures too), the binaries never do
     target_compile_definitions(${name}_tests PRIVATE HANDJOG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     target_link_libraries(${name}_tests PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
     set(_filter "")
@@ -249,11 +285,20 @@ if(HANDJOG_BUILD_TESTS)
                          ENVIRONMENT HANDJOG_SUITE_DIR=${CMAKE_BINARY_DIR}/scenario-out
                          FIXTURES_REQUIRED scenario_runs)
   endif()
+  # the install tests share one `cmake --install` (the binaries are large): one
+  # process, registered below
+  set(HANDJOG_TESTS_FILTER_integration "-Install.*")
   handjog_tests(integration handjog::scenario_fuzz handjog::hand_net handjog::safety_yaml)
   if(TARGET integration_tests)
-    # the end-to-end tests run the real binary
-    target_compile_definitions(integration_tests PRIVATE HANDJOG_BINARY="$<TARGET_FILE:handjog>")
+    # the end-to-end tests run the real binary; the install test installs this build
+    target_compile_definitions(integration_tests PRIVATE HANDJOG_BINARY="$<TARGET_FILE:handjog>"
+                               HANDJOG_BUILD_DIR="${CMAKE_BINARY_DIR}"
+                               HANDJOG_CMAKE="${CMAKE_COMMAND}")
     add_dependencies(integration_tests handjog)
+    add_test(NAME Install.IntoATemporaryPrefix
+             COMMAND integration_tests --gtest_filter=Install.*
+             WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(Install.IntoATemporaryPrefix PROPERTIES LABELS unit TIMEOUT 300)
   endif()
 
   # the module graph, checked by the compiler (build_graph.* tests)
