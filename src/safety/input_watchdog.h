@@ -1,0 +1,84 @@
+#pragma once
+// InputWatchdog: the supervision of what the control cycle is fed (control guide,
+// "Hands surveillance"), one place for three things:
+//   stale input   no fresh hand frame for longer than stale_input_s (strictly): the
+//                 cycle holds (kHaltStaleInput)
+//   softener      after the hands were tracked, lost and are tracked again (tracked =
+//                 the gestures' tracking and input not stale), the factor on every
+//                 request ramps linearly from 0 to 1 over softener_s; the first sight
+//                 of the hands is not softened
+//   link loss     a robot state that is not valid: the cycle holds and disengages
+//                 (kHaltLinkLost); the first valid state after it says "resynchronise"
+//                 (the backend decides validity, e.g. its own wire timeout)
+// Config (immutable) + state (per cycle) + pure functions of them (Model/Data).
+// Configure may throw; Start and Update are noexcept and allocation-free.
+
+#include "core/stale_input.h"
+#include "core/types.h"
+
+namespace handjog::safety {
+
+struct InputWatchdogConfig {
+  // s, > 0: no fresh frame for longer than this and the input is stale. The one
+  // stale-input limit: the stack passes it to teleop's tracking, the live run to
+  // the Leap client (core/stale_input.h)
+  double stale_input_s = kDefaultStaleInputS;
+  // s, >= 0: the softener's ramp from 0 to full after the hands come back; 0: none
+  double softener_s = 2.0;
+};
+
+// Throws std::invalid_argument naming the field: stale_input_s must be positive
+// and finite, softener_s non-negative and finite.
+void ValidateInputWatchdogConfig(const InputWatchdogConfig& config);
+
+// Whether input whose last fresh frame came at `last_fresh` is stale at `now` (ns):
+// more than stale_ns ago. Real-time safe.
+constexpr bool InputStale(TimeNs last_fresh, TimeNs now, TimeNs stale_ns) noexcept {
+  return now - last_fresh > stale_ns;
+}
+
+// The softener factor `since_back` (ns) after the hands came back: since_back /
+// softener_s in [0, 1), and exactly 1 from softener_s on (and for softener_s <= 0).
+// Real-time safe.
+double SoftenerRamp(TimeNs since_back, double softener_s) noexcept;
+
+// What the watchdog says about one cycle.
+struct InputVerdict {
+  bool stale = false;        // hold: no fresh frame for longer than stale_input_s
+  bool tracking = false;     // the hands are tracked and the input is not stale
+  double softener = 1.0;     // factor on the request, in [0, 1]
+  bool ramping = false;      // the softener is ramping (softener < 1)
+  bool link_lost = false;    // the robot state is not valid: hold and disengage
+  bool link_back = false;    // the first valid state after a loss: resynchronise
+};
+
+class InputWatchdog {
+ public:
+  // Throws std::invalid_argument (ValidateInputWatchdogConfig). Not real-time.
+  void Configure(const InputWatchdogConfig& config);
+  // Starts supervising at `now` (ns): input counts as fresh at `now`, nothing was
+  // tracked before, and the link is lost when the first state is not valid.
+  void Start(TimeNs now, bool state_valid) noexcept;
+  // One cycle at `now` (ns, non-decreasing): `frame_fresh` a valid frame arrived
+  // this cycle, `hands_tracked` the gestures' tracking, `state_valid` the robot
+  // state's. The verdict stays valid until the next Update. Real-time safe.
+  const InputVerdict& Update(TimeNs now, bool frame_fresh, bool hands_tracked,
+                             bool state_valid) noexcept;
+
+  const InputWatchdogConfig& config() const { return config_; }
+  const InputVerdict& verdict() const { return verdict_; }
+  // ns since the loop's origin of the last fresh frame (Start's `now` before one)
+  TimeNs last_fresh() const { return last_fresh_; }
+
+ private:
+  InputWatchdogConfig config_;
+  TimeNs stale_ns_ = SecondsToNs(kDefaultStaleInputS);
+  InputVerdict verdict_;
+  TimeNs last_fresh_ = 0;
+  bool was_tracking_ = false;
+  bool tracked_before_ = false;
+  TimeNs ramp_start_ = 0;
+  bool link_lost_ = false;
+};
+
+}  // namespace handjog::safety
