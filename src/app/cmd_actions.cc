@@ -2,10 +2,12 @@
 //                 build NEW SPEC | segment NAME | play NAME [--scale S] [--out DIR]
 // The teaching mode's action library from the command line. build and segment
 // validate against the cell (robot limits, safety config) before saving; play runs
-// the action on the MuJoCo twin headless through the cell's safety filter, reports
-// the TCP path error against the recording and judges the twin's ground truth (the
-// TCP site against the cell's vwall_* geoms, qpos against the joint ranges): exit 0
-// when the arm stayed inside, 1 when it did not.
+// the action on the MuJoCo twin headless, on the scenarios' closed loop through the
+// control stack and the cell's safety filter, reports the TCP path error against
+// the recording and judges the twin's ground truth with the scenarios' monitors
+// (every robot geom against the walls and obstacles, contacts, qpos against the
+// joint ranges, the TCP's speed): exit 0 when the arm stayed inside, 1 when it did
+// not.
 
 #include <algorithm>
 #include <cmath>
@@ -21,17 +23,22 @@
 
 #include <mujoco/mujoco.h>
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include "app/commands.h"
 #include "backend/sim/sim_backend.h"
 #include "core/errors.h"
+#include "hand/trace.h"
+#include "hand/trace_source.h"
 #include "kinematics/kinematics.h"
 #include "kinematics/robot_model.h"
 #include "safety/safety_config.h"
-#include "safety/safety_filter.h"
+#include "scenario/closed_loop.h"
+#include "scenario/monitors.h"
 #include "scenario/monitors_safety.h"
+#include "scenario/series_recorder.h"
+#include "stack/control_stack.h"
 #include "teach/action_library.h"
-#include "teach/player.h"
 #include "teach/trajectory.h"
 
 namespace handjog::app {
@@ -192,6 +199,48 @@ int SegmentCmd(const ActionsArgs& a) {
   return kExitOk;
 }
 
+// What `play` sees of the playback, cycle by cycle (it only observes): the twin's
+// TCP at each action sample, and the cycles the safety filter held the action back
+// at a wall, zone or joint limit, up to the cycle that found the plan's end.
+class PlaybackTrace final : public scenario::LoopObserver {
+ public:
+  void OnCycle(TimeNs, const stack::StepResult& step, const backend::SimBackend& twin) override {
+    if (done_) return;
+    const teach::TeachStatus& t = step.teach_status;
+    ++cycles_;
+    // the twin before this cycle's command moves it: where sample play_sample is
+    // due; the cycle past the last sample sees where the last one was due
+    const bool past_end = t.play_done && !t.play_stopped;
+    if ((t.play_sample >= 0 && static_cast<std::size_t>(t.play_sample) == tcp_.size()) ||
+        (past_end && !tcp_.empty())) {
+      const double* x = twin.data()->site_xpos + 3 * twin.tcp_site();
+      tcp_.emplace_back(x[0], x[1], x[2]);
+    }
+    for (SafetyCode code : {SafetyCode::kScaledForJointLimit, SafetyCode::kScaledForWall,
+                            SafetyCode::kScaledForCollision, SafetyCode::kHaltJointLimit,
+                            SafetyCode::kHaltWall, SafetyCode::kHaltCollision})
+      if (step.status.Has(code)) {
+        ++limited_;
+        break;
+      }
+    done_ = t.play_done;
+  }
+  const std::vector<Vector3d>& tcp() const { return tcp_; }
+  long cycles() const { return cycles_; }
+  long limited() const { return limited_; }
+
+ private:
+  std::vector<Vector3d> tcp_;
+  long cycles_ = 0;
+  long limited_ = 0;
+  bool done_ = false;
+};
+
+// One expectation of `play`'s ground-truth judgement (scenario/monitors*.h).
+scenario::ExpectationSpec Expect(const std::string& kind, const std::string& params) {
+  return {kind, 0, YAML::Load(params)};
+}
+
 int PlayCmd(const ActionsArgs& a) {
   const teach::ActionLibrary lib = Library(a);
   const teach::Action recorded = lib.Load(a.name);
@@ -204,88 +253,88 @@ int PlayCmd(const ActionsArgs& a) {
   const teach::Action act = teach::TimeScaled(recorded, a.scale);
   Vector6d q0;
   for (int j = 0; j < kNumJoints; ++j) q0[j] = a.from_deg[j] * std::numbers::pi / 180.0;
-  std::unique_ptr<backend::SimBackend> twin = backend::SimBackend::Load(Model(a.cell));
+  const std::string cell_file = Model(a.cell);
+  std::unique_ptr<backend::SimBackend> twin = backend::SimBackend::Load(cell_file);
   twin->Reset(q0, 0.0);
   // the twin must start clean: inside the joint ranges, the walls, off the obstacles
   scenario::CheckStartState(*twin, "", "--from-deg");
-  safety::SafetyFilter filter;
-  filter.Configure(cell.robot, cell.safety, act.period_s);
-  teach::Player player;
-  player.Configure(cell.robot, cell.safety, act.period_s);
-  player.Start(act, q0, 0.0);
-  filter.Reset(twin->ReadState());
-  // lockstep: a control cycle every period, physics steps in between
-  const TimeNs period = SecondsToNs(act.period_s);
-  const TimeNs dt = twin->timestep();
-  std::vector<Vector3d> measured;   // the twin's TCP at each action sample
-  long unsafe = 0;
-  // ground truth: the cell's virtual walls as the twin has them (vwall_<name>
-  // planes, +z into the safe side), its joint ranges (MJCF joint_1..joint_6) and the
-  // TCP site's speed
+
+  // the control stack without hands: in the menu, the playback supplies every
+  // request through the cell's safety filter, planned from the twin's start
+  stack::StackConfig config;
+  config.robot = cell.robot;
+  config.safety = cell.safety;
+  config.period_s = act.period_s;
+  config.mode = teleop::TeleopMode::kIdle;
+  stack::ControlStack stack;
+  try {
+    stack.Configure(config);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("", 0, e.what());
+  }
+  stack.teach().StartPlayback(act, q0, 0.0);
+  const std::size_t plan = stack.teach().player().plan().size();
+
+  // the twin's ground truth judges it, with the scenarios' monitors: every robot geom
+  // inside the walls and out of the obstacles, no contact (a grasp of the cell's cube
+  // by the pads is not one), every joint inside its range, the TCP no faster than
+  // the cell's cap with the scenarios' 2 % for the drives' tracking
   const mjModel* m = twin->model();
-  std::vector<int> walls;
-  for (int g = 0; g < m->ngeom; ++g) {
-    const char* gname = mj_id2name(m, mjOBJ_GEOM, g);
-    if (gname != nullptr && std::string(gname).rfind("vwall_", 0) == 0) walls.push_back(g);
+  const bool has_pads = mj_name2id(m, mjOBJ_GEOM, "pad_left") >= 0 &&
+                        mj_name2id(m, mjOBJ_GEOM, "pad_right") >= 0 &&
+                        mj_name2id(m, mjOBJ_GEOM, "box") >= 0;
+  const std::string grasp = has_pads ? "allow: [[pad_left, box], [pad_right, box]]" : "";
+  char speed[64];
+  std::snprintf(speed, sizeof speed, "{max_mm_s: %.17g}", 1.02 * cell.safety.cartesian_speed * 1e3);
+  const scenario::MonitorContext context{*twin, cell.safety, cell_file};
+  std::vector<std::unique_ptr<scenario::Monitor>> monitors;
+  for (const scenario::ExpectationSpec& e :
+       {Expect("zone_clearance", "{max_penetration_mm: 0" + (grasp.empty() ? "" : ", " + grasp) + "}"),
+        Expect("no_contact", "{" + grasp + "}"), Expect("joint_range", "{}"),
+        Expect("tcp_speed_max", speed)})
+    monitors.push_back(scenario::MakeMonitor(e, context));
+  monitors.push_back(scenario::MakePhysicsMonitor());
+  // the whole body's distance to each wall and the joints, per cycle
+  const scenario::SeriesLimits limits{cell.robot.lower(), cell.robot.upper(),
+                                      cell.safety.joint_margin, cell.safety.wall_margin};
+  scenario::SeriesRecorder series(*twin, limits, static_cast<long>(plan) + 1);
+  PlaybackTrace trace;
+  std::vector<scenario::LoopObserver*> observers{&series, &trace};
+  for (auto& mon : monitors) observers.push_back(mon.get());
+
+  // lockstep on the shared closed loop, until one period after the plan's last
+  // sample was commanded (the twin ends where the last command took it)
+  const TimeNs period = SecondsToNs(act.period_s);
+  hand::Trace no_hands;
+  hand::TraceSource source(no_hands);
+  scenario::RunClosedLoop(stack, source, *twin, scenario::LoopLink{},
+                          static_cast<TimeNs>(plan) * period, period, observers);
+  std::vector<scenario::ExpectationResult> verdicts;
+  bool inside = true;
+  double peak_tcp_mm_s = 0.0;
+  for (auto& mon : monitors) {
+    verdicts.push_back(mon->Finish(*twin));
+    inside = inside && verdicts.back().passed;
+    if (verdicts.back().name == "tcp_speed_max") peak_tcp_mm_s = verdicts.back().measured;
   }
-  std::vector<int> joints;
-  for (int j = 1; j <= kNumJoints; ++j) {
-    const int id = mj_name2id(m, mjOBJ_JOINT, ("joint_" + std::to_string(j)).c_str());
-    if (id < 0) throw InputError(Model(a.cell), 0, "the cell has no joint_" + std::to_string(j));
-    joints.push_back(id);
-  }
+
+  // figures: the nearest wall (whole body) and the least joint room over the cycles
+  const scenario::Recording& rec = series.recording();
   double min_wall_m = std::numeric_limits<double>::infinity();
   std::string nearest_wall = "-";
-  double joint_excess = -std::numeric_limits<double>::infinity(), peak_tcp_mps = 0.0;
-  Vector3d prev_tcp = Vector3d::Zero();
-  auto judge = [&](bool first) {
-    const mjData* d = twin->data();
-    const double* x = d->site_xpos + 3 * twin->tcp_site();
-    const Vector3d tcp(x[0], x[1], x[2]);
-    for (int g : walls) {
-      const mjtNum* c = d->geom_xpos + 3 * g;
-      const mjtNum* r = d->geom_xmat + 9 * g;
-      const double dist = r[2] * (x[0] - c[0]) + r[5] * (x[1] - c[1]) + r[8] * (x[2] - c[2]);
-      if (dist < min_wall_m) {
-        min_wall_m = dist;
-        nearest_wall = std::string(mj_id2name(m, mjOBJ_GEOM, g)).substr(6);
+  double joint_excess = -std::numeric_limits<double>::infinity();
+  for (const scenario::CycleSample& c : rec.samples) {
+    for (std::size_t w = 0; w < rec.walls.size(); ++w)
+      if (c.wall_distance[w] < min_wall_m) {
+        min_wall_m = c.wall_distance[w];
+        nearest_wall = rec.walls[w];
       }
-    }
-    for (int id : joints) {
-      const double q = d->qpos[m->jnt_qposadr[id]];
-      joint_excess = std::max({joint_excess, m->jnt_range[2 * id] - q, q - m->jnt_range[2 * id + 1]});
-    }
-    if (!first) peak_tcp_mps = std::max(peak_tcp_mps, (tcp - prev_tcp).norm() / act.period_s);
-    prev_tcp = tcp;
-  };
-  judge(true);
-  TimeNs now = 0;
-  std::size_t cycle = 0;
-  while (player.active()) {
-    if (cycle >= player.approach_samples()) {
-      const double* x = twin->data()->site_xpos + 3 * twin->tcp_site();
-      measured.emplace_back(x[0], x[1], x[2]);
-    }
-    const MotionRequest r = player.Next(filter.reference());
-    JointCommand c;
-    StepStatus status;
-    filter.Filter(r, 1.0, now, &c, &status);
-    // the filter held the action back at a wall, zone, joint limit or link
-    for (SafetyCode code : {SafetyCode::kScaledForJointLimit, SafetyCode::kScaledForWall,
-                            SafetyCode::kScaledForCollision, SafetyCode::kHaltJointLimit,
-                            SafetyCode::kHaltWall, SafetyCode::kHaltCollision})
-      if (status.Has(code)) {
-        ++unsafe;
-        break;
-      }
-    twin->WriteCommand(c);
-    const TimeNs next = now + period;
-    while (twin->time() + dt <= next) twin->Step();
-    now = next;
-    ++cycle;
-    judge(false);
+    for (int j = 0; j < kNumJoints; ++j)
+      joint_excess = std::max({joint_excess, rec.lower[j] - c.q[j], c.q[j] - rec.upper[j]});
   }
+
   // time-aligned TCP error against the recording (FK of the recorded reference)
+  const std::vector<Vector3d>& measured = trace.tcp();
   double sum = 0.0, worst = 0.0;
   const std::size_t n = std::min(measured.size(), act.samples.size());
   std::vector<double> err(n);
@@ -295,25 +344,32 @@ int PlayCmd(const ActionsArgs& a) {
     worst = std::max(worst, err[k]);
   }
   const double rms = n ? std::sqrt(sum / static_cast<double>(n)) : 0.0;
-  const double approach_s = static_cast<double>(player.approach_samples()) * act.period_s;
+  const double approach_s =
+      static_cast<double>(stack.teach().player().approach_samples()) * act.period_s;
   std::printf("played %s at scale %.2f on the twin: approach %.3f s, action %.3f s\n",
               a.name.c_str(), a.scale, approach_s, act.duration_s());
   std::printf("tcp path error vs the recording: rms %.3f mm, max %.3f mm over %zu samples\n",
               rms * 1e3, worst * 1e3, n);
-  std::printf("cycles held back at a wall, zone or limit: %ld of %zu\n", unsafe, cycle);
-  const bool inside = min_wall_m >= 0.0 && joint_excess <= 0.0;
+  std::printf("cycles held back at a wall, zone or limit: %ld of %ld\n", trace.limited(),
+              trace.cycles());
   std::printf("twin: closest to wall %s %.3f mm, least joint range room %.4f rad, peak tcp "
               "speed %.1f mm/s: %s\n",
-              nearest_wall.c_str(), min_wall_m * 1e3, -joint_excess, peak_tcp_mps * 1e3,
+              nearest_wall.c_str(), min_wall_m * 1e3, -joint_excess, peak_tcp_mm_s,
               inside ? "inside the cell's limits" : "LIMITS BREACHED");
+  for (const scenario::ExpectationResult& v : verdicts)
+    if (!v.passed) std::printf("  %s: %s\n", v.name.c_str(), v.detail.c_str());
   if (!a.out.empty()) {
     fs::create_directories(a.out);
     nlohmann::json j = {{"action", a.name}, {"scale", a.scale}, {"approach_s", approach_s},
                         {"duration_s", act.duration_s()}, {"tcp_rms_mm", rms * 1e3},
-                        {"tcp_max_mm", worst * 1e3}, {"limited_cycles", unsafe},
-                        {"cycles", cycle}, {"min_wall_distance_mm", min_wall_m * 1e3},
+                        {"tcp_max_mm", worst * 1e3}, {"limited_cycles", trace.limited()},
+                        {"cycles", trace.cycles()}, {"min_wall_distance_mm", min_wall_m * 1e3},
                         {"nearest_wall", nearest_wall}, {"joint_excess_rad", joint_excess},
-                        {"peak_tcp_speed_mm_s", peak_tcp_mps * 1e3}, {"inside_limits", inside}};
+                        {"peak_tcp_speed_mm_s", peak_tcp_mm_s}, {"inside_limits", inside}};
+    j["expectations"] = nlohmann::json::array();
+    for (const scenario::ExpectationResult& v : verdicts)
+      j["expectations"].push_back({{"name", v.name}, {"passed", v.passed}, {"measured", v.measured},
+                                   {"limit", v.limit}, {"unit", v.unit}, {"detail", v.detail}});
     std::ofstream(fs::path(a.out) / "play.json") << j.dump(2) << "\n";
     std::ofstream csv(fs::path(a.out) / "play_tcp.csv");
     csv << "t_s,rec_x,rec_y,rec_z,twin_x,twin_y,twin_z,err_mm\n";

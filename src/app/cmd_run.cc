@@ -1,14 +1,19 @@
 // handjog run --input trace:FILE|leap[:HOST:PORT]
 //     [--backend sim | labcomm[:listen:[HOST:]PORT | :connect:HOST:PORT]]
 //     [--labcomm-version 2014|2014-pre|2013|2006] [--wire joint|legacy]
-//     [--duration S] [--out DIR] [--view]
+//     [--duration S] [--out DIR] [--view] [--library DIR]
 // Live teleoperation in real time from a trace or a Leap tracker: of the MuJoCo twin
 // in process (sim), or of a robot over the LabComm link (the lab's ExtCtrl, or
 // `handjog extctrl-sim`), with the same control stack. --view opens a window.
+// The teaching mode works as in a scenario: recordings made by gestures are saved
+// to the action library (--library, default actions/<cell>/ like `handjog
+// actions`) between cycles, and the menu's action list plays, renames, deletes and
+// builds the library's actions.
 
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -33,7 +38,9 @@
 #include "scenario/live_view.h"
 #include "scenario/runner.h"
 #include "scenario/scenario_spec.h"
+#include "scenario/teach_hook.h"
 #include "stack/control_stack.h"
+#include "teach/action_library.h"
 
 namespace handjog::app {
 namespace {
@@ -53,6 +60,7 @@ struct RunArgs {
   std::string labcomm_version = "2014";
   std::string wire = "joint";
   bool view = false;
+  std::string library;   // the action library; empty: actions/<cell>/
 };
 
 // What --input names.
@@ -163,6 +171,15 @@ int Run(const RunArgs& a) {
   }
   hand::Trace trace;
   if (!input.leap) trace = hand::LoadTraceFile(input.file);
+  // the teaching mode's library, hosted between cycles (the clock's epoch is set
+  // when the loop's clock starts)
+  const std::string cell_name = std::filesystem::path(a.cell).stem().string();
+  const std::string library_dir =
+      a.library.empty() ? teach::DefaultLibraryDir(cell_name) : a.library;
+  std::error_code ec;
+  if (std::filesystem::exists(library_dir, ec) && !std::filesystem::is_directory(library_dir, ec))
+    throw InputError("", 0, "--library " + library_dir + ": not a directory");
+  scenario::TeachHook teach(&stack, library_dir, cell_name, 0, stdout);
   // in process: the twin; over the link: the mirror the window and status show
   std::unique_ptr<backend::SimBackend> twin = backend::SimBackend::Load(a.cell);
   Vector6d q0;
@@ -191,9 +208,12 @@ int Run(const RunArgs& a) {
                 s.position[3] * 180 / M_PI, s.position[4] * 180 / M_PI, s.position[5] * 180 / M_PI);
   }
 
-  // the hand source, on the loop's clock, which starts now
+  // the hand source, on the loop's clock, which starts now; actions recorded by
+  // gestures are named by the wall clock (UTC) from here
   scenario::LiveOptions options;
   options.origin = std::chrono::steady_clock::now();
+  teach.set_epoch(static_cast<std::int64_t>(std::time(nullptr)));
+  options.between = &teach;
   options.period = SecondsToNs(config.period_s);
   options.duration = SecondsToNs(a.duration_s);
   options.stop = &StopRequested;
@@ -204,6 +224,8 @@ int Run(const RunArgs& a) {
     hand::LeapSourceOptions lo;
     lo.endpoint = input.endpoint;
     lo.origin = options.origin;
+    // the one stale-input limit: the client's STALE is the stack's hold
+    lo.stale_after_ns = SecondsToNs(config.watchdog.stale_input_s);
     auto s = std::make_unique<hand::LeapWebSocketSource>(lo);
     leap = s.get();
     source = std::move(s);
@@ -221,6 +243,8 @@ int Run(const RunArgs& a) {
                 config.period_s * 1e3);
   else
     std::printf("control every %.1f ms over the link; Ctrl-C stops\n", config.period_s * 1e3);
+  std::printf("library: %s (%d action(s))\n", teach.library().dir().c_str(),
+              teach.library().size());
   std::fflush(stdout);
 
   // the window: the same rendering and overlay as `handjog view`, on this (the
@@ -286,6 +310,10 @@ int Run(const RunArgs& a) {
     j["fresh_frames"] = stats.last.fresh_frames;
     j["overruns"] = stats.last.overruns;
     j["max_lateness_ms"] = stats.last.max_lateness * 1e-6;
+    j["max_between_ms"] = stats.last.max_between * 1e-6;
+    j["library"] = teach.library().dir();
+    j["teach"] = teach.host().log();
+    j["recorded"] = teach.host().recorded();
     j["physics_steps"] = stats.physics_steps;
     j["tcp_mm"] = {stats.last.tcp.x() * 1e3, stats.last.tcp.y() * 1e3, stats.last.tcp.z() * 1e3};
     if (feed) j["view_frames"] = view_frames;
@@ -336,6 +364,8 @@ void AddRunCommand(CLI::App& app, Commands* out) {
   cmd->add_option("--duration", args->duration_s,
                   "seconds (0: the trace's length, or until Ctrl-C for leap)");
   cmd->add_option("--out", args->out, "write DIR/run.json at the end");
+  cmd->add_option("--library", args->library,
+                  "the teaching mode's action library (default: actions/<cell>/)");
   cmd->add_option("--cell", args->cell, "MJCF of the cell")->capture_default_str();
   cmd->add_option("--robot", args->robot, "URDF of the arm")->capture_default_str();
   cmd->add_option("--safety", args->safety, "safety config")->capture_default_str();

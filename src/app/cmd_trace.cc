@@ -55,9 +55,9 @@ struct RecordArgs {
 
 // Writes every message of a live session as received, one per line, from the first
 // message to `duration` after the first frame. Runs on the source's reader thread.
-class Recorder {
+class SessionWriter {
  public:
-  Recorder(std::ofstream* out, double duration_s) : out_(out), duration_s_(duration_s) {}
+  SessionWriter(std::ofstream* out, double duration_s) : out_(out), duration_s_(duration_s) {}
 
   void OnMessage(std::string_view message) {
     if (done_.load()) return;
@@ -101,7 +101,7 @@ int Record(const RecordArgs& a) {
   const std::string tmp = a.out + ".tmp";
   std::ofstream o(tmp, std::ios::binary);
   if (!o) throw InputError(a.out, 0, "cannot write the output file");
-  Recorder recorder(&o, a.duration_s);
+  SessionWriter recorder(&o, a.duration_s);
   options.on_message = [&recorder](std::string_view m) { recorder.OnMessage(m); };
 
   InstallStopSignal();

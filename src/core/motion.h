@@ -1,7 +1,6 @@
 #pragma once
 // What teleoperation asks for, what the safety layer sends, what the robot reports.
 
-#include <array>
 #include <cstdint>
 
 #include "core/types.h"
@@ -24,11 +23,6 @@ struct MotionRequest {
   // kJointVelocity: rad/s per joint
   Vector6d joint_velocity = Vector6d::Zero();
   GripperCommand gripper = GripperCommand::kNone;
-  // The original LabComm sample's view of the same request (control guide,
-  // "LabComm samples"): data[0..5] the 6 DOF command, data[6] the gripper,
-  // jogbyjoint 0 = Cartesian, 1..6 = that joint, -1 = imitation.
-  std::array<double, 7> legacy_data{};
-  std::int32_t legacy_jogbyjoint = 0;
 };
 
 // One cycle's command to the robot, after the safety filter.

@@ -23,6 +23,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/stale_input.h"
 #include "hand/hand_source.h"
 #include "hand/leap_frame_parser.h"
 
@@ -41,7 +42,9 @@ LeapEndpoint ParseLeapEndpoint(const std::string& text);
 struct LeapSourceOptions {
   LeapEndpoint endpoint;
   std::chrono::steady_clock::time_point origin = std::chrono::steady_clock::now();
-  TimeNs stale_after_ns = 100'000'000;        // no frame for this long: stale
+  // no frame for longer than this: stale. A run passes the stack's one
+  // stale-input limit (StackConfig::watchdog.stale_input_s)
+  TimeNs stale_after_ns = SecondsToNs(kDefaultStaleInputS);
   double backoff_initial_s = 0.05;            // first retry delay, doubling ...
   double backoff_max_s = 1.0;                 // ... up to this
   double connect_timeout_s = 2.0;             // connect + handshake

@@ -4,7 +4,8 @@ namespace handjog::scenario {
 
 LoopStats RunClosedLoop(stack::ControlStack& stack, hand::HandSource& source,
                         backend::SimBackend& twin, const LoopLink& link, TimeNs end,
-                        TimeNs period, const std::vector<LoopObserver*>& observers) {
+                        TimeNs period, const std::vector<LoopObserver*>& observers,
+                        BetweenCycles* between) {
   backend::RobotBackend& robot = link.controller ? *link.controller : twin;
   LoopStats stats;
   HandFrame frame;
@@ -25,6 +26,8 @@ LoopStats RunClosedLoop(stack::ControlStack& stack, hand::HandSource& source,
       for (int c = 0; c < kNumSafetyCodes; ++c)
         if (r.status.Has(static_cast<SafetyCode>(c))) ++stats.code_cycles[c];
       for (LoopObserver* o : observers) o->OnCycle(now, r, twin);
+      // between cycles: what may change the stack outside the cycle
+      if (between != nullptr) between->AfterCycle(now);
       next_control += period;
     }
     if (now == end) break;

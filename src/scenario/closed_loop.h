@@ -1,9 +1,11 @@
 #pragma once
-// The closed loop shared by scenarios, the fuzz command and benchmarks: one
-// simulated clock drives the hand source, the control stack and the twin's
-// physics in lockstep, deterministically. Observers see every control cycle and
-// every physics step (monitors, frame rendering, recorders) without the loop
-// knowing what they do.
+// The closed loop shared by scenarios, `actions play`, the fuzz command and
+// benchmarks: one simulated clock drives the hand source, the control stack and the
+// twin's physics in lockstep, deterministically. Observers see every control cycle
+// and every physics step (monitors, frame rendering, recorders) without the loop
+// knowing what they do; they only observe. What must change the stack outside the
+// cycle (the teaching mode's library host: saving, loading, planning) runs in the
+// one between-cycles hook.
 
 #include <array>
 #include <functional>
@@ -29,6 +31,17 @@ class LoopObserver {
   virtual void OnPhysicsStep(const backend::SimBackend& twin) { (void)twin; }
 };
 
+// Work between control cycles (file I/O, planning): the loop calls it once after
+// every cycle, when the cycle's command is delivered and every observer has seen
+// it, before any physics step or the next cycle. Unlike an observer it may change
+// the stack (start a playback). Not real-time; runs on the loop's thread.
+class BetweenCycles {
+ public:
+  virtual ~BetweenCycles() = default;
+  // After the control cycle at `now` (ns, the loop's clock).
+  virtual void AfterCycle(TimeNs now) = 0;
+};
+
 // How the controller reaches the twin. Default: in-process, the twin is the
 // controller's backend. A link (LabComm) sets `controller` to its own backend and
 // the two hooks that move one command and one state sample across the wire.
@@ -45,10 +58,11 @@ struct LoopStats {
 };
 
 // Runs from t = 0 to `end` inclusive: a control cycle every `period`, a physics
-// step every twin timestep. The stack must be configured and the twin reset; the
-// stack is started from the twin's state.
+// step every twin timestep, `between` (if any) after every cycle. The stack must be
+// configured and the twin reset; the stack is started from the twin's state.
 LoopStats RunClosedLoop(stack::ControlStack& stack, hand::HandSource& source,
                         backend::SimBackend& twin, const LoopLink& link, TimeNs end,
-                        TimeNs period, const std::vector<LoopObserver*>& observers);
+                        TimeNs period, const std::vector<LoopObserver*>& observers,
+                        BetweenCycles* between = nullptr);
 
 }  // namespace handjog::scenario

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/errors.h"
+#include "teleop/menu_view.h"
 
 namespace handjog::scenario {
 
@@ -49,19 +50,18 @@ render::OverlayText StatusOverlay(const std::string& title, TimeNs now,
                 title + "\n" + t + "\n" + stack::ModeName(step.mode) + "\n" + state + "\n" +
                     scale};
   // where the user is and which finger triggers which item, like the original screen
-  std::string keys = teleop::MenuTitle(step.menu.id);
+  const teleop::MenuView menu = teleop::ViewOf(step.menu, step.options, step.joint);
+  std::string keys = teleop::MenuTitle(menu.id);
   std::string items;
-  if (step.menu.id == teleop::MenuId::kActionList)
-    items = "page " + std::to_string(step.menu.page + 1) + "/" +
-            std::to_string(step.menu.page_count);
+  if (menu.id == teleop::MenuId::kActionList)
+    items = "page " + std::to_string(menu.page + 1) + "/" + std::to_string(menu.page_count);
   for (int f = 0; f < teleop::kMenuFingers; ++f) {
-    const teleop::MenuItem& it = step.menu.items[f];
+    const teleop::MenuItem& it = menu.items[f];
     if (it.action == teleop::ItemAction::kNone) continue;
     keys += std::string("\n") + kFingerNames[f];
-    items += std::string(items.empty() ? "" : "\n") + it.label +
-             (step.menu.active[f] ? " [on]" : "");
+    items += std::string(items.empty() ? "" : "\n") + it.label + (menu.active[f] ? " [on]" : "");
   }
-  if (step.menu.id != teleop::MenuId::kActionList) items = "\n" + items;
+  if (menu.id != teleop::MenuId::kActionList) items = "\n" + items;
   o.bottom_left = {keys, items};
   // options and what the safety layer does
   const teleop::TeleopConfig& c = step.options;

@@ -50,6 +50,12 @@ LiveStats RunLiveLoop(stack::ControlStack& stack, hand::HandSource& source,
     for (int c = 0; c < kNumSafetyCodes; ++c)
       if (r.status.Has(static_cast<SafetyCode>(c))) ++stats.code_cycles[c];
     for (LoopObserver* o : observers) o->OnCycle(deadline, r, twin);
+    // between cycles: what may change the stack outside the cycle
+    if (options.between != nullptr) {
+      const TimeNs before = wall();
+      options.between->AfterCycle(deadline);
+      st.max_between = std::max(st.max_between, wall() - before);
+    }
     st.now = deadline;
     st.engaged = r.engaged;
     st.status = r.status;

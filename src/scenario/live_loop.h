@@ -6,7 +6,10 @@
 // up with real time. A cycle that is late by a whole period or more skips the
 // deadlines it missed (counted as overruns) instead of bunching up. Observers see
 // every cycle and physics step exactly as in RunClosedLoop (closed_loop.h), so a
-// viewer or recorder works in both.
+// viewer or recorder works in both, and so does the between-cycles hook: it runs
+// after each cycle's command is written and its observers told, outside the timed
+// cycle (the lateness of a cycle is measured at its start; a hook that takes long
+// makes the next cycle late, counted like any other lateness).
 //
 // With a link (a LabComm LinkBackend to a robot side or the real arm), the robot is
 // elsewhere: the controller reads the link's newest feedback and writes its command
@@ -31,6 +34,7 @@ struct LiveStatus {
   long fresh_frames = 0;        // cycles that got a new frame, since the start
   long overruns = 0;            // deadlines skipped because a cycle was late
   TimeNs max_lateness = 0;      // worst start of a cycle after its deadline (ns)
+  TimeNs max_between = 0;       // longest between-cycles hook (ns)
   bool engaged = false;
   StepStatus status;            // the last cycle's
   Vector3d tcp = Vector3d::Zero();  // the twin's TCP position (m, world)
@@ -45,6 +49,8 @@ struct LiveOptions {
   // cycles; may print
   void (*on_status)(const LiveStatus& status, void* user) = nullptr;
   void* user = nullptr;
+  // after every cycle, outside its timing (closed_loop.h); null: none
+  BetweenCycles* between = nullptr;
 };
 
 struct LiveStats {

@@ -565,7 +565,7 @@ class MenuSequence final : public Monitor {
   }
   MenuSequence(const Spec& s, const MonitorContext&) : spec_(s) {}
   void OnCycle(TimeNs, const stack::StepResult& step, const backend::SimBackend&) override {
-    const std::string_view name = teleop::MenuName(step.menu.id);
+    const std::string_view name = teleop::MenuName(step.menu.current());
     if (seen_.empty() || seen_.back() != name) seen_.emplace_back(name);
   }
   ExpectationResult Finish(const backend::SimBackend&) override {

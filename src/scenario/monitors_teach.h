@@ -1,7 +1,6 @@
 #pragma once
-// Teaching mode in scenarios: the observer that runs the TeachHost after every
-// control cycle (saving recordings, starting playbacks, renames, deletes, builds),
-// and the teach monitors, judged on the twin's ground truth:
+// Teaching mode in scenarios: the teach monitors, judged on the twin's ground truth
+// (the library host that saves and plays runs between cycles, teach_hook.h):
 //   teach_replay {max_rms_mm: 1.0, min_record_s: 1.0, recording: 1}
 //       the twin's TCP while the chosen recording (1 = the first) was being taught
 //       and while it was then played back, sample by sample: the RMS distance is at
@@ -15,23 +14,8 @@
 
 #include "scenario/closed_loop.h"
 #include "scenario/monitors.h"
-#include "stack/teach_host.h"
 
 namespace handjog::scenario {
-
-class TeachObserver final : public LoopObserver {
- public:
-  TeachObserver(stack::ControlStack* stack, teach::ActionLibrary* library, std::string cell,
-                std::int64_t epoch_unix_s)
-      : host_(stack, library, std::move(cell), epoch_unix_s) {}
-  void OnCycle(TimeNs now, const stack::StepResult& step, const backend::SimBackend&) override {
-    host_.AfterStep(step, now);
-  }
-  const stack::TeachHost& host() const { return host_; }
-
- private:
-  stack::TeachHost host_;
-};
 
 void ValidateTeachReplay(const ExpectationSpec& e, const std::string& file);
 std::unique_ptr<Monitor> MakeTeachReplay(const ExpectationSpec& e, const MonitorContext& c);

@@ -22,11 +22,11 @@
 #include "scenario/frame_writer.h"
 #include "scenario/labcomm_loop.h"
 #include "scenario/monitors_safety.h"
-#include "scenario/monitors_teach.h"
 #include "scenario/hand_view.h"
 #include "scenario/live_view.h"
-#include "scenario/recorder.h"
 #include "scenario/scenario_plots.h"
+#include "scenario/series_recorder.h"
+#include "scenario/teach_hook.h"
 #include "scenario/video_observer.h"
 #include "safety/safety_config.h"
 #include "stack/control_stack.h"
@@ -178,14 +178,13 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
       const std::string f = e.path().filename().string();
       if (e.path().extension() == ".json" && f[0] != '.') fs::copy_file(e.path(), lib_dir / f);
     }
-  teach::ActionLibrary library(lib_dir.string());
-  TeachObserver teach(&stack, &library, fs::path(spec.cell).stem().string(), spec.clock_utc_s);
-  observers.push_back(&teach);
-  // the recorder always runs (plots, series.csv, tests); the hands and the video
+  // its host runs between cycles (the observers only observe)
+  TeachHook teach(&stack, lib_dir.string(), fs::path(spec.cell).stem().string(), spec.clock_utc_s);
+  // the series always runs (plots, series.csv, tests); the hands and the video
   // only when rendering
-  const RecorderLimits limits{config.robot.lower(), config.robot.upper(),
-                              config.safety.joint_margin, config.safety.wall_margin};
-  Recorder recorder(*sim, limits, static_cast<long>(duration / spec.control_period_s) + 1);
+  const SeriesLimits limits{config.robot.lower(), config.robot.upper(),
+                            config.safety.joint_margin, config.safety.wall_margin};
+  SeriesRecorder recorder(*sim, limits, static_cast<long>(duration / spec.control_period_s) + 1);
   observers.push_back(&recorder);
   const bool rendering = options.render && options.write;
   HandView hands(stack);
@@ -213,7 +212,7 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
     observers.push_back(view.get());
   }
   const LoopStats stats = RunClosedLoop(stack, source, *sim, wire ? wire->link() : LoopLink{}, end,
-                                        SecondsToNs(spec.control_period_s), observers);
+                                        SecondsToNs(spec.control_period_s), observers, &teach);
   if (wire && !wire->error().empty())
     throw std::runtime_error(spec.name + ": LabComm link: " + wire->error());
   ScenarioResult result;

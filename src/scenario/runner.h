@@ -11,7 +11,7 @@
 
 #include "scenario/monitors.h"
 #include "scenario/live_view.h"
-#include "scenario/recorder.h"
+#include "scenario/series_recorder.h"
 #include "scenario/scenario_plots.h"
 #include "scenario/scenario_resources.h"
 #include "scenario/scenario_spec.h"
@@ -38,7 +38,7 @@ struct ScenarioResult {
   std::string report_path;       // empty when not written
   std::vector<std::string> frames;
   nlohmann::json report;         // what report.json holds
-  Recording recording;           // one sample per control cycle (recorder.h)
+  Recording recording;           // one sample per control cycle (series_recorder.h)
   PlotFiles plots;               // empty paths when not rendered
   std::string video;             // video.mp4 path, empty when not asked for
   long view_frames = 0;          // frames shown in the window

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "render/plot.h"
-#include "scenario/recorder.h"
+#include "scenario/series_recorder.h"
 
 namespace handjog::scenario {
 

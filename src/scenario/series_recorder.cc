@@ -1,4 +1,4 @@
-#include "scenario/recorder.h"
+#include "scenario/series_recorder.h"
 
 #include <cmath>
 #include <cstdio>
@@ -9,20 +9,20 @@
 
 namespace handjog::scenario {
 
-Recorder::Recorder(const backend::SimBackend& twin, const RecorderLimits& limits,
+SeriesRecorder::SeriesRecorder(const backend::SimBackend& twin, const SeriesLimits& limits,
                    long expected_cycles)
     : truth_(twin) {
   const mjModel* m = twin.model();
   for (int i = 0; i < kNumJoints; ++i) {
     const std::string name = "joint_" + std::to_string(i + 1);
     const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());
-    if (j < 0) throw std::invalid_argument("Recorder: the model has no joint " + name);
+    if (j < 0) throw std::invalid_argument("SeriesRecorder: the model has no joint " + name);
     qpos_[i] = m->jnt_qposadr[j];
     dof_[i] = m->jnt_dofadr[j];
   }
   // every virtual wall of the cell, by its geom name, and the geoms judged
   if (truth_.num_walls() > kMaxWalls)
-    throw std::invalid_argument("Recorder: the cell has " + std::to_string(truth_.num_walls()) +
+    throw std::invalid_argument("SeriesRecorder: the cell has " + std::to_string(truth_.num_walls()) +
                                 " walls, at most " + std::to_string(kMaxWalls) + " are recorded");
   for (int w = 0; w < truth_.num_walls(); ++w) rec_.walls.push_back(truth_.zones()[w].name);
   for (int g : truth_.judged()) rec_.geoms.push_back(truth_.GeomName(g));
@@ -33,7 +33,7 @@ Recorder::Recorder(const backend::SimBackend& twin, const RecorderLimits& limits
   rec_.samples.reserve(static_cast<std::size_t>(std::max(0L, expected_cycles)) + 2);
 }
 
-void Recorder::OnCycle(TimeNs now, const stack::StepResult& step,
+void SeriesRecorder::OnCycle(TimeNs now, const stack::StepResult& step,
                        const backend::SimBackend& twin) {
   const mjData* d = twin.data();
   CycleSample s;

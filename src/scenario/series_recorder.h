@@ -1,5 +1,5 @@
 #pragma once
-// Recorder: a loop observer that keeps one sample per control cycle for plots,
+// SeriesRecorder: a loop observer that keeps one sample per control cycle for plots,
 // reports and tests: the twin's ground truth (joint positions and velocities from
 // qpos/qvel; for each of the cell's vwall_* walls the signed distance of the robot
 // geom nearest to it, the whole body as SafetyGroundTruth judges it) beside what the
@@ -51,20 +51,20 @@ struct Recording {
   double wall_margin = 0.0;         // m, safety config
 };
 
-struct RecorderLimits {
+struct SeriesLimits {
   Vector6d lower = Vector6d::Zero();
   Vector6d upper = Vector6d::Zero();
   double joint_margin = 0.0;
   double wall_margin = 0.0;
 };
 
-class Recorder final : public LoopObserver {
+class SeriesRecorder final : public LoopObserver {
  public:
   // Resolves the joints, the walls and the robot geoms in the twin's model; reserves
   // room for `expected_cycles` samples. Throws std::invalid_argument if the model
   // lacks joint_1..joint_6 or has more than kMaxWalls walls, InputError if the
   // ground truth cannot judge its geoms.
-  Recorder(const backend::SimBackend& twin, const RecorderLimits& limits, long expected_cycles);
+  SeriesRecorder(const backend::SimBackend& twin, const SeriesLimits& limits, long expected_cycles);
   void OnCycle(TimeNs now, const stack::StepResult& step, const backend::SimBackend& twin) override;
   const Recording& recording() const { return rec_; }
 

@@ -1,86 +1,58 @@
 #include "stack/control_stack.h"
 
-#include <algorithm>
 #include <stdexcept>
 
 namespace handjog::stack {
 
 void ControlStack::Configure(const StackConfig& config) {
   if (!(config.period_s > 0.0)) throw std::invalid_argument("period_s must be positive");
-  if (!(config.stale_input_s > 0.0)) throw std::invalid_argument("stale_input_s must be positive");
-  if (!(config.softener_s >= 0.0)) throw std::invalid_argument("softener_s must not be negative");
+  watchdog_.Configure(config.watchdog);
   config_ = config;
-  gestures_.Configure(config.gestures);
-  teleop_.Configure(config.teleop, config.mode, config.joint);
-  safety_.Configure(config.robot, config.safety, config.period_s);
-  teach_.Configure(config.robot, config.safety, config.period_s, config.max_record_s);
+  gestures_.Configure(config_.gestures);
+  teleop_.Configure(config_.teleop, config_.mode, config_.joint);
+  safety_.Configure(config_.robot, config_.safety, config_.period_s);
+  teach_.Configure(config_.robot, config_.safety, config_.period_s, config_.max_record_s);
   result_ = StepResult{};
 }
 
 void ControlStack::Start(const RobotState& state, TimeNs now) noexcept {
   safety_.Reset(state);
-  last_fresh_ = now;
-  ever_fresh_ = false;
-  was_tracking_ = false;
-  tracked_before_ = false;
-  ramping_ = false;
-  link_lost_ = !state.valid;
-}
-
-double ControlStack::Softener(TimeNs now, bool tracking) noexcept {
-  // after a loss of tracking, ramp linearly from zero to full over softener_s
-  if (tracking && !was_tracking_ && tracked_before_) {
-    ramping_ = true;
-    ramp_start_ = now;
-  }
-  if (tracking) tracked_before_ = true;
-  was_tracking_ = tracking;
-  if (!ramping_) return 1.0;
-  const double t = NsToSeconds(now - ramp_start_);
-  if (config_.softener_s <= 0.0 || t >= config_.softener_s) {
-    ramping_ = false;
-    return 1.0;
-  }
-  return t / config_.softener_s;
+  watchdog_.Start(now, state.valid);
+  teach_.SetReference(safety_.reference(), result_.command.gripper);
 }
 
 const StepResult& ControlStack::Step(TimeNs now, const HandFrame* fresh_frame,
                                      const RobotState& state) noexcept {
   StepResult& r = result_;
   r.status = StepStatus{};
-  // the robot link came back: resynchronise the reference with where the robot is
-  if (state.valid && link_lost_) safety_.Reset(state);
-  link_lost_ = !state.valid;
   const Gestures& g = gestures_.Update(fresh_frame);
   r.gestures = g;
-  if (g.frame_fresh) {
-    last_fresh_ = now;
-    ever_fresh_ = true;
-  } else if (fresh_frame != nullptr) {
-    r.status.Raise(SafetyCode::kHaltInvalidInput);
-  }
-  const bool stale = now - last_fresh_ > SecondsToNs(config_.stale_input_s);
-  r.request = teleop_.Update(g, now);
-  r.softener = Softener(now, g.tracking && !stale);
+  if (!g.frame_fresh && fresh_frame != nullptr) r.status.Raise(SafetyCode::kHaltInvalidInput);
+  // supervision: stale input, the softener, the robot link
+  const safety::InputVerdict& w = watchdog_.Update(now, g.frame_fresh, g.tracking, state.valid);
+  // the robot link came back: resynchronise the reference with where the robot is
+  if (w.link_back) safety_.Reset(state);
+  // teleop counts stale input as tracking lost: the watchdog's one limit
+  r.request = teleop_.Update(g, now, w.stale);
+  r.softener = w.softener;
   MotionRequest request = r.request;
   // teaching mode: claps start/stop a recording; a playback supplies the request
   // (it runs without the hands, so neither stale input nor the softener holds it)
-  const bool playing =
-      teach_.BeforeFilter(teleop_.teach_request().action == teleop::TeachAction::kRecord, g.clap,
-                          link_lost_, safety_.reference(), &request);
+  const bool playing = teach_.BeforeFilter(teleop_.teach_request(), g.clap, w.link_lost,
+                                           safety_.reference(), &request);
   if (playing) r.softener = 1.0;
-  if (stale && !playing && request.kind != MotionKind::kHold) {
+  if (w.stale && !playing) {
     request.kind = MotionKind::kHold;
+    r.status.Raise(SafetyCode::kHaltStaleInput);
   }
-  if (stale && !playing) r.status.Raise(SafetyCode::kHaltStaleInput);
   // no robot state: hold and disengage, so motion resumes only after a fresh clap
-  if (link_lost_) {
+  if (w.link_lost) {
     teleop_.Disengage();
     request.kind = MotionKind::kHold;
     r.status.Raise(SafetyCode::kHaltLinkLost);
   }
   safety_.Filter(request, r.softener, now, &r.command, &r.status);
-  teach_.AfterFilter(r.command);
+  teach_.AfterFilter(r.command, safety_.reference());
   r.teach_status = teach_.status();
   r.engaged = teleop_.engaged();
   r.mode = teleop_.mode();
@@ -88,17 +60,8 @@ const StepResult& ControlStack::Step(TimeNs now, const HandFrame* fresh_frame,
   r.joint = teleop_.selected_joint();
   r.clutched = teleop_.clutched();
   r.notice = teleop_.notice();
-  r.teach = teleop_.teach_request();
+  r.menu = teleop_.menu();
   r.options = teleop_.config();
-  // the menu as the screen shows it
-  const teleop::Menu& menu = teleop_.menu();
-  r.menu.id = menu.current();
-  for (int f = 0; f < teleop::kMenuFingers; ++f) {
-    r.menu.items[f] = menu.item(f);
-    r.menu.active[f] = teleop::ItemActive(r.menu.items[f], r.options, r.joint);
-  }
-  r.menu.page = menu.page();
-  r.menu.page_count = menu.page_count();
   return r;
 }
 

@@ -1,20 +1,24 @@
 #pragma once
-// ControlStack: one control cycle = sanitizer -> gestures -> teleop -> safety.
-// The same stack runs in a scenario (simulated clock) and live (wall clock); only
-// the clock, the hand source and the robot backend differ. Configure may allocate
-// and throw; Step is noexcept and allocation-free.
-
-#include <array>
+// ControlStack: one control cycle = sanitizer -> gestures -> teleop -> safety, under
+// the input watchdog (stale input, softener, link loss), with the teaching mode's
+// cycle part (recording, playback). The same stack runs in a scenario (simulated
+// clock) and live (wall clock); only the clock, the hand source and the robot
+// backend differ. Configure may allocate and throw; Step is noexcept and
+// allocation-free. File I/O of the teaching mode happens between cycles
+// (teach/library_host.h drives teach()).
 
 #include "core/gestures.h"
 #include "core/hand_frame.h"
 #include "core/motion.h"
 #include "core/status.h"
+#include "core/teach_request.h"
 #include "gesture/gesture_recognizer.h"
 #include "kinematics/robot_model.h"
+#include "safety/input_watchdog.h"
 #include "safety/safety_config.h"
 #include "safety/safety_filter.h"
-#include "teach/teach_runtime.h"
+#include "teach/teach_cycle.h"
+#include "teleop/menu.h"
 #include "teleop/teleop.h"
 #include "teleop/teleop_config.h"
 
@@ -29,18 +33,10 @@ struct StackConfig {
   teleop::TeleopMode mode = teleop::TeleopMode::kLinear;
   int joint = 0;                    // 0..5, for the joint mode
   double period_s = 0.004;          // control period (250 Hz, the ABB cycle class)
-  double stale_input_s = 0.100;     // no fresh frame for this long -> hold
-  double softener_s = 2.0;          // ramp from 0 to full after tracking comes back
+  // stale input and the softener ramp: the one configured value of each (teleop's
+  // tracking takes the watchdog's stale verdict)
+  safety::InputWatchdogConfig watchdog;
   double max_record_s = 300.0;      // longest teaching-mode recording (buffer sized once)
-};
-
-// The menu as the screen shows it: where the user is and which finger triggers what.
-struct MenuView {
-  teleop::MenuId id = teleop::MenuId::kMain;
-  std::array<teleop::MenuItem, teleop::kMenuFingers> items{};  // by finger 0..7
-  std::array<bool, teleop::kMenuFingers> active{};             // item shows as "on"
-  int page = 0;                     // action list page, 0-based
-  int page_count = 1;
 };
 
 // Everything one cycle produced, for the backend, reports and overlays.
@@ -56,9 +52,11 @@ struct StepResult {
   int joint = 0;                    // selected joint 0..5 (joint mode)
   bool clutched = false;            // imitation clutch (right fist) held
   teleop::Notice notice = teleop::Notice::kNone;
-  teleop::TeachRequest teach;       // this cycle's request to the teach module
-  teach::TeachStatus teach_status;  // recording / playback (teach/teach_runtime.h)
-  MenuView menu;
+  // the teaching mode: the menu's request, recording, playback (teach/teach_cycle.h)
+  teach::TeachStatus teach_status;
+  // the menu's state this cycle; teleop::ViewOf (teleop/menu_view.h) projects it
+  // for a screen
+  teleop::Menu menu{teleop::MenuId::kMain};
   teleop::TeleopConfig options;     // the options in force (the menu changes them)
 };
 
@@ -76,35 +74,26 @@ class ControlStack {
   const StepResult& last() const { return result_; }
   const StackConfig& config() const { return config_; }
   const safety::SafetyFilter& safety() const { return safety_; }
+  const safety::InputWatchdog& watchdog() const { return watchdog_; }
   const teleop::Teleop& teleop() const { return teleop_; }
-  // Plugs the teach module's recorded actions into the menu (not owned; nullptr: none).
-  void SetActionCatalog(const teleop::ActionCatalog* catalog) noexcept {
+  // The teaching mode's cycle part, for the host between cycles (starting a
+  // playback, taking a recording). Not for use during a Step.
+  teach::TeachCycle& teach() { return teach_; }
+  const teach::TeachCycle& teach() const { return teach_; }
+  // Plugs the recorded actions into the menu (not owned; nullptr: none). Real-time
+  // safe; call between Steps.
+  void SetActionCatalog(const ActionCatalog* catalog) noexcept {
     teleop_.SetActionCatalog(catalog);
   }
-  // Teaching mode: plays `action` from the current reference through the safety
-  // filter (plans; not real-time, call between Steps). Throws InputError.
-  void StartPlayback(const teach::Action& action) {
-    teach_.StartPlayback(action, safety_.reference(), result_.command.gripper);
-  }
-  // The last recording's samples (metadata left to the caller). Not real-time.
-  teach::Action TakeRecording() const { return teach_.recorder().TakeAction(); }
 
  private:
-  double Softener(TimeNs now, bool tracking) noexcept;
-
   StackConfig config_;
   gesture::GestureRecognizer gestures_;
   teleop::Teleop teleop_;
   safety::SafetyFilter safety_;
-  teach::TeachRuntime teach_;
+  safety::InputWatchdog watchdog_;
+  teach::TeachCycle teach_;
   StepResult result_;
-  TimeNs last_fresh_ = 0;
-  bool ever_fresh_ = false;
-  bool was_tracking_ = false;
-  bool tracked_before_ = false;
-  bool ramping_ = false;
-  TimeNs ramp_start_ = 0;
-  bool link_lost_ = false;           // the last state was invalid (robot link down)
 };
 
 // Names for reports and overlays.

@@ -1,11 +1,11 @@
-#include "teach/recorder.h"
+#include "teach/motion_recorder.h"
 
 #include <cmath>
 #include <stdexcept>
 
 namespace handjog::teach {
 
-void Recorder::Configure(double period_s, double max_s) {
+void MotionRecorder::Configure(double period_s, double max_s) {
   if (!(period_s > 0.0) || !(max_s > 0.0))
     throw std::invalid_argument("recorder period and length must be positive");
   period_s_ = period_s;
@@ -14,12 +14,12 @@ void Recorder::Configure(double period_s, double max_s) {
   recording_ = false;
 }
 
-void Recorder::Start() noexcept {
+void MotionRecorder::Start() noexcept {
   size_ = 0;
   recording_ = !samples_.empty();
 }
 
-void Recorder::Append(const JointCommand& c) noexcept {
+void MotionRecorder::Append(const JointCommand& c) noexcept {
   if (!recording_) return;
   ActionSample& s = samples_[size_];
   s.t = static_cast<double>(size_) * period_s_;
@@ -29,7 +29,7 @@ void Recorder::Append(const JointCommand& c) noexcept {
   if (++size_ == samples_.size()) recording_ = false;
 }
 
-Action Recorder::TakeAction() const {
+Action MotionRecorder::TakeAction() const {
   Action a;
   a.period_s = period_s_;
   a.samples.assign(samples_.begin(), samples_.begin() + static_cast<long>(size_));

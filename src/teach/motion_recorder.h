@@ -1,7 +1,9 @@
 #pragma once
-// Recorder: captures a demonstration in the control cycle. The buffer is sized once
-// (Configure, allocates); Append is noexcept and allocation-free. When the buffer
-// is full the recording stops by itself (full() tells).
+// MotionRecorder: captures a demonstration in the control cycle, one sample per
+// cycle of the command the safety filter sent (reference position, velocity,
+// gripper). The buffer is sized once (Configure, allocates); Append is noexcept and
+// allocation-free. When the buffer is full the recording stops by itself (full()
+// tells).
 
 #include <vector>
 
@@ -10,7 +12,7 @@
 
 namespace handjog::teach {
 
-class Recorder {
+class MotionRecorder {
  public:
   // Room for max_s seconds at period_s. Not real-time.
   void Configure(double period_s, double max_s);

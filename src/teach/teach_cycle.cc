@@ -1,29 +1,39 @@
-#include "teach/teach_runtime.h"
+#include "teach/teach_cycle.h"
 
 namespace handjog::teach {
 
-void TeachRuntime::Configure(const kinematics::RobotModel& model,
-                             const safety::SafetyConfig& safety, double period_s,
-                             double max_record_s) {
+void TeachCycle::Configure(const kinematics::RobotModel& model,
+                           const safety::SafetyConfig& safety, double period_s,
+                           double max_record_s) {
   recorder_.Configure(period_s, max_record_s);
   player_.Configure(model, safety, period_s);
   status_ = TeachStatus{};
+  q_ref_.setZero();
+  gripper_ = 0.0;
 }
 
-void TeachRuntime::StartPlayback(const Action& action, const Vector6d& q_ref, double gripper) {
-  player_.Start(action, q_ref, gripper);
+void TeachCycle::SetReference(const Vector6d& q_ref, double gripper) noexcept {
+  q_ref_ = q_ref;
+  gripper_ = gripper;
+}
+
+void TeachCycle::StartPlayback(const Action& action) { StartPlayback(action, q_ref_, gripper_); }
+
+void TeachCycle::StartPlayback(const Action& action, const Vector6d& q_from, double gripper) {
+  player_.Start(action, q_from, gripper);
   status_.playing = true;
 }
 
-bool TeachRuntime::BeforeFilter(bool record_asked, bool clap, bool link_lost,
-                                const Vector6d& q_ref, MotionRequest* request) noexcept {
+bool TeachCycle::BeforeFilter(const TeachRequest& ask, bool clap, bool link_lost,
+                              const Vector6d& q_ref, MotionRequest* request) noexcept {
   TeachStatus& s = status_;
+  s.request = ask;
   s.recorded = false;
   s.play_done = false;
   s.play_stopped = false;
   s.play_sample = -1;
   // Record arms; the next clap starts, the following one ends
-  if (record_asked && !recorder_.recording()) s.armed = true;
+  if (ask.action == TeachAction::kRecord && !recorder_.recording()) s.armed = true;
   if (clap) {
     if (recorder_.recording()) {
       recorder_.Stop();
@@ -56,7 +66,7 @@ bool TeachRuntime::BeforeFilter(bool record_asked, bool clap, bool link_lost,
   return played;
 }
 
-void TeachRuntime::AfterFilter(const JointCommand& command) noexcept {
+void TeachCycle::AfterFilter(const JointCommand& command, const Vector6d& q_ref_next) noexcept {
   TeachStatus& s = status_;
   if (recorder_.recording()) {
     recorder_.Append(command);
@@ -64,6 +74,7 @@ void TeachRuntime::AfterFilter(const JointCommand& command) noexcept {
   }
   s.recording = recorder_.recording();
   s.record_samples = static_cast<long>(recorder_.size());
+  SetReference(q_ref_next, command.gripper);
 }
 
 }  // namespace handjog::teach

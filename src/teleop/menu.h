@@ -29,7 +29,15 @@
 #include <cstdint>
 #include <string_view>
 
+#include "core/teach_request.h"
+
 namespace handjog::teleop {
+
+// the teach module's hook (core/teach_request.h): what the user asked the action
+// library to do, and the recorded actions the action list pages through
+using handjog::ActionCatalog;
+using handjog::TeachAction;
+using handjog::TeachRequest;
 
 inline constexpr int kMenuFingers = 8;
 inline constexpr int kActionsPerPage = 4;
@@ -68,39 +76,10 @@ enum class ItemAction : std::uint8_t {
   kBuildRest,
 };
 
-// The hook the teach module plugs into: what the user asked the action library to do.
-enum class TeachAction : std::uint8_t {
-  kNone = 0,
-  kRecord,      // start/arm a recording (the teach module decides what claps mean)
-  kPlay,        // play action `index`
-  kRename,      // rename action `index`
-  kDelete,      // delete action `index`
-  kBuildStart,  // begin composing a new action
-  kBuildAdd,    // append action `index` to the one being built
-  kBuildRest,   // append a rest
-  kBuildDone,   // finish the built action
-};
-
-// One cycle's teach request (kNone when nothing was asked).
-struct TeachRequest {
-  TeachAction action = TeachAction::kNone;
-  int index = -1;   // the chosen action's index in the catalog, or -1
-};
-
 struct MenuItem {
   const char* label = "";   // static text; "" for an empty slot
   ItemAction action = ItemAction::kNone;
   std::int8_t arg = 0;
-};
-
-// The recorded actions, as the teach module sees them. The menu reads it to page the
-// action list; both calls must be real-time safe and stay valid while plugged in.
-class ActionCatalog {
- public:
-  virtual ~ActionCatalog() = default;
-  virtual int size() const noexcept = 0;
-  // name of action 0 <= index < size(); a stable C string
-  virtual const char* name(int index) const noexcept = 0;
 };
 
 // What one tap did, for Teleop to apply.

@@ -90,13 +90,11 @@ void Teleop::Configure(const TeleopConfig& config, TeleopMode mode, int joint) {
   }
   config_ = config;
   loss_limit_ns_ = SecondsToNs(config.disengage_after_loss_s);
-  stale_ns_ = SecondsToNs(config.stale_frame_timeout_s);
   mode_ = mode;
   menu_.Reset(MenuOfMode(mode));
   joint_ = joint;
   Disengage();
   has_fresh_ = false;
-  last_fresh_ = 0;
   has_last_now_ = false;
   notice_ = Notice::kNone;
   teach_ = TeachRequest{};
@@ -157,7 +155,7 @@ void Teleop::ApplyTap(int finger) noexcept {
   }
 }
 
-MotionRequest Teleop::Update(const Gestures& g, TimeNs now) noexcept {
+MotionRequest Teleop::Update(const Gestures& g, TimeNs now, bool input_stale) noexcept {
   teach_ = TeachRequest{};
   const double dt_s = has_last_now_ ? NsToSeconds(now - last_now_) : 0.0;
   has_last_now_ = true;
@@ -166,12 +164,10 @@ MotionRequest Teleop::Update(const Gestures& g, TimeNs now) noexcept {
   // taps drive the menu
   if (g.tap >= 0) ApplyTap(g.tap);
 
-  // hands are tracked only with both hands in a recent frame
-  if (g.frame_fresh) {
-    has_fresh_ = true;
-    last_fresh_ = now;
-  }
-  const bool tracking = g.tracking && has_fresh_ && now - last_fresh_ <= stale_ns_;
+  // hands are tracked only with both hands in a recent frame: a silent sensor (the
+  // watchdog's stale input) is a loss even though the last frame had both hands
+  if (g.frame_fresh) has_fresh_ = true;
+  const bool tracking = g.tracking && has_fresh_ && !input_stale;
 
   // a clap toggles engagement in a motion mode; engaging captures the origin
   if (g.clap) {
@@ -228,25 +224,15 @@ MotionRequest Teleop::Update(const Gestures& g, TimeNs now) noexcept {
   }
 }
 
-std::int32_t Teleop::LegacyCode() const noexcept {
-  switch (mode_) {
-    case TeleopMode::kJoint: return joint_ + 1;
-    case TeleopMode::kImitation: return -1;
-    default: return 0;
-  }
-}
-
 MotionRequest Teleop::Hold() const noexcept {
   MotionRequest r;
   r.kind = MotionKind::kHold;
-  r.legacy_jogbyjoint = LegacyCode();
   return r;
 }
 
 MotionRequest Teleop::Stop() const noexcept {
   MotionRequest r;
   r.kind = MotionKind::kTwist;
-  r.legacy_jogbyjoint = LegacyCode();
   return r;
 }
 
@@ -256,7 +242,6 @@ MotionRequest Teleop::Gripper(const Gestures& g) noexcept {
   const double pitch = WrapAngle(g.hand_rotation[1].x() - origin_right_pitch_);
   if (pitch > config_.gripper_tilt_threshold_rad) r.gripper = GripperCommand::kGrab;
   if (pitch < -config_.gripper_tilt_threshold_rad) r.gripper = GripperCommand::kRelease;
-  r.legacy_data[6] = static_cast<double>(static_cast<int>(r.gripper));
   return r;
 }
 
@@ -320,8 +305,6 @@ MotionRequest Teleop::Linear(const Gestures& g) noexcept {
     strength[i] = std::abs(offset[i]) / std::max(half_band, 1e-9);
   }
   ApplyTwistOptions(g, strength, &r.twist);
-  for (int i = 0; i < 6; ++i) r.legacy_data[i] = r.twist[i];
-  r.legacy_jogbyjoint = 0;
   return r;
 }
 
@@ -336,8 +319,6 @@ MotionRequest Teleop::Joint(const Gestures& g) noexcept {
   MotionRequest r;
   r.kind = MotionKind::kJointVelocity;
   r.joint_velocity[joint_] = qd;
-  r.legacy_data[joint_] = qd;
-  r.legacy_jogbyjoint = joint_ + 1;
   return r;
 }
 
@@ -384,7 +365,6 @@ MotionRequest Teleop::Imitation(const Gestures& g, double dt_s) noexcept {
     strength[i] = std::abs(r.twist[i]) / std::max(base, 1e-9);
   }
   ApplyTwistOptions(g, strength, &r.twist);
-  for (int i = 0; i < 6; ++i) r.legacy_data[i] = r.twist[i];
   return r;
 }
 

@@ -48,8 +48,10 @@ bool ItemActive(const MenuItem& item, const TeleopConfig& config, int selected_j
 // sphere and captures the origin (sphere centre and rotation, right hand pitch).
 // While not engaged, or engaged but not tracking, the request is kHold. Tracking lost
 // for longer than disengage_after_loss_s disengages (Notice::kDisengagedByLoss).
-// "Tracking" is Gestures::tracking and a fresh frame within stale_frame_timeout_s. One
-// hand missing means no tracking: nothing is guessed from one hand.
+// "Tracking" is Gestures::tracking, once a fresh frame came, while the input is not
+// stale (the input watchdog's verdict, safety/input_watchdog.h: a silent sensor must
+// not keep the robot moving). One hand missing means no tracking: nothing is guessed
+// from one hand.
 //
 // Axis mapping sensor -> robot base frame (control guide): robot X <- sensor Z,
 // robot Y <- sensor X, robot Z <- sensor Y; robot rotX <- sphere roll (about sensor
@@ -57,14 +59,12 @@ bool ItemActive(const MenuItem& item, const TeleopConfig& config, int selected_j
 //
 // kLinear: each robot-frame component of the sphere's displacement (m) or rotation
 // (rad, wrapped) from the origin strictly beyond its dead band half-width commands
-// sign * base speed * option factor * modulation on that axis, else 0. kTwist,
-// legacy_data[0..5] = twist, legacy_jogbyjoint = 0. The strength of an axis (for the
-// lock and plane options) is |offset| / half-band.
+// sign * base speed * option factor * modulation on that axis, else 0. kTwist. The
+// strength of an axis (for the lock and plane options) is |offset| / half-band.
 //
 // kJoint: sphere pitch relative to the origin strictly beyond +-joint_tilt_threshold_rad
 // jogs the selected joint at +-base joint speed * joint factor * modulation; positive
-// pitch (fingers up) gives positive joint velocity. kJointVelocity, legacy_data[j],
-// legacy_jogbyjoint = j + 1.
+// pitch (fingers up) gives positive joint velocity. kJointVelocity, joint_velocity[j].
 //
 // kImitation: in a cycle with a fresh frame the change of the mapped sphere pose since
 // the last frame used, divided by dt (the time since the last cycle), is the raw
@@ -77,7 +77,7 @@ bool ItemActive(const MenuItem& item, const TeleopConfig& config, int selected_j
 // cutoff dt)), whose unit DC gain keeps that sum. The right fist
 // is the clutch: zero twist while closed, and on opening the pose is re-referenced
 // (the first frame after gives zero raw velocity) and the filter restarts from zero.
-// kTwist, legacy_jogbyjoint = -1. Strength of a component: |v| / base speed.
+// kTwist. Strength of a component: |v| / base speed.
 //
 // Options on a twist (linear, imitation), in this order: neglected dimensions are 0;
 // plane control (option on, thumb gestures on, left thumb shifted) zeroes the
@@ -88,11 +88,11 @@ bool ItemActive(const MenuItem& item, const TeleopConfig& config, int selected_j
 // Gripper (linear, imitation): while engaged and tracking with the left fist closed,
 // motion stops (kTwist with zero twist, so the safety layer brakes smoothly) and the
 // right hand's pitch relative to its pitch at the origin beyond
-// +gripper_tilt_threshold_rad grabs, beyond - releases (legacy_data[6] +1 / -1). In
+// +gripper_tilt_threshold_rad grabs, beyond - releases (MotionRequest::gripper). In
 // kJoint the left fist only stops (kHold, Notice::kNoGripperInJointMode).
 //
 // Modulation = sphere size / modulation_reference_m when sphere_modulation, else 1.
-// A kHold request carries zero data and the mode's legacy_jogbyjoint (0, j + 1, -1).
+// A kHold request carries zero data.
 class Teleop {
  public:
   // Default config, kLinear, joint 0, disengaged.
@@ -108,8 +108,9 @@ class Teleop {
   void SetActionCatalog(const ActionCatalog* catalog) noexcept { menu_.SetCatalog(catalog); }
 
   // One control cycle at time `now` (ns, the stack's clock, non-decreasing).
-  // noexcept, allocation-free: real-time safe.
-  MotionRequest Update(const Gestures& g, TimeNs now) noexcept;
+  // `input_stale`: the input watchdog found no fresh frame for too long this cycle;
+  // it counts as tracking lost. noexcept, allocation-free: real-time safe.
+  MotionRequest Update(const Gestures& g, TimeNs now, bool input_stale) noexcept;
 
   // Drops engagement (a new clap is needed). Real-time safe.
   void Disengage() noexcept;
@@ -145,12 +146,10 @@ class Teleop {
   MotionRequest Imitation(const Gestures& g, double dt_s) noexcept;
   void ApplyTwistOptions(const Gestures& g, const Vector6d& strength,
                          Vector6d* twist) const noexcept;
-  std::int32_t LegacyCode() const noexcept;
   double Modulation(const Gestures& g) const noexcept;
 
   TeleopConfig config_{};
   TimeNs loss_limit_ns_ = SecondsToNs(TeleopConfig{}.disengage_after_loss_s);
-  TimeNs stale_ns_ = SecondsToNs(TeleopConfig{}.stale_frame_timeout_s);
   TeleopMode mode_ = TeleopMode::kLinear;
   Menu menu_{MenuId::kLinear};
   int joint_ = 0;
@@ -159,7 +158,6 @@ class Teleop {
   Vector3d origin_rotation_ = Vector3d::Zero();
   double origin_right_pitch_ = 0.0;
   bool has_fresh_ = false;
-  TimeNs last_fresh_ = 0;
   bool has_last_now_ = false;
   TimeNs last_now_ = 0;
   bool losing_ = false;

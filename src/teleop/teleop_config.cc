@@ -50,7 +50,6 @@ void ValidateTeleopConfig(const TeleopConfig& c) {
   RequireNonNegative(c.gripper_tilt_threshold_rad, "gripper_tilt_threshold_rad");
   RequirePositive(c.modulation_reference_m, "modulation_reference_m");
   RequireNonNegative(c.disengage_after_loss_s, "disengage_after_loss_s");
-  RequirePositive(c.stale_frame_timeout_s, "stale_frame_timeout_s");
 }
 
 double CartesianSpeedFactor(const TeleopConfig& config) noexcept {

@@ -36,9 +36,6 @@ struct TeleopConfig {
   double modulation_reference_m = 0.150;
   // tracking lost for longer than this disengages: a new clap is needed (s)
   double disengage_after_loss_s = 2.5;
-  // no fresh frame for longer than this counts as tracking lost, even if the last
-  // frame had both hands: a silent sensor must not keep the robot moving (s)
-  double stale_frame_timeout_s = 0.25;
   // dimension neglect, indexed by Dimension; false = permanently 0
   std::array<bool, 6> dimension_enabled{true, true, true, true, true, true};
   // specular imitation: scaling option and its factors (Precise, Normal, Big), and the
@@ -58,7 +55,7 @@ struct TeleopConfig {
 };
 
 // Throws std::invalid_argument naming the field: every number must be finite and
-// non-negative; modulation_reference_m and stale_frame_timeout_s must be positive;
+// non-negative; modulation_reference_m must be positive;
 // speed and scaling must be one of the three options; imitation_cutoff_hz positive.
 void ValidateTeleopConfig(const TeleopConfig& config);
 

@@ -2,7 +2,7 @@
 // plot is read: the reference keeps commanding joint 4 while its ground-truth
 // position flattens at the limit, and reference and response never disagree in sign.
 
-#include "scenario/recorder.h"
+#include "scenario/series_recorder.h"
 
 #include <gtest/gtest.h>
 
@@ -33,7 +33,7 @@ const ScenarioResult& JointLimitRun() {
   return result;
 }
 
-TEST(RecorderTest, OneSamplePerControlCycleWithGroundTruth) {
+TEST(SeriesRecorderTest, OneSamplePerControlCycleWithGroundTruth) {
   const ScenarioResult& r = JointLimitRun();
   const Recording& rec = r.recording;
   ASSERT_EQ(static_cast<long>(rec.samples.size()), r.report["control_cycles"].get<long>());
@@ -60,7 +60,7 @@ TEST(RecorderTest, OneSamplePerControlCycleWithGroundTruth) {
   EXPECT_EQ(JointThatMovedMost(rec), kJ4);
 }
 
-TEST(RecorderTest, JointLimitResponseFlattensWhileTheReferenceStillCommands) {
+TEST(SeriesRecorderTest, JointLimitResponseFlattensWhileTheReferenceStillCommands) {
   const Recording& rec = JointLimitRun().recording;
   // the last stretch in which teleop asks joint 4 to move positive
   int last = -1;
@@ -85,7 +85,7 @@ TEST(RecorderTest, JointLimitResponseFlattensWhileTheReferenceStillCommands) {
   EXPECT_GE(hi, rec.upper[kJ4] - rec.joint_margin);
 }
 
-TEST(RecorderTest, NoSignMismatchBetweenReferenceSpeedAndPosition) {
+TEST(SeriesRecorderTest, NoSignMismatchBetweenReferenceSpeedAndPosition) {
   const Recording& rec = JointLimitRun().recording;
   // while the command after safety moves joint 4 positive (> 0.05 rad/s) for 40 ms
   // in a row, its ground-truth position rises over those 40 ms
@@ -134,7 +134,7 @@ TEST(ScenarioPlotsTest, ResponsePlotShowsTheLimitAndTheReference) {
   EXPECT_NE(ResponsePanels(rec, {0, 1})[2].title.find("joint 2"), std::string::npos);
 }
 
-TEST(RecorderTest, SeriesCsvHasAWholeBodyColumnPairPerWall) {
+TEST(SeriesRecorderTest, SeriesCsvHasAWholeBodyColumnPairPerWall) {
   const Recording& rec = JointLimitRun().recording;
   const std::string path = (std::filesystem::temp_directory_path() / "handjog_series_test.csv").string();
   WriteRecordingCsv(rec, path);

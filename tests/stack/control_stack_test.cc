@@ -1,4 +1,5 @@
-// ControlStack: one cycle end to end (gestures -> teleop -> safety), and the
+// ControlStack: one cycle end to end (gestures -> teleop -> safety) under the input
+// watchdog, against the ideal robot (tests/common/ideal_backend.h), and the
 // real-time promise: after Configure, Step performs zero heap allocations.
 
 #include "stack/control_stack.h"
@@ -13,8 +14,13 @@
 
 #include "core/allocation_counter.h"  // replaces operator new: this binary only
 #include "hand/trace.h"
+#include "hand/trace_source.h"
 #include "kinematics/kinematics.h"
 #include "safety/safety_config.h"
+#include "teach/action.h"
+#include "teach/trajectory.h"
+#include "teleop/menu_view.h"
+#include "tests/common/ideal_backend.h"
 
 namespace handjog::stack {
 namespace {
@@ -49,23 +55,13 @@ hand::Trace WallStopTrace() {
   return hand::LoadTraceString(text, "wall_stop (noiseless)");
 }
 
-// drives the stack with the trace's frames at 250 Hz, the state following the
-// command exactly (an ideal robot), and calls f(now, result) each cycle
+// drives the stack with the trace's frames at 250 Hz against the ideal robot and
+// calls f(now, result) each cycle
 template <class F>
 void Drive(ControlStack& stack, const hand::Trace& trace, F f) {
-  RobotState state = StartState();
-  stack.Start(state, 0);
-  std::size_t next = 0;
-  const TimeNs period = SecondsToNs(0.004);
-  for (TimeNs now = 0; now <= SecondsToNs(trace.duration_s); now += period) {
-    const HandFrame* fresh = nullptr;
-    while (next < trace.frames.size() && trace.frames[next].timestamp <= now) fresh = &trace.frames[next++];
-    const StepResult& r = stack.Step(now, fresh, state);
-    state.position = r.command.position + r.command.velocity * 0.004;
-    state.velocity = r.command.velocity;
-    state.stamp = now;
-    f(now, r);
-  }
+  hand::TraceSource source(trace);
+  testing::IdealBackend robot(StartState().position, 0.004);
+  testing::DriveIdeal(stack, source, robot, SecondsToNs(trace.duration_s), SecondsToNs(0.004), f);
 }
 
 TEST(ControlStack, ClapEngagesAndHandsBelowOriginJogDown) {
@@ -98,11 +94,147 @@ TEST(ControlStack, StaleInputHolds) {
   const hand::Trace trace = WallStopTrace();
   RobotState state = StartState();
   stack.Start(state, 0);
-  // one fresh frame, then nothing: after 100 ms the stack must hold with a status
+  // one fresh frame, then nothing: 100 ms later it is not stale yet, one cycle
+  // after that the stack holds with a status
   stack.Step(0, &trace.frames[0], state);
+  EXPECT_FALSE(stack.Step(SecondsToNs(0.100), nullptr, state).status.Has(SafetyCode::kHaltStaleInput));
   const StepResult& r = stack.Step(SecondsToNs(0.104), nullptr, state);
   EXPECT_TRUE(r.status.Has(SafetyCode::kHaltStaleInput));
   EXPECT_EQ(r.command.velocity, Vector6d::Zero());
+}
+
+TEST(ControlStack, TheStaleLimitIsTheWatchdogsOneValue) {
+  StackConfig c = MakeConfig();
+  c.watchdog.stale_input_s = 0.2;
+  ControlStack stack;
+  stack.Configure(c);
+  EXPECT_EQ(stack.watchdog().config().stale_input_s, 0.2);
+  const hand::Trace trace = WallStopTrace();
+  RobotState state = StartState();
+  stack.Start(state, 0);
+  stack.Step(0, &trace.frames[0], state);
+  EXPECT_FALSE(stack.Step(SecondsToNs(0.2), nullptr, state).status.Has(SafetyCode::kHaltStaleInput));
+  EXPECT_TRUE(stack.Step(SecondsToNs(0.204), nullptr, state).status.Has(SafetyCode::kHaltStaleInput));
+}
+
+TEST(ControlStack, ABadWatchdogConfigNamesTheField) {
+  StackConfig c = MakeConfig();
+  c.watchdog.stale_input_s = 0.0;
+  ControlStack stack;
+  try {
+    stack.Configure(c);
+    FAIL() << "configured with stale_input_s = 0";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "stale_input_s must be positive and finite");
+  }
+  c = MakeConfig();
+  c.watchdog.softener_s = -1.0;
+  try {
+    stack.Configure(c);
+    FAIL() << "configured with softener_s = -1";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "softener_s must be non-negative and finite");
+  }
+}
+
+TEST(ControlStack, LinkLossHoldsDisengagesAndResynchronisesOnReturn) {
+  ControlStack stack;
+  stack.Configure(MakeConfig());
+  const hand::Trace trace = WallStopTrace();
+  hand::TraceSource source(trace);
+  testing::IdealBackend robot(StartState().position, 0.004);
+  HandFrame frame;
+  stack.Start(robot.ReadState(), 0);
+  TimeNs now = 0;
+  auto cycle = [&]() -> const StepResult& {
+    const bool fresh = source.Poll(now, &frame);
+    const StepResult& r = stack.Step(now, fresh ? &frame : nullptr, robot.ReadState());
+    robot.WriteCommand(r.command);
+    now += SecondsToNs(0.004);
+    return r;
+  };
+  // engaged by 2.5 s (the clap at 1 s)
+  while (now < SecondsToNs(2.5)) cycle();
+  ASSERT_TRUE(stack.last().engaged);
+  // the link drops: hold and disengage at once
+  robot.set_valid(false);
+  const StepResult& lost = cycle();
+  EXPECT_TRUE(lost.status.Has(SafetyCode::kHaltLinkLost));
+  EXPECT_FALSE(lost.engaged);
+  // the robot "moved" while the link was down: the first state after it is the
+  // reference the next command starts from
+  Vector6d moved = robot.state().position;
+  moved[0] += 0.05;
+  robot = testing::IdealBackend(moved, 0.004);
+  const StepResult& back = cycle();
+  EXPECT_FALSE(back.status.Has(SafetyCode::kHaltLinkLost));
+  EXPECT_EQ(back.command.position, moved);
+  EXPECT_FALSE(back.engaged);   // motion resumes only after a fresh clap
+}
+
+TEST(ControlStack, APlaybackRunsWithoutTheHands) {
+  ControlStack stack;
+  StackConfig c = MakeConfig();
+  c.mode = teleop::TeleopMode::kIdle;
+  stack.Configure(c);
+  // a smooth action within the planning limits: joint 1 from 0 to 0.2 rad
+  Vector6d q1 = StartState().position;
+  q1[0] = 0.2;
+  teach::Action a;
+  a.name = "turn";
+  a.period_s = 0.004;
+  a.samples = teach::JointBlend(c.robot, StartState().position, q1, 0.0,
+                                teach::PlanningLimits(c.robot, c.safety), 0.004);
+  // the robot starts elsewhere, so the playback approaches first
+  Vector6d q0 = StartState().position;
+  q0[1] = 0.1;
+  testing::IdealBackend robot(q0, 0.004);
+  stack.Start(robot.ReadState(), 0);
+  stack.teach().StartPlayback(a);
+  const std::size_t approach = stack.teach().player().approach_samples();
+  ASSERT_GT(approach, 10u);
+  // no hand frame ever: the playback still commands every sample, unsoftened, and
+  // once it ends the stack holds on stale input where the action ended
+  long played = 0;
+  bool ended = false;
+  for (TimeNs now = 0; !ended; now += SecondsToNs(0.004)) {
+    ASSERT_LT(now, SecondsToNs(10.0));
+    const StepResult& r = stack.Step(now, nullptr, robot.ReadState());
+    robot.WriteCommand(r.command);
+    if (r.teach_status.playing) {
+      ++played;
+      EXPECT_FALSE(r.status.Has(SafetyCode::kHaltStaleInput)) << NsToSeconds(now);
+      EXPECT_EQ(r.softener, 1.0);
+      if (played == 1) {
+        EXPECT_LT((r.command.position - q0).norm(), 1e-12);
+      }
+    } else {
+      ended = true;
+      EXPECT_TRUE(r.teach_status.play_done);
+      EXPECT_FALSE(r.teach_status.play_stopped);
+      EXPECT_TRUE(r.status.Has(SafetyCode::kHaltStaleInput));
+      EXPECT_LT((r.command.position - q1).norm(), 1e-12);
+    }
+  }
+  // the approach and every sample but the last (where it ends) commanded once
+  EXPECT_EQ(played, static_cast<long>(approach + a.samples.size() - 1));
+}
+
+TEST(ControlStack, TheMenuStateProjectsToTheScreensView) {
+  ControlStack stack;
+  StackConfig c = MakeConfig();
+  c.mode = teleop::TeleopMode::kIdle;
+  stack.Configure(c);
+  const RobotState state = StartState();
+  stack.Start(state, 0);
+  const StepResult& r = stack.Step(0, nullptr, state);
+  const teleop::MenuView v = teleop::ViewOf(r.menu, r.options, r.joint);
+  EXPECT_EQ(v.id, teleop::MenuId::kMain);
+  EXPECT_STREQ(v.items[0].label, "Teaching");
+  EXPECT_STREQ(v.items[4].label, "Specular imitation");
+  EXPECT_EQ(v.page, 0);
+  EXPECT_EQ(v.page_count, 1);
+  for (bool on : v.active) EXPECT_FALSE(on);
 }
 
 TEST(ControlStack, StepAllocatesNothingAfterConfigure) {

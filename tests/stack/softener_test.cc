@@ -1,14 +1,17 @@
-// ControlStack's softener (control guide, "Hands surveillance"): after a loss of
-// tracking the factor on every command ramps linearly from 0 to 1 over softener_s, and
-// only after a loss: the first sight of the hands is not softened.
+// ControlStack's softener (control guide, "Hands surveillance", the input watchdog's
+// ramp): after a loss of tracking the factor on every command ramps linearly from 0
+// to 1 over watchdog.softener_s, and only after a loss: the first sight of the hands
+// is not softened.
 
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "hand/trace.h"
-#include "stack/control_stack.h"
+#include "hand/trace_source.h"
 #include "safety/safety_config.h"
+#include "stack/control_stack.h"
+#include "tests/common/ideal_backend.h"
 
 namespace handjog::stack {
 namespace {
@@ -35,7 +38,7 @@ struct Cycle {
   MotionKind kind;
 };
 
-// runs the stack at 250 Hz over the trace, the robot following the command exactly
+// runs the stack at 250 Hz over the trace against the ideal robot
 std::vector<Cycle> DriveLoss() {
   StackConfig c;
   c.robot = kinematics::RobotModel::FromUrdfFile(kRoot + "/models/irb140.urdf");
@@ -43,22 +46,15 @@ std::vector<Cycle> DriveLoss() {
   ControlStack stack;
   stack.Configure(c);
   const hand::Trace trace = hand::LoadTraceString(kLossTrace, "loss trace");
-  RobotState state;
-  state.position << 0, 0, 0, 0, M_PI / 2, 0;
-  state.valid = true;
-  stack.Start(state, 0);
+  hand::TraceSource source(trace);
+  Vector6d q;
+  q << 0, 0, 0, 0, M_PI / 2, 0;
+  testing::IdealBackend robot(q, 0.004);
   std::vector<Cycle> out;
-  std::size_t next = 0;
-  for (TimeNs now = 0; now <= SecondsToNs(trace.duration_s); now += 4'000'000) {
-    const HandFrame* fresh = nullptr;
-    while (next < trace.frames.size() && trace.frames[next].timestamp <= now)
-      fresh = &trace.frames[next++];
-    const StepResult& r = stack.Step(now, fresh, state);
-    state.position = r.command.position + r.command.velocity * 0.004;
-    state.velocity = r.command.velocity;
-    state.stamp = now;
-    out.push_back({now, r.softener, r.request.kind});
-  }
+  testing::DriveIdeal(stack, source, robot, SecondsToNs(trace.duration_s), 4'000'000,
+                      [&out](TimeNs now, const StepResult& r) {
+                        out.push_back({now, r.softener, r.request.kind});
+                      });
   return out;
 }
 

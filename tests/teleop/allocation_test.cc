@@ -41,7 +41,7 @@ TEST(TeleopAllocationTest, UpdateAllocatesNothingInEitherMode) {
       g.sphere.size = 0.2;
       g.sphere.center = Vector3d(0.0, 0.2, 0.0005 * (i % 400));
       g.sphere.rotation = Vector3d(0.002 * (i % 400), 0.0, 0.0);
-      const MotionRequest r = t.Update(g, now);
+      const MotionRequest r = t.Update(g, now, i > 1500 && i < 1520);
       moving += r.kind != MotionKind::kHold ? 1 : 0;
     }
     EXPECT_EQ(AllocationCount() - before, 0);

@@ -43,7 +43,7 @@ class ModesTest : public ::testing::Test {
       frame_time_ += kFrameNs;
       g.frame_timestamp = frame_time_;
     }
-    return teleop_.Update(g, now_);
+    return teleop_.Update(g, now_, false);
   }
   void Engage(const Vector3d& center = kOrigin) {
     Gestures g = Hands(center);
@@ -111,13 +111,11 @@ TEST_F(ModesTest, JointTapSelectsTheJointAndTiltJogsIt) {
   Engage();
   MotionRequest r = Step(Hands(kOrigin, Vector3d(0.6, 0.0, 0.0)));
   EXPECT_EQ(r.joint_velocity[3], 0.2);
-  EXPECT_EQ(r.legacy_jogbyjoint, 4);
   // selecting another joint while engaged moves that one
   Step(Tap(5));
   r = Step(Hands(kOrigin, Vector3d(-0.6, 0.0, 0.0)));
   EXPECT_EQ(r.joint_velocity[5], -0.2);
   EXPECT_EQ(r.joint_velocity[3], 0.0);
-  EXPECT_EQ(r.legacy_jogbyjoint, 6);
   EXPECT_TRUE(teleop_.engaged());
 }
 
@@ -204,12 +202,10 @@ TEST_F(ModesTest, ImitationVelocityIsTheFilteredPoseChange) {
   // the first frame after engaging is the reference: nothing moves
   MotionRequest r = Step(Hands(kOrigin));
   EXPECT_EQ(r.kind, MotionKind::kTwist);
-  EXPECT_EQ(r.legacy_jogbyjoint, -1);
   EXPECT_EQ(r.twist, Vector6d::Zero());
   // 1 mm toward the user in one 4 ms cycle: raw 0.25 m/s along robot X, filtered once
   r = Step(Hands(kOrigin + Vector3d(0.0, 0.0, 0.001)));
   EXPECT_DOUBLE_EQ(r.twist[0], a * 0.25);
-  EXPECT_EQ(r.legacy_data[0], r.twist[0]);
   // a cycle without a fresh frame adds no motion: raw 0, the filter decays
   Gestures quiet = Hands(kOrigin + Vector3d(0.0, 0.0, 0.001));
   quiet.frame_fresh = false;
@@ -249,7 +245,7 @@ TEST_F(ModesTest, ImitationDisplacementSumsToTheHandsDisplacement) {
   // 5 ms frame since the last cycle, if any, arrives with it
   Gestures g = Hands(pose(0));
   g.clap = true;
-  teleop_.Update(g, now);
+  teleop_.Update(g, now, false);
   ASSERT_TRUE(teleop_.engaged());
   int last_frame = 0;
   double sum_x = 0.0, sum_other = 0.0;
@@ -259,7 +255,7 @@ TEST_F(ModesTest, ImitationDisplacementSumsToTheHandsDisplacement) {
     Gestures h = Hands(pose(std::min(frame, 80)));
     h.frame_fresh = frame != last_frame;
     last_frame = frame;
-    const MotionRequest r = teleop_.Update(h, now);
+    const MotionRequest r = teleop_.Update(h, now, false);
     sum_x += r.twist[0] * 0.004;
     sum_other += std::abs(r.twist[1]) + std::abs(r.twist[2]);
   }
@@ -332,11 +328,9 @@ TEST_F(ModesTest, GripperGrabsAndReleasesWithTheRightTilt) {
   EXPECT_EQ(r.kind, MotionKind::kTwist);
   EXPECT_EQ(r.twist, Vector6d::Zero());
   EXPECT_EQ(r.gripper, GripperCommand::kGrab);
-  EXPECT_EQ(r.legacy_data[6], 1.0);
   g.hand_rotation[1] = Vector3d(-0.6, 0.0, 0.0);
   r = Step(g);
   EXPECT_EQ(r.gripper, GripperCommand::kRelease);
-  EXPECT_EQ(r.legacy_data[6], -1.0);
   g.hand_rotation[1] = Vector3d(0.4, 0.0, 0.0);
   EXPECT_EQ(Step(g).gripper, GripperCommand::kNone);
   // the tilt is relative to the right hand's pitch at the origin
@@ -360,13 +354,11 @@ TEST_F(ModesTest, GripperWorksInImitationButNotInJointMode) {
   g.hand_rotation[1] = Vector3d(0.6, 0.0, 0.0);
   MotionRequest r = Step(g);
   EXPECT_EQ(r.gripper, GripperCommand::kGrab);
-  EXPECT_EQ(r.legacy_jogbyjoint, -1);
   Configure(TeleopMode::kJoint, 2);
   Engage();
   r = Step(g);
   EXPECT_EQ(r.kind, MotionKind::kHold);
   EXPECT_EQ(r.gripper, GripperCommand::kNone);
-  EXPECT_EQ(r.legacy_jogbyjoint, 3);
   EXPECT_EQ(teleop_.notice(), Notice::kNoGripperInJointMode);
   g.left_fist = false;
   Step(g);
@@ -387,7 +379,6 @@ TEST_F(ModesTest, SingleDimensionLockKeepsTheStrongestAxis) {
   Vector6d expected = Vector6d::Zero();
   expected[0] = 0.040;
   EXPECT_EQ(r.twist, expected);
-  EXPECT_EQ(r.legacy_data[2], 0.0);
   // a rotation 0.9 rad (1.8 bands) is stronger than both
   g.sphere.rotation = Vector3d(0.9, 0.0, 0.0);
   r = Step(g);

@@ -47,7 +47,7 @@ class TeleopTest : public ::testing::Test {
   void Configure(TeleopMode mode, int joint) { teleop_.Configure(config_, mode, joint); }
   MotionRequest Step(const Gestures& g) {
     now_ += kCycleNs;
-    return teleop_.Update(g, now_);
+    return teleop_.Update(g, now_, false);
   }
   // clap at the origin: engaged, origin captured
   void Engage(const Vector3d& rotation = Vector3d::Zero()) {
@@ -64,7 +64,6 @@ void ExpectHold(const MotionRequest& r) {
   EXPECT_EQ(r.kind, MotionKind::kHold);
   EXPECT_EQ(r.twist, Vector6d::Zero());
   EXPECT_EQ(r.joint_velocity, Vector6d::Zero());
-  for (double d : r.legacy_data) EXPECT_EQ(d, 0.0);
   EXPECT_EQ(r.gripper, GripperCommand::kNone);
 }
 
@@ -72,7 +71,6 @@ TEST_F(TeleopTest, NotEngagedHolds) {
   EXPECT_FALSE(teleop_.engaged());
   const MotionRequest r = Step(Hands(kOrigin + Vector3d(0.0, 0.0, 0.3)));
   ExpectHold(r);
-  EXPECT_EQ(r.legacy_jogbyjoint, 0);
   EXPECT_EQ(teleop_.speed_scale(), 0.0);
 }
 
@@ -151,9 +149,6 @@ TEST_P(TeleopAxisTest, EachAxisMapsWithItsSign) {
   Vector6d expected = Vector6d::Zero();
   expected[c.axis] = c.value;
   EXPECT_EQ(r.twist, expected) << r.twist.transpose();
-  for (int i = 0; i < 6; ++i) EXPECT_EQ(r.legacy_data[i], expected[i]);
-  EXPECT_EQ(r.legacy_data[6], 0.0);
-  EXPECT_EQ(r.legacy_jogbyjoint, 0);
 }
 
 const Vector3d kZero = Vector3d::Zero();
@@ -265,19 +260,13 @@ TEST_F(TeleopTest, JointModeBothSigns) {
   expected[2] = 0.2;
   EXPECT_EQ(r.joint_velocity, expected);
   EXPECT_EQ(r.twist, Vector6d::Zero());
-  EXPECT_EQ(r.legacy_data[2], 0.2);
-  EXPECT_EQ(r.legacy_data[0], 0.0);
-  EXPECT_EQ(r.legacy_data[6], 0.0);
-  EXPECT_EQ(r.legacy_jogbyjoint, 3);
   // tilted down: negative
   r = Step(Hands(kOrigin, Vector3d(-0.6, 0.0, 0.0)));
   EXPECT_EQ(r.joint_velocity[2], -0.2);
-  EXPECT_EQ(r.legacy_data[2], -0.2);
   // inside +-0.5 rad, and any translation or other rotation: still
   r = Step(Hands(kOrigin + Vector3d(0.3, 0.3, 0.3), Vector3d(0.49, 1.0, 1.0)));
   EXPECT_EQ(r.kind, MotionKind::kJointVelocity);
   EXPECT_EQ(r.joint_velocity, Vector6d::Zero());
-  EXPECT_EQ(r.legacy_jogbyjoint, 3);
 }
 
 TEST_F(TeleopTest, JointModePitchIsRelativeToTheOrigin) {
@@ -299,7 +288,6 @@ TEST_F(TeleopTest, JointSpeedFactorsAndModulation) {
     Engage();
     const MotionRequest r = Step(Hands(kOrigin, Vector3d(0.6, 0.0, 0.0)));
     EXPECT_EQ(r.joint_velocity[5], c.qd);
-    EXPECT_EQ(r.legacy_jogbyjoint, 6);
   }
   EXPECT_DOUBLE_EQ(0.2 * 1.5, 0.3);
   config_.speed = SpeedOption::kMedium;
@@ -309,11 +297,10 @@ TEST_F(TeleopTest, JointSpeedFactorsAndModulation) {
   EXPECT_EQ(Step(Hands(kOrigin, Vector3d(0.6, 0.0, 0.0), 0.3)).joint_velocity[5], 0.4);
 }
 
-TEST_F(TeleopTest, HoldInJointModeKeepsTheJointInLegacy) {
+TEST_F(TeleopTest, NotEngagedInJointModeHolds) {
   Configure(TeleopMode::kJoint, 4);
   const MotionRequest r = Step(Hands(kOrigin));
   ExpectHold(r);
-  EXPECT_EQ(r.legacy_jogbyjoint, 5);
 }
 
 TEST_F(TeleopTest, LeftFistStopsButKeepsEngagement) {
@@ -325,7 +312,6 @@ TEST_F(TeleopTest, LeftFistStopsButKeepsEngagement) {
   EXPECT_EQ(stop.kind, MotionKind::kTwist);
   EXPECT_EQ(stop.twist, Vector6d::Zero());
   EXPECT_EQ(stop.gripper, GripperCommand::kNone);
-  for (double d : stop.legacy_data) EXPECT_EQ(d, 0.0);
   EXPECT_TRUE(teleop_.engaged());
   EXPECT_EQ(teleop_.speed_scale(), 0.0);
   g.left_fist = false;
@@ -344,10 +330,10 @@ TEST_F(TeleopTest, TrackingLossHoldsThenDisengagesAfter2500ms) {
   const TimeNs lost_at = now_;
   EXPECT_TRUE(teleop_.engaged());
   // 2.5 s exactly: still engaged
-  EXPECT_EQ(teleop_.Update(NoHands(), lost_at + SecondsToNs(2.5)).kind, MotionKind::kHold);
+  EXPECT_EQ(teleop_.Update(NoHands(), lost_at + SecondsToNs(2.5), false).kind, MotionKind::kHold);
   EXPECT_TRUE(teleop_.engaged());
   // just beyond: disengaged
-  EXPECT_EQ(teleop_.Update(NoHands(), lost_at + SecondsToNs(2.5) + 1).kind, MotionKind::kHold);
+  EXPECT_EQ(teleop_.Update(NoHands(), lost_at + SecondsToNs(2.5) + 1, false).kind, MotionKind::kHold);
   EXPECT_FALSE(teleop_.engaged());
   // hands back: still holding until a new clap
   now_ = lost_at + SecondsToNs(3.0);
@@ -370,18 +356,26 @@ TEST_F(TeleopTest, ShortTrackingLossResumesWithTheSameOrigin) {
   EXPECT_TRUE(teleop_.engaged());
 }
 
-TEST_F(TeleopTest, SilentSensorCountsAsTrackingLoss) {
+TEST_F(TeleopTest, StaleInputCountsAsTrackingLoss) {
   Engage();
-  Gestures stale = Hands(kOrigin + Vector3d(0.0, 0.0, 0.2));
-  EXPECT_EQ(Step(stale).twist[0], 0.040);
-  // cycles without a fresh frame keep the last gestures for up to 0.25 s
-  stale.frame_fresh = false;
-  const TimeNs last_fresh = now_;
-  EXPECT_EQ(teleop_.Update(stale, last_fresh + SecondsToNs(0.25)).twist[0], 0.040);
-  ExpectHold(teleop_.Update(stale, last_fresh + SecondsToNs(0.25) + 1));
+  Gestures silent = Hands(kOrigin + Vector3d(0.0, 0.0, 0.2));
+  EXPECT_EQ(Step(silent).twist[0], 0.040);
+  // cycles without a fresh frame keep the last gestures while the input is not stale
+  silent.frame_fresh = false;
+  now_ += kCycleNs;
+  EXPECT_EQ(teleop_.Update(silent, now_, false).twist[0], 0.040);
+  // the watchdog calls it stale (a silent sensor): hold at once, though the last
+  // frame had both hands
+  now_ += kCycleNs;
+  ExpectHold(teleop_.Update(silent, now_, true));
+  const TimeNs lost_at = now_;
   EXPECT_TRUE(teleop_.engaged());
-  ExpectHold(teleop_.Update(stale, last_fresh + SecondsToNs(3.0)));
+  // stale for 2.5 s exactly: still engaged; just beyond: disengaged by the loss
+  ExpectHold(teleop_.Update(silent, lost_at + SecondsToNs(2.5), true));
+  EXPECT_TRUE(teleop_.engaged());
+  ExpectHold(teleop_.Update(silent, lost_at + SecondsToNs(2.5) + 1, true));
   EXPECT_FALSE(teleop_.engaged());
+  EXPECT_EQ(teleop_.notice(), Notice::kDisengagedByLoss);
 }
 
 TEST_F(TeleopTest, ConfigureDisengagesAndValidates) {
