@@ -142,11 +142,11 @@ handjog_module(render      FILES render/*
                            PUBLIC mujoco::mujoco
                            PRIVATE ${OSMESA_LIBRARY} PNG::PNG glfw)
 target_include_directories(handjog_render PRIVATE ${OSMESA_INCLUDE_DIR})
-# the scenario layer in four: the loops; the spec and the monitors that judge a run;
-# what a run leaves (frames, video, plots, series, the live view); the runner with the
-# suite page; and the fuzz campaign on top
+# the scenario layer in five: the loops and the teach hook they run between cycles;
+# the spec and the monitors that judge a run; what a run leaves (frames, video, plots,
+# series, the live view); the runner with the suite page; the fuzz campaign on top
 handjog_module(scenario_loop     FILES src/scenario/closed_loop.* src/scenario/live_loop.*
-                                       src/scenario/labcomm_loop.*
+                                       src/scenario/labcomm_loop.* src/scenario/teach_hook.*
                                  PUBLIC handjog::backend handjog::hand handjog::stack
                                  PRIVATE handjog::kinematics)
 handjog_module(scenario_monitors FILES src/scenario/scenario_spec.* src/scenario/monitor*
@@ -160,7 +160,7 @@ handjog_module(scenario_report   FILES src/scenario/*recorder.* src/scenario/sce
                                        src/scenario/hand_view.* src/scenario/live_view.*
                                  PUBLIC handjog::scenario_monitors handjog::render)
 handjog_module(scenario          FILES src/scenario/runner.* src/scenario/scenario_resources.*
-                                       src/scenario/suite_report.* src/scenario/teach_hook.*
+                                       src/scenario/suite_report.*
                                  PUBLIC handjog::scenario_report
                                  PRIVATE handjog::safety_yaml nlohmann_json::nlohmann_json)
 handjog_module(scenario_fuzz     FILES src/scenario/fuzz.*
@@ -253,6 +253,7 @@ if(HANDJOG_BUILD_TESTS)
     target_compile_options(${name}_tests PRIVATE ${HANDJOG_WARNINGS})
     # tests read the checkout's files (fixtures too), the binaries never do
     target_compile_definitions(${name}_tests PRIVATE HANDJOG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    target_include_directories(${name}_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
     target_link_libraries(${name}_tests PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
     set(_filter "")
     if(DEFINED HANDJOG_TESTS_FILTER_${name})
@@ -268,7 +269,7 @@ if(HANDJOG_BUILD_TESTS)
   handjog_tests(gesture     handjog::gesture)
   handjog_tests(teleop      handjog::teleop)
   handjog_tests(safety      handjog::safety_yaml mujoco::mujoco)
-  handjog_tests(stack       handjog::stack handjog::hand handjog::safety_yaml)
+  handjog_tests(stack       handjog::stack handjog::hand handjog::backend handjog::safety_yaml)
   handjog_tests(teach       handjog::teach handjog::safety_yaml)
   handjog_tests(labcomm     handjog::labcomm)
   handjog_tests(backend     handjog::backend)
