@@ -1,8 +1,9 @@
 #pragma once
 // LabComm wire codec, bytes in / bytes out (no sockets): an Encoder for the
-// stream header, declarations and samples of one version, and a StreamDecoder that
-// takes bytes in arbitrary chunks (as TCP delivers them), detects the version from
-// the first bytes, learns declarations and decodes samples. Facts: labcomm.md.
+// stream header, declarations and samples of one version (codec_encoder.cc), and a
+// StreamDecoder that takes bytes in arbitrary chunks (as TCP delivers them), detects
+// the version from the first bytes, learns declarations and decodes samples
+// (stream_decoder.cc, reading with wire_reader.h). Facts: labcomm.md.
 //
 // Real-time use: Encoder::Sample appends into a vector whose capacity the caller
 // reserved (no allocation); StreamDecoder::Feed/Next decode a sample into a Value
@@ -22,6 +23,9 @@ namespace handjog::labcomm {
 // The wire generations. k2014 sends "LabComm2014.v1"; k2014Pre sends "LabComm2014"
 // (late 2014 / early 2015 releases); 2013 and 2006 as in the facts file.
 enum class Version : std::uint8_t { k2006, k2013, k2014Pre, k2014 };
+
+// True for the 2014 generations, whose packets carry their length.
+constexpr bool Is2014(Version v) { return v == Version::k2014 || v == Version::k2014Pre; }
 
 // "2006", "2013", "2014-pre", "2014": the names the command line and scenarios use.
 const char* VersionName(Version v);
