@@ -101,166 +101,202 @@ void ParseHand(const Parser& p, const YAML::Node& node, int key_line, HandSide s
   }
 }
 
+// How an event kind takes its time.
+enum class Timing : std::uint8_t {
+  kClap,          // an instant with its approach window, kept in TraceScript::claps
+  kInstant,       // an instant of its own length ('until' does not apply)
+  kFrame,         // the one frame at or after t ('until' does not apply)
+  kHeld,          // [t, until): 'until' required, read before the kind's value
+  kState,         // [t, until): 'until' required, read after the hands it names
+  kStateOrFrame,  // as kState, or the one frame at or after t without 'until'
+};
+
+// What a kind's value is read with.
+struct EventArgs {
+  const Parser& p;
+  const Fields& f;         // the event's mapping
+  TraceScript* script;
+  std::string_view key;    // the kind's key
+  double t = 0.0;          // s
+  int line = 0;
+};
+
+// a listed hand for every hand an event names
+void RequireListed(const EventArgs& a, const std::array<bool, 2>& hands, const YAML::Node& at) {
+  for (int s = 0; s < 2; ++s) {
+    if (hands[s] && !a.script->hands[s].listed) {
+      a.p.Fail(at, std::string(a.key) + " names the " + SideName(static_cast<HandSide>(s)) +
+                       " hand, which is not in hands");
+    }
+  }
+}
+
+void ParseClap(const EventArgs& a, const YAML::Node& value, StateEvent*) {
+  const Fields cf(a.p, value, "clap", {"approach_s", "gap_mm"}, {}, a.f.KeyLine("clap"));
+  Clap clap;
+  clap.t_s = a.t;
+  clap.line = a.line;
+  if (const YAML::Node* n = cf.Find("approach_s")) clap.approach_s = a.p.Positive(*n, "approach_s");
+  if (const YAML::Node* n = cf.Find("gap_mm")) clap.gap_mm = a.p.NonNegative(*n, "gap_mm");
+  a.script->claps.push_back(clap);
+}
+
+void ParseTap(const EventArgs& a, const YAML::Node& value, StateEvent* e) {
+  const Fields tf(a.p, value, "tap", {"hand", "finger", "duration_s"});
+  const YAML::Node& hn = tf.Require("hand");
+  e->hands = ParseHands(a.p, hn, "hand", false);
+  RequireListed(a, e->hands, hn);
+  e->finger = ParseFinger(a.p, tf.Require("finger"));
+  double d = 0.15;
+  if (const YAML::Node* n = tf.Find("duration_s")) d = a.p.Positive(*n, "duration_s");
+  e->start_ns = SecondsToNs(a.t);
+  e->end_ns = e->start_ns + SecondsToNs(d);
+}
+
+// a kind without parameters: an empty value
+void ParseNoValue(const EventArgs& a, const YAML::Node& value, StateEvent*) {
+  (void)Fields(a.p, value, std::string(a.key), {}, {}, a.f.KeyLine(a.key));
+}
+
+void ParseJitter(const EventArgs& a, const YAML::Node& value, StateEvent* e) {
+  const Fields jf(a.p, value, "jitter", {"hand", "sigma_mm"});
+  const YAML::Node& hn = jf.Require("hand");
+  e->hands = ParseHands(a.p, hn, "hand", true);
+  RequireListed(a, e->hands, hn);
+  e->amount_mm = a.p.Positive(jf.Require("sigma_mm"), "sigma_mm");
+}
+
+void ParseSpikes(const EventArgs& a, const YAML::Node& value, StateEvent* e) {
+  const Fields sf(a.p, value, "spikes", {"hand", "count", "magnitude_mm"});
+  const YAML::Node& hn = sf.Require("hand");
+  e->hands = ParseHands(a.p, hn, "hand", true);
+  RequireListed(a, e->hands, hn);
+  e->count = 1;
+  if (const YAML::Node* n = sf.Find("count")) e->count = a.p.Integer(*n, "count", 1, 100000);
+  e->amount_mm = 100.0;
+  if (const YAML::Node* n = sf.Find("magnitude_mm"))
+    e->amount_mm = a.p.Positive(*n, "magnitude_mm");
+}
+
+void ParseGhostFinger(const EventArgs& a, const YAML::Node& value, StateEvent* e) {
+  const Fields gf(a.p, value, "ghost_finger", {"hand", "finger", "tip_mm"}, {}, a.f.KeyLine(a.key));
+  const YAML::Node& hn = gf.Require("hand");
+  e->hands = ParseHands(a.p, hn, "hand", false);
+  RequireListed(a, e->hands, hn);
+  e->finger = ParseFinger(a.p, gf.Require("finger"), true);
+  e->point_mm = a.p.Vec3(gf.Require("tip_mm"), "tip_mm");
+}
+
+void ParseExtraHand(const EventArgs& a, const YAML::Node& value, StateEvent* e) {
+  const Fields xf(a.p, value, "extra_hand", {"palm_mm"}, {}, a.f.KeyLine(a.key));
+  e->point_mm = a.p.Vec3(xf.Require("palm_mm"), "palm_mm");
+}
+
+// a hand state's value: the hands it holds for (left, right or both)
+void ParseStateHands(const EventArgs& a, const YAML::Node& value, StateEvent* e) {
+  e->hands = ParseHands(a.p, value, std::string(a.key), true);
+  RequireListed(a, e->hands, value);
+}
+
+struct EventKindRow {
+  std::string_view key;
+  EventKind kind;        // of the StateEvent (a clap is none: kept apart)
+  Timing timing;
+  void (*parse)(const EventArgs& a, const YAML::Node& value, StateEvent* e);
+};
+
+// every event kind, in the order messages list them (traces/README.md)
+constexpr EventKindRow kEventKinds[] = {
+    {"clap", EventKind::kFist, Timing::kClap, ParseClap},
+    {"fist", EventKind::kFist, Timing::kState, ParseStateHands},
+    {"tap", EventKind::kTap, Timing::kInstant, ParseTap},
+    {"thumb_shift", EventKind::kThumbShift, Timing::kState, ParseStateHands},
+    {"pinch", EventKind::kPinch, Timing::kState, ParseStateHands},
+    {"lost", EventKind::kLost, Timing::kState, ParseStateHands},
+    {"jitter", EventKind::kJitter, Timing::kHeld, ParseJitter},
+    {"spikes", EventKind::kSpikes, Timing::kHeld, ParseSpikes},
+    {"ghost_finger", EventKind::kGhostFinger, Timing::kHeld, ParseGhostFinger},
+    {"nan", EventKind::kNan, Timing::kStateOrFrame, ParseStateHands},
+    {"absurd", EventKind::kAbsurd, Timing::kStateOrFrame, ParseStateHands},
+    {"swap_hands", EventKind::kSwapHands, Timing::kHeld, ParseNoValue},
+    {"duplicate", EventKind::kDuplicate, Timing::kFrame, ParseNoValue},
+    {"reorder", EventKind::kReorder, Timing::kFrame, ParseNoValue},
+    {"extra_hand", EventKind::kExtraHand, Timing::kHeld, ParseExtraHand},
+    {"malformed", EventKind::kMalformed, Timing::kFrame, ParseNoValue},
+};
+
+// [t, until) of an event that needs 'until'
+void ReadUntil(const EventArgs& a, const YAML::Node* until, StateEvent* e) {
+  if (until == nullptr) a.p.Fail(a.f.line(), std::string(a.key) + " needs 'until'");
+  const double u = TimeIn(a.p, *until, "until", a.script->duration_s);
+  if (!(u > a.t)) a.p.Fail(*until, "until " + Num(u) + " is not after t " + Num(a.t));
+  e->start_ns = SecondsToNs(a.t);
+  e->end_ns = SecondsToNs(u);
+}
+
 void ParseEvent(const Parser& p, const YAML::Node& node, TraceScript* script) {
-  const double duration = script->duration_s;
+  // t, until and kEventKinds' keys in its order (tests/hand/trace_errors_test.cc
+  // checks both messages), then the kinds whose value may be left empty
   const Fields f(p, node, "event",
                  {"t", "until", "clap", "fist", "tap", "thumb_shift", "pinch", "lost", "jitter",
                   "spikes", "ghost_finger", "nan", "absurd", "swap_hands", "duplicate",
                   "reorder", "extra_hand", "malformed"},
                  {"clap", "swap_hands", "duplicate", "reorder", "malformed"});
   const YAML::Node& tn = f.Require("t");
-  const double t = TimeIn(p, tn, "event t", duration);
+  const double t = TimeIn(p, tn, "event t", script->duration_s);
 
   // exactly one kind per event
-  constexpr std::string_view kKinds[] = {
-      "clap",   "fist",       "tap",       "thumb_shift", "pinch",      "lost",
-      "jitter", "spikes",     "ghost_finger", "nan",     "absurd",     "swap_hands",
-      "duplicate", "reorder", "extra_hand", "malformed"};
-  std::string_view kind;
+  const EventKindRow* row = nullptr;
   const YAML::Node* value = nullptr;
-  for (const std::string_view k : kKinds) {
-    const YAML::Node* n = f.Find(k);
+  for (const EventKindRow& k : kEventKinds) {
+    const YAML::Node* n = f.Find(k.key);
     if (n == nullptr) continue;
     if (value != nullptr) {
-      p.Fail(f.line(), "event has both '" + std::string(kind) + "' and '" + std::string(k) +
+      p.Fail(f.line(), "event has both '" + std::string(row->key) + "' and '" + std::string(k.key) +
                            "'; give one kind per event");
     }
-    kind = k;
+    row = &k;
     value = n;
   }
   if (value == nullptr) {
-    p.Fail(f.line(),
-           "event needs one of: clap, fist, tap, thumb_shift, pinch, lost, jitter, spikes, "
-           "ghost_finger, nan, absurd, swap_hands, duplicate, reorder, extra_hand, malformed");
+    std::string kinds;
+    for (const EventKindRow& k : kEventKinds)
+      kinds += (kinds.empty() ? "" : ", ") + std::string(k.key);
+    p.Fail(f.line(), "event needs one of: " + kinds);
   }
   const YAML::Node* until = f.Find("until");
-  const int line = LineOf(tn);
+  const EventArgs args{p, f, script, row->key, t, LineOf(tn)};
 
-  // a listed hand for every hand an event names
-  const auto require_listed = [&](const std::array<bool, 2>& hands, const YAML::Node& at) {
-    for (int s = 0; s < 2; ++s) {
-      if (hands[s] && !script->hands[s].listed) {
-        p.Fail(at, std::string(kind) + " names the " + SideName(static_cast<HandSide>(s)) +
-                       " hand, which is not in hands");
-      }
-    }
-  };
-
-  // clap and tap: instants with their own parameters
-  if (kind == "clap" || kind == "tap") {
-    if (until != nullptr) {
-      p.Fail(*until, "'until' does not apply to a " + std::string(kind));
-    }
-    if (kind == "clap") {
-      const Fields cf(p, *value, "clap", {"approach_s", "gap_mm"}, {}, f.KeyLine("clap"));
-      Clap clap;
-      clap.t_s = t;
-      clap.line = line;
-      if (const YAML::Node* n = cf.Find("approach_s")) {
-        clap.approach_s = p.Positive(*n, "approach_s");
-      }
-      if (const YAML::Node* n = cf.Find("gap_mm")) clap.gap_mm = p.NonNegative(*n, "gap_mm");
-      script->claps.push_back(clap);
-      return;
-    }
-    const Fields tf(p, *value, "tap", {"hand", "finger", "duration_s"});
-    StateEvent e;
-    e.kind = EventKind::kTap;
-    e.line = line;
-    const YAML::Node& hn = tf.Require("hand");
-    e.hands = ParseHands(p, hn, "hand", false);
-    require_listed(e.hands, hn);
-    e.finger = ParseFinger(p, tf.Require("finger"));
-    double d = 0.15;
-    if (const YAML::Node* n = tf.Find("duration_s")) d = p.Positive(*n, "duration_s");
-    e.start_ns = SecondsToNs(t);
-    e.end_ns = e.start_ns + SecondsToNs(d);
-    script->events.push_back(e);
-    return;
-  }
-
-  // frame artefacts at one instant: the frame at or after t
-  if (kind == "duplicate" || kind == "reorder" || kind == "malformed") {
-    if (until != nullptr) p.Fail(*until, "'until' does not apply to " + std::string(kind));
-    (void)Fields(p, *value, std::string(kind), {}, {}, f.KeyLine(kind));
-    StateEvent e;
-    e.line = line;
-    e.kind = kind == "duplicate" ? EventKind::kDuplicate
-             : kind == "reorder" ? EventKind::kReorder
-                                 : EventKind::kMalformed;
-    e.start_ns = e.end_ns = SecondsToNs(t);
-    script->events.push_back(e);
-    return;
-  }
-
-  // artefacts with parameters, held on [t, until)
-  if (kind == "jitter" || kind == "spikes" || kind == "ghost_finger" || kind == "extra_hand" ||
-      kind == "swap_hands") {
-    StateEvent e;
-    e.line = line;
-    if (until == nullptr) p.Fail(f.line(), std::string(kind) + " needs 'until'");
-    const double u = TimeIn(p, *until, "until", duration);
-    if (!(u > t)) p.Fail(*until, "until " + Num(u) + " is not after t " + Num(t));
-    e.start_ns = SecondsToNs(t);
-    e.end_ns = SecondsToNs(u);
-    if (kind == "jitter") {
-      const Fields jf(p, *value, "jitter", {"hand", "sigma_mm"});
-      e.kind = EventKind::kJitter;
-      const YAML::Node& hn = jf.Require("hand");
-      e.hands = ParseHands(p, hn, "hand", true);
-      require_listed(e.hands, hn);
-      e.amount_mm = p.Positive(jf.Require("sigma_mm"), "sigma_mm");
-    } else if (kind == "spikes") {
-      const Fields sf(p, *value, "spikes", {"hand", "count", "magnitude_mm"});
-      e.kind = EventKind::kSpikes;
-      const YAML::Node& hn = sf.Require("hand");
-      e.hands = ParseHands(p, hn, "hand", true);
-      require_listed(e.hands, hn);
-      e.count = 1;
-      if (const YAML::Node* n = sf.Find("count")) e.count = p.Integer(*n, "count", 1, 100000);
-      e.amount_mm = 100.0;
-      if (const YAML::Node* n = sf.Find("magnitude_mm")) e.amount_mm = p.Positive(*n, "magnitude_mm");
-    } else if (kind == "ghost_finger") {
-      const Fields gf(p, *value, "ghost_finger", {"hand", "finger", "tip_mm"}, {}, f.KeyLine(kind));
-      e.kind = EventKind::kGhostFinger;
-      const YAML::Node& hn = gf.Require("hand");
-      e.hands = ParseHands(p, hn, "hand", false);
-      require_listed(e.hands, hn);
-      e.finger = ParseFinger(p, gf.Require("finger"), true);
-      e.point_mm = p.Vec3(gf.Require("tip_mm"), "tip_mm");
-    } else if (kind == "extra_hand") {
-      const Fields xf(p, *value, "extra_hand", {"palm_mm"}, {}, f.KeyLine(kind));
-      e.kind = EventKind::kExtraHand;
-      e.point_mm = p.Vec3(xf.Require("palm_mm"), "palm_mm");
-    } else {
-      (void)Fields(p, *value, "swap_hands", {}, {}, f.KeyLine(kind));
-      e.kind = EventKind::kSwapHands;
-    }
-    script->events.push_back(e);
-    return;
-  }
-
-  // the rest: a hand state held on [t, until) (nan and absurd: one frame without until)
+  // when it holds: what 'until' means for the kind, before its value
   StateEvent e;
-  e.line = line;
-  if (kind == "fist") e.kind = EventKind::kFist;
-  if (kind == "thumb_shift") e.kind = EventKind::kThumbShift;
-  if (kind == "pinch") e.kind = EventKind::kPinch;
-  if (kind == "lost") e.kind = EventKind::kLost;
-  if (kind == "nan") e.kind = EventKind::kNan;
-  if (kind == "absurd") e.kind = EventKind::kAbsurd;
-  e.hands = ParseHands(p, *value, std::string(kind), true);
-  require_listed(e.hands, *value);
-  if (until == nullptr && (kind == "nan" || kind == "absurd")) {
-    e.start_ns = e.end_ns = SecondsToNs(t);
-    script->events.push_back(e);
-    return;
+  e.kind = row->kind;
+  e.line = args.line;
+  const std::string key(row->key);
+  switch (row->timing) {
+    case Timing::kClap:
+    case Timing::kInstant:
+      if (until != nullptr) p.Fail(*until, "'until' does not apply to a " + key);
+      break;
+    case Timing::kFrame:
+      if (until != nullptr) p.Fail(*until, "'until' does not apply to " + key);
+      e.start_ns = e.end_ns = SecondsToNs(t);
+      break;
+    case Timing::kHeld:
+      ReadUntil(args, until, &e);
+      break;
+    case Timing::kState:
+    case Timing::kStateOrFrame:
+      break;
   }
-  if (until == nullptr) p.Fail(f.line(), std::string(kind) + " needs 'until'");
-  const double u = TimeIn(p, *until, "until", duration);
-  if (!(u > t)) p.Fail(*until, "until " + Num(u) + " is not after t " + Num(t));
-  e.start_ns = SecondsToNs(t);
-  e.end_ns = SecondsToNs(u);
+  // the kind's own value
+  row->parse(args, *value, &e);
+  if (row->timing == Timing::kClap) return;
+  // hand states: 'until' after the hands (nan and absurd: one frame without it)
+  if (row->timing == Timing::kStateOrFrame && until == nullptr) {
+    e.start_ns = e.end_ns = SecondsToNs(t);
+  } else if (row->timing == Timing::kState || row->timing == Timing::kStateOrFrame) {
+    ReadUntil(args, until, &e);
+  }
   script->events.push_back(e);
 }
 
