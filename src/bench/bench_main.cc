@@ -75,27 +75,40 @@ struct Figures {
   }
 };
 
+// The wall_stop scenario as every loop here drives it: its files, the stack's config
+// (the robot, the cell's safety config, the fast speed option) and its trace.
+struct WallStopRun {
+  scenario::ScenarioSpec spec;
+  stack::StackConfig config;
+  hand::Trace trace;
+};
+
+WallStopRun LoadWallStop() {
+  WallStopRun w;
+  w.spec = scenario::LoadScenario(kRoot + "/scenarios/wall_stop.yaml");
+  w.config.robot = kinematics::RobotModel::FromUrdfFile(w.spec.robot);
+  w.config.safety = safety::LoadSafetyConfig(w.spec.safety);
+  w.config.teleop.speed = teleop::SpeedOption::kFast;
+  w.trace = hand::LoadTraceFile(w.spec.trace);
+  return w;
+}
+
 // ---- control cycle --------------------------------------------------------------
 
 void BenchControlCycle(long cycles, Figures* f) {
-  const scenario::ScenarioSpec spec = scenario::LoadScenario(kRoot + "/scenarios/wall_stop.yaml");
-  stack::StackConfig config;
-  config.robot = kinematics::RobotModel::FromUrdfFile(spec.robot);
-  config.safety = safety::LoadSafetyConfig(spec.safety);
-  config.teleop.speed = teleop::SpeedOption::kFast;
-  const hand::Trace trace = hand::LoadTraceFile(spec.trace);
+  const WallStopRun w = LoadWallStop();
   stack::ControlStack stack;
-  stack.Configure(config);
+  stack.Configure(w.config);
 
   // the wall_stop trace over and over (clap, jog into the wall, clap), the robot
   // following the command ideally; frames keep increasing timestamps
   std::vector<double> us(static_cast<std::size_t>(cycles));
   RobotState state;
-  state.position = spec.start_q;
+  state.position = w.spec.start_q;
   state.valid = true;
   stack.Start(state, 0);
   const TimeNs period = SecondsToNs(0.004);
-  const TimeNs episode = SecondsToNs(trace.duration_s) + period;
+  const TimeNs episode = SecondsToNs(w.trace.duration_s) + period;
   std::size_t next = 0;
   TimeNs episode_start = 0;
   HandFrame frame;
@@ -105,13 +118,13 @@ void BenchControlCycle(long cycles, Figures* f) {
     if (now - episode_start >= episode) {
       episode_start = now;
       next = 0;
-      state.position = spec.start_q;
+      state.position = w.spec.start_q;
       state.velocity.setZero();
       stack.Start(state, now);
     }
     const HandFrame* fresh = nullptr;
-    while (next < trace.frames.size() && trace.frames[next].timestamp + episode_start <= now) {
-      frame = trace.frames[next++];
+    while (next < w.trace.frames.size() && w.trace.frames[next].timestamp + episode_start <= now) {
+      frame = w.trace.frames[next++];
       frame.timestamp += episode_start;
       fresh = &frame;
     }
@@ -325,30 +338,25 @@ struct LoopRun {
 
 LoopRun RunWallStop(bool render, int repeats,
                     render::RenderQuality quality = render::RenderQuality::kFast) {
-  const scenario::ScenarioSpec spec = scenario::LoadScenario(kRoot + "/scenarios/wall_stop.yaml");
-  stack::StackConfig config;
-  config.robot = kinematics::RobotModel::FromUrdfFile(spec.robot);
-  config.safety = safety::LoadSafetyConfig(spec.safety);
-  config.teleop.speed = teleop::SpeedOption::kFast;
-  const hand::Trace trace = hand::LoadTraceFile(spec.trace);
+  const WallStopRun w = LoadWallStop();
   LoopRun out;
   for (int k = 0; k < repeats; ++k) {
-    auto twin = backend::SimBackend::Load(spec.cell);
-    twin->Reset(spec.start_q);
+    auto twin = backend::SimBackend::Load(w.spec.cell);
+    twin->Reset(w.spec.start_q);
     stack::ControlStack stack;
-    stack.Configure(config);
-    hand::TraceSource source(trace);
+    stack.Configure(w.config);
+    hand::TraceSource source(w.trace);
     std::unique_ptr<Render25> r;
     std::vector<scenario::LoopObserver*> observers;
     if (render) {
       r = std::make_unique<Render25>(*twin, quality);
       observers.push_back(r.get());
     }
-    const TimeNs end = SecondsToNs(trace.duration_s);
+    const TimeNs end = SecondsToNs(w.trace.duration_s);
     const auto t0 = Clock::now();
     scenario::RunClosedLoop(stack, source, *twin, scenario::LoopLink{}, end, SecondsToNs(0.004), observers);
     out.wall_s += Seconds(Clock::now() - t0);
-    out.sim_s += trace.duration_s;
+    out.sim_s += w.trace.duration_s;
     out.steps += end / twin->timestep();
     if (r) out.render_ms += r->render_s * 1e3 / static_cast<double>(std::max(1L, r->frames)) / repeats;
   }
@@ -369,27 +377,22 @@ class CommandLog final : public scenario::LoopObserver {
 // same number of physics steps, no stack, no hand source, no observers. Returns
 // seconds per run.
 double RawMujocoSeconds(int repeats) {
-  const scenario::ScenarioSpec spec = scenario::LoadScenario(kRoot + "/scenarios/wall_stop.yaml");
-  stack::StackConfig config;
-  config.robot = kinematics::RobotModel::FromUrdfFile(spec.robot);
-  config.safety = safety::LoadSafetyConfig(spec.safety);
-  config.teleop.speed = teleop::SpeedOption::kFast;
-  const hand::Trace trace = hand::LoadTraceFile(spec.trace);
-  const TimeNs end = SecondsToNs(trace.duration_s);
+  const WallStopRun w = LoadWallStop();
+  const TimeNs end = SecondsToNs(w.trace.duration_s);
   const TimeNs period = SecondsToNs(0.004);
   CommandLog log;
   {
-    auto twin = backend::SimBackend::Load(spec.cell);
-    twin->Reset(spec.start_q);
+    auto twin = backend::SimBackend::Load(w.spec.cell);
+    twin->Reset(w.spec.start_q);
     stack::ControlStack stack;
-    stack.Configure(config);
-    hand::TraceSource source(trace);
+    stack.Configure(w.config);
+    hand::TraceSource source(w.trace);
     scenario::RunClosedLoop(stack, source, *twin, scenario::LoopLink{}, end, period, {&log});
   }
   double total = 0.0;
   for (int k = 0; k < repeats; ++k) {
-    auto twin = backend::SimBackend::Load(spec.cell);
-    twin->Reset(spec.start_q);
+    auto twin = backend::SimBackend::Load(w.spec.cell);
+    twin->Reset(w.spec.start_q);
     const TimeNs dt = twin->timestep();
     const auto t0 = Clock::now();
     std::size_t next = 0;
