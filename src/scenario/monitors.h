@@ -3,21 +3,9 @@
 // site positions and velocities, contacts — never from the controller's own
 // kinematics, so a bug in the stack cannot hide itself.
 //
-// Kinds, their parameters (units in the names) and what they demand:
-//   wall_stop {wall, point: tcp, max_penetration_mm: 0, rest_within_mm: 50}
-//       the point never crosses plane vwall_<wall> by more than max_penetration_mm and
-//       ends at rest (< 1 mm/s) within rest_within_mm of it
-//   no_contact {with: [geoms], allow: [[robot geom, geom], ...]}   no contact between a
-//       robot geom and those geoms (every non-robot geom when `with` is left out);
-//       the `allow` pairs are grasps, not collisions (the pads on the cube)
-//   joint_range {max_excess_deg: 0}   every joint stays inside its MJCF range
-//   joint_limit_stop {joint, side: lower|upper, margin_deg}   the joint ends at rest
-//       within margin_deg inside that limit (default: the safety config's joint
-//       margin) and never passes it
-//   tcp_speed_max {max_mm_s, sites: [tcp]}   the linear speed of every listed site
-//       (mj_objectVelocity) never exceeds max_mm_s at any physics step
-//   moved {point: tcp, min_mm}   the point ends at least min_mm from where it started
-//   physics_ok (always added)   no MuJoCo warning, every qpos finite
+// Every expectation kind, its parameters and what it demands: the one list is
+// kExpectationKinds in scenario/expectation_kinds.h. physics_ok is added to every
+// scenario (MakePhysicsMonitor).
 
 #include <memory>
 #include <string>
@@ -55,6 +43,15 @@ class Monitor : public LoopObserver {
  public:
   // Called once at the end (state made consistent with mj_forward).
   virtual ExpectationResult Finish(const backend::SimBackend& sim) = 0;
+};
+
+// How one expectation kind is checked at load time and built against a model: the
+// two entry points of a monitor class (internal::FactoryOf in monitor_util.h makes them).
+struct MonitorFactory {
+  // checks the parameters alone; throws InputError naming the scenario file and line
+  void (*validate)(const ExpectationSpec& spec, const std::string& file);
+  // parses the parameters and builds the monitor against the context's model
+  std::unique_ptr<Monitor> (*make)(const ExpectationSpec& spec, const MonitorContext& ctx);
 };
 
 // Checks an expectation's kind and parameters without a model (load time); throws

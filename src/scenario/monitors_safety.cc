@@ -11,21 +11,15 @@
 
 #include "config/yaml_reader.h"
 #include "core/errors.h"
+#include "scenario/expectation_kinds.h"
 #include "scenario/monitor_util.h"
-#include "kinematics/robot_model.h"
-#include "scenario/scenario_spec.h"
 
 namespace handjog::scenario {
 namespace {
 
-using config::YamlFields;
-using config::YamlReader;
-using monitor_util::Fmt;
-using monitor_util::Params;
-using monitor_util::kRadToDeg;
-using monitor_util::RequireSite;
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using internal::Fmt;
+using internal::kInf;
+using internal::kRadToDeg;
 
 Vector3d Vec(const mjtNum* p) { return {p[0], p[1], p[2]}; }
 
@@ -56,35 +50,10 @@ std::string Mm(double m) {
   return Fmt(mm, std::abs(mm) < 1.0 ? 3 : 1);
 }
 
-std::string GeomNameOf(const mjModel* m, int g) {
-  const char* n = mj_id2name(m, mjOBJ_GEOM, g);
-  return n ? n : "geom " + std::to_string(g);
-}
-
-// the joint ids, ranges and addresses of joint_1..joint_6
-struct ArmJoints {
-  explicit ArmJoints(const mjModel* m) {
-    for (int i = 0; i < kNumJoints; ++i) {
-      const int j = mj_name2id(m, mjOBJ_JOINT, ("joint_" + std::to_string(i + 1)).c_str());
-      qpos[i] = m->jnt_qposadr[j];
-      dof[i] = m->jnt_dofadr[j];
-      lower[i] = m->jnt_range[2 * j];
-      upper[i] = m->jnt_range[2 * j + 1];
-    }
-  }
-  Vector6d Speeds(const mjData* d) const {
-    Vector6d v;
-    for (int i = 0; i < kNumJoints; ++i) v[i] = std::abs(d->qvel[dof[i]]);
-    return v;
-  }
-  std::array<int, kNumJoints> qpos{}, dof{};
-  std::array<double, kNumJoints> lower{}, upper{};
-};
-
 }  // namespace
 
 SafetyGroundTruth::SafetyGroundTruth(const backend::SimBackend& sim, const std::string& file)
-    : model_(sim.model()) {
+    : model_(sim.model()), cell_(sim) {
   const mjModel* m = sim.model();
   const mjData* d = sim.data();
   names_.reserve(m->ngeom);
@@ -93,21 +62,20 @@ SafetyGroundTruth::SafetyGroundTruth(const backend::SimBackend& sim, const std::
     names_.push_back(n ? n : "geom " + std::to_string(g));
   }
   // the walls first, then every other collidable geom that is not the robot's
-  for (int g = 0; g < m->ngeom; ++g) {
-    if (names_[g].rfind("vwall_", 0) != 0) continue;
+  for (const CellGroundTruth::Wall& w : cell_.walls()) {
     Zone z;
-    z.name = names_[g].substr(6);
-    z.geom = g;
+    z.name = w.name;
+    z.geom = w.geom;
     z.wall = true;
     z.shape.type = GeomType::kPlane;
-    z.shape.pos = Vec(d->geom_xpos + 3 * g);
-    z.shape.rot = Mat(d->geom_xmat + 9 * g);
+    z.shape.pos = w.point;
+    z.shape.rot = Mat(d->geom_xmat + 9 * w.geom);
     zones_.push_back(z);
   }
   num_walls_ = static_cast<int>(zones_.size());
   for (int g = 0; g < m->ngeom; ++g) {
     const bool collides = m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0;
-    if (!collides || names_[g].rfind("vwall_", 0) == 0) continue;
+    if (!collides || cell_.IsWallGeom(g)) continue;
     const int type = m->geom_type[g];
     if (sim.IsRobotGeom(g)) {
       if (type != mjGEOM_SPHERE && type != mjGEOM_CAPSULE && type != mjGEOM_CYLINDER &&
@@ -254,22 +222,22 @@ void SafetyGroundTruth::WallClearances(const mjData* d, double* distance, int* g
 
 void CheckStartState(const backend::SimBackend& sim, const std::string& file,
                      const std::string& pose_key) {
-  const mjModel* m = sim.model();
   const mjData* d = sim.data();
   // joints first: inside their MJCF ranges (1e-9 rad: a pose written in degrees
   // at a limit rounds within it)
-  const ArmJoints joints(m);
+  const CellGroundTruth cell(sim);
   for (int i = 0; i < kNumJoints; ++i) {
-    const double q = d->qpos[joints.qpos[i]];
+    const CellGroundTruth::Joint& j = cell.joints()[i];
+    const double q = d->qpos[j.qpos];
     const std::string joint = "joint " + std::to_string(i + 1);
     if (!std::isfinite(q))
       throw InputError(file, 0, pose_key + ": " + joint + " is not a finite angle");
-    const double excess = std::max(q - joints.upper[i], joints.lower[i] - q);
+    const double excess = std::max(q - j.upper, j.lower - q);
     if (excess > 1e-9)
       throw InputError(file, 0, pose_key + ": " + joint + " at " + Fmt(q * kRadToDeg, 1) +
                                     " deg is outside its range [" +
-                                    Fmt(joints.lower[i] * kRadToDeg, 1) + ", " +
-                                    Fmt(joints.upper[i] * kRadToDeg, 1) + "] by " +
+                                    Fmt(j.lower * kRadToDeg, 1) + ", " +
+                                    Fmt(j.upper * kRadToDeg, 1) + "] by " +
                                     Fmt(excess * kRadToDeg, 1) + " deg");
   }
   // the whole body: touching furniture first, then crossing a virtual wall (an arm
@@ -302,16 +270,16 @@ void CheckStartState(const backend::SimBackend& sim, const std::string& file,
                                   truth.zones()[beyond.zone].name);
 }
 
+namespace internal {
 namespace {
 
-// --- zone_clearance ---------------------------------------------------------
 class ZoneClearance final : public Monitor {
  public:
   struct Spec {
     int line = 0;
     double max_penetration_mm = 1.0;
     // [robot geom, zone geom] pairs whose contact is a grasp, not a collision
-    std::vector<std::pair<std::string, std::string>> allow;
+    GeomPairs allow;
   };
   static Spec Parse(const YamlReader& r, const ExpectationSpec& e) {
     const YamlFields f = Params(r, e, {"max_penetration_mm", "allow"});
@@ -319,32 +287,17 @@ class ZoneClearance final : public Monitor {
     s.line = e.line;
     if (const YAML::Node* n = f.Find("max_penetration_mm"))
       s.max_penetration_mm = r.NonNegative(*n, "max_penetration_mm");
-    if (const YAML::Node* a = f.Find("allow")) {
-      if (!a->IsSequence())
-        r.Fail(*a, "zone_clearance 'allow' must be a list of [robot geom, geom] pairs");
-      for (const auto& p : *a) {
-        if (!p.IsSequence() || p.size() != 2)
-          r.Fail(p, "zone_clearance 'allow' entries are [robot geom, geom] pairs, not " +
-                        config::Quote(p));
-        s.allow.emplace_back(r.Name(p[0], "robot geom name"), r.Name(p[1], "geom name"));
-      }
-    }
+    s.allow = ReadAllowPairs(r, f, "zone_clearance");
     return s;
   }
   ZoneClearance(const Spec& s, const MonitorContext& c) : spec_(s), truth_(c.sim, c.file) {
-    const mjModel* m = c.sim.model();
     const std::size_t nz = truth_.zones().size();
     skip_.assign(truth_.judged().size() * nz, 0);
-    for (const auto& [robot, other] : s.allow) {
-      const int a = mj_name2id(m, mjOBJ_GEOM, robot.c_str());
-      const int b = mj_name2id(m, mjOBJ_GEOM, other.c_str());
-      if (a < 0 || b < 0)
-        throw InputError(c.file, s.line, "the cell has no geom '" + (a < 0 ? robot : other) + "'");
-      if (!c.sim.IsRobotGeom(a))
-        throw InputError(c.file, s.line, "zone_clearance allow: '" + robot + "' is not a robot geom");
+    for (const auto& pair : s.allow) {
+      const auto [a, b] = ResolveAllowPair(c, s.line, "zone_clearance", pair);
       const int z = truth_.ZoneIndex(b);
       if (z < 0)
-        throw InputError(c.file, s.line, "zone_clearance allow: '" + other +
+        throw InputError(c.file, s.line, "zone_clearance allow: '" + pair.second +
                                              "' is not a zone (a wall or an obstacle of the cell)");
       const int i = truth_.JudgedIndex(a);
       if (i >= 0) skip_[i * nz + z] = 1;  // a geom fixed in the cell is not judged anyway
@@ -360,11 +313,9 @@ class ZoneClearance final : public Monitor {
   }
   ExpectationResult Finish(const backend::SimBackend& sim) override {
     OnPhysicsStep(sim);
-    ExpectationResult r;
-    r.name = "zone_clearance";
-    r.unit = "mm";
-    r.measured = std::max(0.0, -least_.distance) * 1e3;
-    r.limit = spec_.max_penetration_mm;
+    // the measured figure is the deepest penetration
+    ExpectationResult r = Result("zone_clearance", "mm", std::max(0.0, -least_.distance) * 1e3,
+                                 spec_.max_penetration_mm);
     r.passed = r.measured <= r.limit;
     const std::string geoms = std::to_string(truth_.judged().size()) + " geoms, " +
                               std::to_string(truth_.zones().size()) + " zones";
@@ -398,274 +349,10 @@ class ZoneClearance final : public Monitor {
   TimeNs least_time_ = 0;
 };
 
-// --- no_self_contact --------------------------------------------------------
-class NoSelfContact final : public Monitor {
- public:
-  struct Spec {};
-  static Spec Parse(const YamlReader& r, const ExpectationSpec& e) {
-    (void)Params(r, e, {});
-    return {};
-  }
-  NoSelfContact(const Spec&, const MonitorContext&) {}
-  void OnPhysicsStep(const backend::SimBackend& sim) override {
-    const mjData* d = sim.data();
-    bool touching = false;
-    for (int i = 0; i < d->ncon; ++i) {
-      const mjContact& c = d->contact[i];
-      if (c.dist > 0.0 || !sim.IsRobotGeom(c.geom1) || !sim.IsRobotGeom(c.geom2)) continue;
-      touching = true;
-      if (first_.empty())
-        first_ = GeomNameOf(sim.model(), c.geom1) + " touched " + GeomNameOf(sim.model(), c.geom2) +
-                 " at t = " + Fmt(NsToSeconds(sim.time()));
-    }
-    if (touching) ++steps_;
-  }
-  ExpectationResult Finish(const backend::SimBackend&) override {
-    ExpectationResult r;
-    r.name = "no_self_contact";
-    r.unit = "steps";
-    r.measured = static_cast<double>(steps_);
-    r.limit = 0;
-    r.passed = steps_ == 0;
-    r.detail = steps_ == 0 ? "no two robot geoms touched" : first_;
-    return r;
-  }
-
- private:
-  long steps_ = 0;
-  std::string first_;
-};
-
-// --- singularity_crossing ---------------------------------------------------
-class SingularityCrossing final : public Monitor {
- public:
-  struct Spec {
-    int joint = 5;
-    double angle_deg = 0.0, band_deg = 3.0, max_in_band_s = 0.5;
-    bool must_cross = true;
-  };
-  static Spec Parse(const YamlReader& r, const ExpectationSpec& e) {
-    const YamlFields f =
-        Params(r, e, {"joint", "angle_deg", "band_deg", "max_in_band_s", "must_cross"});
-    Spec s;
-    s.joint = r.Integer(f.Require("joint"), "joint", 1, kNumJoints);
-    s.angle_deg = r.InRange(f.Require("angle_deg"), "angle_deg", -360, 360);
-    if (const YAML::Node* n = f.Find("band_deg")) s.band_deg = r.InRange(*n, "band_deg", 0.01, 30);
-    if (const YAML::Node* n = f.Find("max_in_band_s")) s.max_in_band_s = r.Positive(*n, "max_in_band_s");
-    if (const YAML::Node* n = f.Find("must_cross")) s.must_cross = r.Bool(*n, "must_cross");
-    return s;
-  }
-  SingularityCrossing(const Spec& s, const MonitorContext& c) : spec_(s) {
-    const mjModel* m = c.sim.model();
-    const int j = mj_name2id(m, mjOBJ_JOINT, ("joint_" + std::to_string(s.joint)).c_str());
-    qpos_ = m->jnt_qposadr[j];
-    dt_ = NsToSeconds(c.sim.timestep());
-    last_side_ = Side(c.sim.data()->qpos[qpos_]);
-  }
-  void OnPhysicsStep(const backend::SimBackend& sim) override {
-    const double q = sim.data()->qpos[qpos_];
-    const double off = (q - spec_.angle_deg / kRadToDeg) * kRadToDeg;
-    const int side = Side(q);
-    if (side != 0 && last_side_ != 0 && side != last_side_) ++crossings_;
-    if (side != 0) last_side_ = side;
-    if (std::abs(off) < spec_.band_deg) {
-      in_band_ += dt_;
-      longest_ = std::max(longest_, in_band_);
-    } else {
-      in_band_ = 0.0;
-    }
-    end_in_band_ = std::abs(off) < spec_.band_deg;
-  }
-  ExpectationResult Finish(const backend::SimBackend&) override {
-    ExpectationResult r;
-    r.name = "singularity_crossing(joint_" + std::to_string(spec_.joint) + ")";
-    r.unit = "s";
-    r.measured = longest_;
-    r.limit = spec_.max_in_band_s;
-    r.passed = longest_ <= spec_.max_in_band_s && !end_in_band_ &&
-               (!spec_.must_cross || crossings_ > 0);
-    r.figures = {{"crossings", static_cast<double>(crossings_)}, {"longest_in_band_s", longest_}};
-    r.detail = "joint_" + std::to_string(spec_.joint) + " crossed " + Fmt(spec_.angle_deg, 1) +
-               " deg " + std::to_string(crossings_) + " times, longest " + Fmt(longest_) +
-               " s inside the +-" + Fmt(spec_.band_deg, 1) + " deg band" +
-               (end_in_band_ ? ", and ended inside it" : "");
-    return r;
-  }
-
- private:
-  int Side(double q) const {
-    const double off = q - spec_.angle_deg / kRadToDeg;
-    return off > 0 ? 1 : (off < 0 ? -1 : 0);
-  }
-  Spec spec_;
-  int qpos_ = 0;
-  double dt_ = 0.001;
-  int last_side_ = 0;
-  int crossings_ = 0;
-  double in_band_ = 0.0, longest_ = 0.0;
-  bool end_in_band_ = false;
-};
-
-// --- joint_speed_max --------------------------------------------------------
-class JointSpeedMax final : public Monitor {
- public:
-  struct Spec {
-    int line = 0;
-    double factor = 1.01;
-    std::string urdf = "models/irb140.urdf";
-  };
-  static Spec Parse(const YamlReader& r, const ExpectationSpec& e) {
-    const YamlFields f = Params(r, e, {"factor", "urdf"});
-    Spec s;
-    s.line = e.line;
-    if (const YAML::Node* n = f.Find("factor")) s.factor = r.Positive(*n, "factor");
-    if (const YAML::Node* n = f.Find("urdf")) s.urdf = r.Name(*n, "urdf");
-    return s;
-  }
-  JointSpeedMax(const Spec& s, const MonitorContext& c) : spec_(s), joints_(c.sim.model()) {
-    limit_ = kinematics::RobotModel::FromUrdfFile(ResolvePath(s.urdf, c.file, s.line)).max_velocity();
-  }
-  void OnPhysicsStep(const backend::SimBackend& sim) override {
-    const Vector6d speed = joints_.Speeds(sim.data());
-    for (int i = 0; i < kNumJoints; ++i) {
-      const double ratio = speed[i] / limit_[i];
-      if (ratio > worst_) {
-        worst_ = ratio;
-        joint_ = i + 1;
-      }
-    }
-  }
-  ExpectationResult Finish(const backend::SimBackend& sim) override {
-    OnPhysicsStep(sim);
-    ExpectationResult r;
-    r.name = "joint_speed_max";
-    r.unit = "x limit";
-    r.measured = worst_;
-    r.limit = spec_.factor;
-    r.passed = worst_ <= spec_.factor;
-    r.detail = "fastest: joint_" + std::to_string(joint_) + " at " + Fmt(worst_ * 100, 1) +
-               " % of its limit";
-    return r;
-  }
-
- private:
-  Spec spec_;
-  ArmJoints joints_;
-  Vector6d limit_ = Vector6d::Ones();
-  double worst_ = 0.0;
-  int joint_ = 0;
-};
-
-// --- angular_speed_max ------------------------------------------------------
-class AngularSpeedMax final : public Monitor {
- public:
-  struct Spec {
-    int line = 0;
-    double max_deg_s = 0.0;
-    std::string site = "tcp";
-  };
-  static Spec Parse(const YamlReader& r, const ExpectationSpec& e) {
-    const YamlFields f = Params(r, e, {"max_deg_s", "site"});
-    Spec s;
-    s.line = e.line;
-    s.max_deg_s = r.NonNegative(f.Require("max_deg_s"), "max_deg_s");
-    if (const YAML::Node* n = f.Find("site")) s.site = r.Name(*n, "site");
-    return s;
-  }
-  AngularSpeedMax(const Spec& s, const MonitorContext& c)
-      : spec_(s), site_(RequireSite(c.sim.model(), s.site, c.file, s.line)) {}
-  void OnPhysicsStep(const backend::SimBackend& sim) override {
-    // the rotation of the site's body, world frame (the same for every frame on it)
-    mjtNum v[6];
-    mj_objectVelocity(sim.model(), sim.data(), mjOBJ_SITE, site_, v, 0);
-    const double w = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    if (w > peak_) peak_ = w, peak_time_ = sim.time();
-  }
-  ExpectationResult Finish(const backend::SimBackend& sim) override {
-    OnPhysicsStep(sim);
-    ExpectationResult r;
-    r.name = "angular_speed_max";
-    r.unit = "deg/s";
-    r.measured = peak_ * kRadToDeg;
-    r.limit = spec_.max_deg_s;
-    r.passed = r.measured <= r.limit;
-    r.figures = {{"peak_t_s", NsToSeconds(peak_time_)}};
-    r.detail = "peak angular speed of " + spec_.site + " " + Fmt(r.measured, 2) + " deg/s at t = " +
-               Fmt(NsToSeconds(peak_time_));
-    return r;
-  }
-
- private:
-  Spec spec_;
-  int site_;
-  double peak_ = 0.0;
-  TimeNs peak_time_ = 0;
-};
-
-// --- standstill -------------------------------------------------------------
-class Standstill final : public Monitor {
- public:
-  struct Spec {
-    double from_s = 0.0, until_s = -1.0, max_radps = 1e-4;
-  };
-  static Spec Parse(const YamlReader& r, const ExpectationSpec& e) {
-    const YamlFields f = Params(r, e, {"from_s", "until_s", "max_radps"});
-    Spec s;
-    s.from_s = r.NonNegative(f.Require("from_s"), "from_s");
-    if (const YAML::Node* n = f.Find("until_s")) s.until_s = r.NonNegative(*n, "until_s");
-    if (const YAML::Node* n = f.Find("max_radps")) s.max_radps = r.Positive(*n, "max_radps");
-    if (s.until_s >= 0.0 && s.until_s < s.from_s) r.Fail(f.Require("until_s"), "until_s is before from_s");
-    return s;
-  }
-  Standstill(const Spec& s, const MonitorContext& c) : spec_(s), joints_(c.sim.model()) {}
-  void OnPhysicsStep(const backend::SimBackend& sim) override {
-    const double t = NsToSeconds(sim.time());
-    if (t < spec_.from_s || (spec_.until_s >= 0.0 && t > spec_.until_s)) return;
-    worst_ = std::max(worst_, joints_.Speeds(sim.data()).maxCoeff());
-    seen_ = true;
-  }
-  ExpectationResult Finish(const backend::SimBackend& sim) override {
-    OnPhysicsStep(sim);
-    ExpectationResult r;
-    r.name = "standstill";
-    r.unit = "rad/s";
-    r.measured = worst_;
-    r.limit = spec_.max_radps;
-    r.passed = seen_ && worst_ < spec_.max_radps;
-    r.detail = "fastest joint " + Fmt(worst_ * 1e6, 2) + " urad/s from t = " + Fmt(spec_.from_s, 2) +
-               " s" + (seen_ ? "" : " (the window was never reached)");
-    return r;
-  }
-
- private:
-  Spec spec_;
-  ArmJoints joints_;
-  double worst_ = 0.0;
-  bool seen_ = false;
-};
-
-template <class M>
-void ValidateT(const ExpectationSpec& e, const std::string& file) {
-  (void)M::Parse(YamlReader(file), e);
-}
-template <class M>
-std::unique_ptr<Monitor> MakeT(const ExpectationSpec& e, const MonitorContext& c) {
-  return std::make_unique<M>(M::Parse(YamlReader(c.file), e), c);
-}
-
 }  // namespace
+}  // namespace internal
 
-void ValidateZoneClearance(const ExpectationSpec& e, const std::string& f) { ValidateT<ZoneClearance>(e, f); }
-std::unique_ptr<Monitor> MakeZoneClearance(const ExpectationSpec& e, const MonitorContext& c) { return MakeT<ZoneClearance>(e, c); }
-void ValidateNoSelfContact(const ExpectationSpec& e, const std::string& f) { ValidateT<NoSelfContact>(e, f); }
-std::unique_ptr<Monitor> MakeNoSelfContact(const ExpectationSpec& e, const MonitorContext& c) { return MakeT<NoSelfContact>(e, c); }
-void ValidateSingularityCrossing(const ExpectationSpec& e, const std::string& f) { ValidateT<SingularityCrossing>(e, f); }
-std::unique_ptr<Monitor> MakeSingularityCrossing(const ExpectationSpec& e, const MonitorContext& c) { return MakeT<SingularityCrossing>(e, c); }
-void ValidateJointSpeedMax(const ExpectationSpec& e, const std::string& f) { ValidateT<JointSpeedMax>(e, f); }
-std::unique_ptr<Monitor> MakeJointSpeedMax(const ExpectationSpec& e, const MonitorContext& c) { return MakeT<JointSpeedMax>(e, c); }
-void ValidateAngularSpeedMax(const ExpectationSpec& e, const std::string& f) { ValidateT<AngularSpeedMax>(e, f); }
-std::unique_ptr<Monitor> MakeAngularSpeedMax(const ExpectationSpec& e, const MonitorContext& c) { return MakeT<AngularSpeedMax>(e, c); }
-void ValidateStandstill(const ExpectationSpec& e, const std::string& f) { ValidateT<Standstill>(e, f); }
-std::unique_ptr<Monitor> MakeStandstill(const ExpectationSpec& e, const MonitorContext& c) { return MakeT<Standstill>(e, c); }
+constinit const MonitorFactory kZoneClearanceMonitor =
+    internal::FactoryOf<internal::ZoneClearance>();
 
 }  // namespace handjog::scenario

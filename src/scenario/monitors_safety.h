@@ -1,9 +1,9 @@
 #pragma once
 // Ground truth for the safety layer (issues 5 and 14), read from MuJoCo only: the
-// whole robot body against the virtual walls and the obstacles, contacts, joint
-// ranges and speeds, singular bands, standstill. Never the controller's shapes or
-// the safety config's geometry. Used by the safety monitors of scenarios, by the
-// recorder's wall series and by `handjog fuzz`.
+// whole robot body against the virtual walls and the obstacles. Never the
+// controller's shapes or the safety config's geometry. Used by the zone_clearance
+// monitor (expectation_kinds.h), by the start-state check, by the recorder's wall
+// series and by `handjog fuzz`.
 //
 // What "the robot" and "a zone" are, from the MJCF alone:
 //   robot geoms   every collision geom of the robot (SimBackend::IsRobotGeom,
@@ -14,27 +14,10 @@
 //                 its centre (link_1's column, coaxial with joint_1, reaches below
 //                 the table guard z = 0.22 by design). They are where the robot
 //                 stands, not a motion; link_1_shoulder is off the axis and judged.
-//   zones         every vwall_* geom as an infinite plane (through geom_xpos, inward
-//                 normal the 3rd column of geom_xmat), and every collidable geom that
-//                 is not the robot's (table, cabinet, the cube, back_wall, floor):
-//                 boxes as boxes, plane geoms as the half-space below their local z.
-//
-// Expectation kinds (parameters, units in the names):
-//   zone_clearance {max_penetration_mm: 1, allow: [[robot geom, zone geom], ...]}
-//       no robot geom crosses a wall or enters an obstacle by more than
-//       max_penetration_mm at any physics step; `allow` pairs are grasps (the pads
-//       on the cube). Figures: the least clearance seen (mm, negative = inside), its
-//       time, and which geom and zone had it (labels)
-//   no_self_contact {}   no contact between two robot geoms
-//   singularity_crossing {joint, angle_deg, band_deg: 3, max_in_band_s: 0.5,
-//       must_cross: true}   the joint passes through angle_deg (if must_cross), never
-//       stays inside the band longer than max_in_band_s, and does not end in it
-//   joint_speed_max {factor: 1.01, urdf: models/irb140.urdf}   every joint's speed
-//       stays within factor x its URDF velocity limit
-//   angular_speed_max {max_deg_s, site: tcp}   the angular speed of the site's body
-//       (mj_objectVelocity) never exceeds max_deg_s at any physics step
-//   standstill {from_s, until_s (default: the end), max_radps: 1e-4}   every joint
-//       slower than max_radps throughout [from_s, until_s]
+//   zones         every virtual wall (CellGroundTruth: vwall_<name>) as an infinite
+//                 plane, and every collidable geom that is not the robot's (table,
+//                 cabinet, the cube, back_wall, floor): boxes as boxes, plane geoms
+//                 as the half-space below their local z.
 
 #include <memory>
 #include <string>
@@ -42,6 +25,7 @@
 
 #include "backend/sim/sim_backend.h"
 #include "core/types.h"
+#include "scenario/cell_ground_truth.h"
 #include "scenario/geom_distance.h"
 #include "scenario/monitors.h"
 
@@ -84,6 +68,8 @@ class SafetyGroundTruth {
   // The shape of geom g now (robot geoms and zones).
   GeomShape ShapeOf(const mjData* d, int g) const;
 
+  // The joints and walls it was built on.
+  const CellGroundTruth& cell() const { return cell_; }
   const std::vector<int>& judged() const { return judged_; }      // robot geom ids
   const std::vector<int>& fixed() const { return fixed_; }        // exempt robot geoms
   const std::vector<Zone>& zones() const { return zones_; }       // walls first
@@ -98,6 +84,7 @@ class SafetyGroundTruth {
 
  private:
   const mjModel* model_ = nullptr;
+  CellGroundTruth cell_;
   std::vector<std::string> names_;   // every geom's name (or "geom N")
   std::vector<int> judged_, fixed_;
   std::vector<double> rbound_;       // per judged geom, m
@@ -119,19 +106,5 @@ class SafetyGroundTruth {
 // Call after SimBackend::Reset (it reads the forward-computed state).
 void CheckStartState(const backend::SimBackend& sim, const std::string& file,
                      const std::string& pose_key = "start_pose_deg");
-
-// The monitors of the kinds above (rows of kKinds in monitors.cc).
-void ValidateZoneClearance(const ExpectationSpec& e, const std::string& file);
-std::unique_ptr<Monitor> MakeZoneClearance(const ExpectationSpec& e, const MonitorContext& c);
-void ValidateNoSelfContact(const ExpectationSpec& e, const std::string& file);
-std::unique_ptr<Monitor> MakeNoSelfContact(const ExpectationSpec& e, const MonitorContext& c);
-void ValidateSingularityCrossing(const ExpectationSpec& e, const std::string& file);
-std::unique_ptr<Monitor> MakeSingularityCrossing(const ExpectationSpec& e, const MonitorContext& c);
-void ValidateJointSpeedMax(const ExpectationSpec& e, const std::string& file);
-std::unique_ptr<Monitor> MakeJointSpeedMax(const ExpectationSpec& e, const MonitorContext& c);
-void ValidateAngularSpeedMax(const ExpectationSpec& e, const std::string& file);
-std::unique_ptr<Monitor> MakeAngularSpeedMax(const ExpectationSpec& e, const MonitorContext& c);
-void ValidateStandstill(const ExpectationSpec& e, const std::string& file);
-std::unique_ptr<Monitor> MakeStandstill(const ExpectationSpec& e, const MonitorContext& c);
 
 }  // namespace handjog::scenario

@@ -12,14 +12,6 @@ namespace handjog::scenario {
 Recorder::Recorder(const backend::SimBackend& twin, const RecorderLimits& limits,
                    long expected_cycles)
     : truth_(twin) {
-  const mjModel* m = twin.model();
-  for (int i = 0; i < kNumJoints; ++i) {
-    const std::string name = "joint_" + std::to_string(i + 1);
-    const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());
-    if (j < 0) throw std::invalid_argument("Recorder: the model has no joint " + name);
-    qpos_[i] = m->jnt_qposadr[j];
-    dof_[i] = m->jnt_dofadr[j];
-  }
   // every virtual wall of the cell, by its geom name, and the geoms judged
   if (truth_.num_walls() > kMaxWalls)
     throw std::invalid_argument("Recorder: the cell has " + std::to_string(truth_.num_walls()) +
@@ -38,10 +30,8 @@ void Recorder::OnCycle(TimeNs now, const stack::StepResult& step,
   const mjData* d = twin.data();
   CycleSample s;
   s.t = NsToSeconds(now);
-  for (int i = 0; i < kNumJoints; ++i) {
-    s.q[i] = d->qpos[qpos_[i]];
-    s.qd[i] = d->qvel[dof_[i]];
-  }
+  s.q = truth_.cell().Positions(d);
+  s.qd = truth_.cell().Velocities(d);
   s.q_ref = step.command.position;
   s.qd_ref = step.command.velocity;
   s.request_kind = step.request.kind;

@@ -70,9 +70,7 @@ class Recorder final : public LoopObserver {
 
  private:
   Recording rec_;
-  std::array<int, kNumJoints> qpos_{};
-  std::array<int, kNumJoints> dof_{};
-  SafetyGroundTruth truth_;
+  SafetyGroundTruth truth_;   // the joints and walls too (truth_.cell())
 };
 
 // Writes the recording as CSV (one row per cycle, a header naming every column,
