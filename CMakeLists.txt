@@ -113,6 +113,12 @@ if(HANDJOG_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # the tests' shared helpers (tests/common: files, child processes, MuJoCo models),
+  # header-only, with the tests' own path to the source tree
+  add_library(handjog_test_common INTERFACE)
+  target_include_directories(handjog_test_common INTERFACE ${CMAKE_SOURCE_DIR}/tests)
+  target_compile_definitions(handjog_test_common INTERFACE HANDJOG_TEST_ROOT="${CMAKE_SOURCE_DIR}")
+  target_link_libraries(handjog_test_common INTERFACE GTest::gtest nlohmann_json::nlohmann_json)
   # one test executable per tests/ folder, linking the module it mirrors
   function(handjog_tests name)
     file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${name}/*_test.cc)
@@ -121,7 +127,8 @@ if(HANDJOG_BUILD_TESTS)
     endif()
     add_executable(${name}_tests ${_srcs})
     target_compile_options(${name}_tests PRIVATE ${HANDJOG_WARNINGS})
-    target_link_libraries(${name}_tests PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
+    target_link_libraries(${name}_tests PRIVATE ${ARGN} handjog_test_common GTest::gtest_main
+                          GTest::gmock)
     set(_filter "")
     if(DEFINED HANDJOG_TESTS_FILTER_${name})
       set(_filter TEST_FILTER ${HANDJOG_TESTS_FILTER_${name}})

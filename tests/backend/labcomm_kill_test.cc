@@ -18,6 +18,8 @@
 #include "backend/labcomm/extctrl_twin.h"
 #include "backend/labcomm/link_backend.h"
 #include "backend/sim/sim_backend.h"
+#include "common/child_process.h"
+#include "common/files.h"
 
 namespace handjog::backend {
 namespace {
@@ -29,7 +31,7 @@ bool PeerGone(const std::string& reason) {
 }
 
 using Clock = std::chrono::steady_clock;
-const std::string kCell = std::string(HANDJOG_SOURCE_DIR) + "/models/lab_cell.xml";
+const std::string kCell = handjog::testing::kRoot + "/models/lab_cell.xml";
 constexpr double kPeriod = 0.004;
 
 Vector6d StartPose() {
@@ -85,9 +87,7 @@ TEST(LabcommKill, KillingTheControllerStopsTheTwin) {
   o.endpoint = LinkEndpoint{true, "127.0.0.1", 0};
   ExtctrlTwin twin(*sim, o);
   // fork before any thread exists
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) ControllerProcess(twin.port());
+  testing::ForkedChild controller([&] { ControllerProcess(twin.port()); });
 
   std::atomic<bool> stop{false};
   std::thread robot([&] { twin.Run(stop, nullptr); });
@@ -97,8 +97,7 @@ TEST(LabcommKill, KillingTheControllerStopsTheTwin) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   const long long commands_before = twin.commands();
   const Clock::time_point killed = Clock::now();
-  kill(child, SIGKILL);
-  waitpid(child, nullptr, 0);
+  controller.Kill(SIGKILL);
   std::this_thread::sleep_for(std::chrono::milliseconds(400));
   stop = true;
   robot.join();
@@ -119,9 +118,7 @@ TEST(LabcommKill, KillingTheTwinIsReportedByTheController) {
   LinkOptions o;
   o.timeout_s = 0.05;
   LinkBackend link(LinkEndpoint{true, "127.0.0.1", 0}, o);
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) TwinProcess(link.port());
+  testing::ForkedChild twin_process([&] { TwinProcess(link.port()); });
 
   // the controller's real-time loop
   JointCommand c;
@@ -148,12 +145,11 @@ TEST(LabcommKill, KillingTheTwinIsReportedByTheController) {
     }
     if (valid_cycles == 100 && killed == Clock::time_point{}) {
       killed = Clock::now();
-      kill(child, SIGKILL);
+      twin_process.Signal(SIGKILL);
     }
     std::this_thread::sleep_until(next);
   }
-  if (killed == Clock::time_point{}) kill(child, SIGKILL);
-  waitpid(child, nullptr, 0);
+  twin_process.Kill(SIGKILL);
   ASSERT_NE(killed, Clock::time_point{}) << "the twin never answered";
   ASSERT_NE(reported, Clock::time_point{}) << "the loss was never reported";
   EXPECT_EQ(link.state(), LinkState::kLost);

@@ -10,12 +10,13 @@
 #include "backend/labcomm/extctrl_twin.h"
 #include "backend/labcomm/link_backend.h"
 #include "backend/sim/sim_backend.h"
+#include "common/files.h"
 #include "core/errors.h"
 
 namespace handjog::backend {
 namespace {
 
-const std::string kCell = std::string(HANDJOG_SOURCE_DIR) + "/models/lab_cell.xml";
+const std::string kCell = handjog::testing::kRoot + "/models/lab_cell.xml";
 
 Vector6d StartPose() {
   Vector6d q;

@@ -7,12 +7,13 @@
 
 #include <gtest/gtest.h>
 
+#include "common/files.h"
 #include "core/errors.h"
 
 namespace handjog::backend {
 namespace {
 
-const std::string kCell = std::string(HANDJOG_SOURCE_DIR) + "/models/lab_cell.xml";
+const std::string kCell = handjog::testing::kRoot + "/models/lab_cell.xml";
 constexpr double kPeriod = 0.004;
 
 Vector6d Pose() {
@@ -165,7 +166,7 @@ TEST(SimBackend, LoadMjcfNamesTheFile) {
 
 TEST(SimBackend, ModelWithoutTheArmIsAnInputError) {
   try {
-    SimBackend::Load(std::string(HANDJOG_SOURCE_DIR) + "/tests/fixtures/no_robot.xml");
+    SimBackend::Load(handjog::testing::kRoot + "/tests/fixtures/no_robot.xml");
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("model has no joint named 'joint_1'"), std::string::npos)

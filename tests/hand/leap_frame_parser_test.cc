@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "common/files.h"
 #include "hand/leap_json.h"
 #include "hand/trace.h"
 
@@ -16,7 +17,7 @@ namespace {
 
 using Json = nlohmann::json;
 
-const std::string kTraces = std::string(HANDJOG_SOURCE_DIR) + "/traces/";
+const std::string kTraces = handjog::testing::kRoot + "/traces/";
 
 // frame `k` of every_primitive.yaml (both hands from k = 0) as a JSON object
 Json FrameJson(std::size_t k) {

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "common/files.h"
 #include "hand/hand_geometry.h"
 
 namespace handjog::hand {
@@ -16,7 +17,7 @@ namespace {
 
 using Json = nlohmann::json;
 
-const std::string kTraces = std::string(HANDJOG_SOURCE_DIR) + "/traces/";
+const std::string kTraces = handjog::testing::kRoot + "/traces/";
 
 // a JSON [x, y, z] equals v (SI) in mm: exactly, and so certainly to 1e-9 mm
 void ExpectMm(const Json& j, const Vector3d& v, double scale = 1000.0) {

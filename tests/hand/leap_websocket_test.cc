@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/files.h"
 #include "hand/leap_frame_parser.h"
 #include "hand/leap_json.h"
 #include "hand/leap_service.h"
@@ -23,7 +24,7 @@ namespace handjog::hand {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-const std::string kTraces = std::string(HANDJOG_SOURCE_DIR) + "/traces/";
+const std::string kTraces = handjog::testing::kRoot + "/traces/";
 
 // a service running on its own thread until destroyed
 class RunningService {

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/files.h"
 #include "core/errors.h"
 #include "hand/leap_json.h"
 #include "hand/leap_recording.h"
@@ -17,7 +18,7 @@
 namespace handjog::hand {
 namespace {
 
-const std::string kTraces = std::string(HANDJOG_SOURCE_DIR) + "/traces/";
+const std::string kTraces = handjog::testing::kRoot + "/traces/";
 
 constexpr char kStill[] =
     "version: 1\n"

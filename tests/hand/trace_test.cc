@@ -9,12 +9,13 @@
 
 #include <gtest/gtest.h>
 
+#include "common/files.h"
 #include "hand/hand_geometry.h"
 
 namespace handjog::hand {
 namespace {
 
-const std::string kTraces = std::string(HANDJOG_SOURCE_DIR) + "/traces/";
+const std::string kTraces = handjog::testing::kRoot + "/traces/";
 
 double AngleDeg(const Vector3d& a, const Vector3d& b) {
   return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 /

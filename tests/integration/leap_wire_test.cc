@@ -20,10 +20,11 @@
 
 #include <gtest/gtest.h>
 
+#include "common/child_process.h"
+#include "common/files.h"
 #include "hand/leap_frame_parser.h"
 #include "hand/leap_recording.h"
 #include "hand/leap_websocket_source.h"
-#include "child_process.h"
 
 namespace handjog {
 namespace {
@@ -32,19 +33,12 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 using testing::ChildProcess;
 
-const std::string kRoot = HANDJOG_SOURCE_DIR;
+using testing::kRoot;
+using testing::TempDir;
 const std::string kBinary = HANDJOG_BINARY;
 // process startup (loading the trace, binding) on a loaded machine: generous, and
 // never part of a measured latency
 constexpr auto kStartup = std::chrono::seconds(20);
-
-fs::path TempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() /
-                     ("handjog_wire_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 // The port leap-serve listens on, read from its "... on ws://127.0.0.1:PORT/v6.json"
 // line; 0 when the line did not come.

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/files.h"
 #include "hand/leap_json.h"
 #include "hand/trace.h"
 #include "kinematics/kinematics.h"
@@ -21,7 +22,7 @@
 namespace handjog::scenario {
 namespace {
 
-const std::string kRoot = HANDJOG_SOURCE_DIR;
+using handjog::testing::kRoot;
 
 TEST(ReplayRecording, TheCommittedRecordingIsItsTraceOnTheWire) {
   // the version message the service sent, then exactly what `trace expand` writes:

@@ -12,7 +12,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <regex>
 #include <string>
 #include <vector>
@@ -20,13 +19,17 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "child_process.h"
+#include "common/child_process.h"
+#include "common/files.h"
+
 
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-const std::string kRoot = HANDJOG_SOURCE_DIR;
+using handjog::testing::kRoot;
+using handjog::testing::ReadJson;
+using handjog::testing::TempDir;
 
 using handjog::testing::ChildProcess;
 
@@ -41,18 +44,6 @@ Clock::time_point In(double s) {
 int ExitCode(ChildProcess& c, double timeout_s) {
   c.Wait(In(timeout_s));
   return c.exit_code();
-}
-
-fs::path TempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("handjog_run_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-nlohmann::json ReadJson(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
 }
 
 std::array<double, 3> ParseTcp(const std::string& text) {

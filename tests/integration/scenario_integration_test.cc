@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "common/child_process.h"
+#include "common/files.h"
 #include "scenario/runner.h"
 #include "scenario/scenario_spec.h"
 
@@ -19,34 +21,14 @@ namespace handjog::scenario {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kRoot = HANDJOG_SOURCE_DIR;
+using handjog::testing::CommandResult;
+using handjog::testing::kRoot;
+using handjog::testing::TempDir;
+using handjog::testing::WriteText;
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
+// the binary with these arguments, its stdout and stderr together
 CommandResult Handjog(const std::string& args) {
-  const std::string cmd = std::string(HANDJOG_BINARY) + " " + args + " 2>&1";
-  CommandResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (std::fgets(buf, sizeof(buf), p)) r.output += buf;
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-fs::path TempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("handjog_it_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string WriteFile(const fs::path& p, const std::string& text) {
-  std::ofstream(p) << text;
-  return p.string();
+  return handjog::testing::RunCommand(std::string(HANDJOG_BINARY) + " " + args + " 2>&1");
 }
 
 const ExpectationResult* Find(const ScenarioResult& r, const std::string& name) {
@@ -117,7 +99,7 @@ void ExpectBadInput(const CommandResult& r, const std::string& expected_line) {
 
 TEST(HandjogCli, MalformedScenarioNamesFileAndLine) {
   const fs::path d = TempDir("bad_scenario");
-  const std::string f = WriteFile(d / "bad.yaml",
+  const std::string f = WriteText(d / "bad.yaml",
                                   "version: 1\n"
                                   "trace: traces/wall_stop.yaml\n"
                                   "start_pose_deg: [0, 0, 0, 0, 90]\n"
@@ -140,7 +122,7 @@ TEST(HandjogCli, UnsafeStartStatesAreRefusedNamingJointOrGeom) {
 
 TEST(HandjogCli, UnknownExpectationNamesFileAndLine) {
   const fs::path d = TempDir("bad_expect");
-  const std::string f = WriteFile(d / "bad.yaml",
+  const std::string f = WriteText(d / "bad.yaml",
                                   "version: 1\n"
                                   "trace: traces/wall_stop.yaml\n"
                                   "expect:\n"
@@ -156,15 +138,15 @@ TEST(HandjogCli, UnknownExpectationNamesFileAndLine) {
 TEST(HandjogCli, NoContactAllowNamesTheBadGeom) {
   const fs::path d = TempDir("bad_allow");
   const std::string head = "version: 1\ntrace: traces/wall_stop.yaml\nexpect:\n";
-  const std::string swapped = WriteFile(
+  const std::string swapped = WriteText(
       d / "swapped.yaml", head + "  - no_contact: {allow: [[box, pad_left]]}\n");
   ExpectBadInput(Handjog("scenario --no-render " + swapped),
                  swapped + ":4: no_contact allow: 'box' is not a robot geom");
-  const std::string furniture = WriteFile(
+  const std::string furniture = WriteText(
       d / "robot_pair.yaml", head + "  - no_contact: {allow: [[pad_left, pad_right]]}\n");
   ExpectBadInput(Handjog("scenario --no-render " + furniture),
                  furniture + ":4: no_contact allow: 'pad_right' is not a cell geom");
-  const std::string missing = WriteFile(
+  const std::string missing = WriteText(
       d / "missing.yaml", head + "  - no_contact: {allow: [[pad_left, crate]]}\n");
   ExpectBadInput(Handjog("scenario --no-render " + missing),
                  missing + ":4: the cell has no geom 'crate'");
@@ -172,7 +154,7 @@ TEST(HandjogCli, NoContactAllowNamesTheBadGeom) {
 
 TEST(HandjogCli, MissingTraceNamesFileAndLine) {
   const fs::path d = TempDir("missing_trace");
-  const std::string f = WriteFile(d / "bad.yaml",
+  const std::string f = WriteText(d / "bad.yaml",
                                   "version: 1\n"
                                   "trace: traces/does_not_exist.yaml\n"
                                   "expect:\n"
@@ -185,7 +167,7 @@ TEST(HandjogCli, MissingTraceNamesFileAndLine) {
 
 TEST(HandjogCli, MalformedTraceNamesFileAndLine) {
   const fs::path d = TempDir("bad_trace");
-  const std::string t = WriteFile(d / "t.yaml",
+  const std::string t = WriteText(d / "t.yaml",
                                   "version: 1\n"
                                   "duration_s: 2\n"
                                   "hands:\n"
@@ -211,9 +193,8 @@ TEST(HandjogCli, FuzzWithNegativeJobsIsOneLineExitTwo) {
 TEST(HandjogCli, FuzzJobsZeroRunsOnEveryCore) {
   const fs::path d = TempDir("fuzz_jobs0");
   const CommandResult r = Handjog("fuzz --traces 3 --seed 1 --jobs 0 --out " + d.string());
-  std::ifstream in(d / "fuzz.json");
   nlohmann::json j;
-  ASSERT_NO_THROW(in >> j) << r.output;
+  ASSERT_NO_THROW(j = handjog::testing::ReadJson(d / "fuzz.json")) << r.output;
   const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   EXPECT_EQ(j["jobs"], std::min(cores, 3));
   EXPECT_EQ(j["runs"], 3);

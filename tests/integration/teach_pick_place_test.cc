@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <regex>
 #include <string>
 #include <vector>
@@ -15,7 +14,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "child_process.h"
+#include "common/child_process.h"
+#include "common/files.h"
 #include "hand/trace.h"
 #include "scenario/runner.h"
 #include "scenario/scenario_spec.h"
@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 using testing::ChildProcess;
 
-const std::string kRoot = HANDJOG_SOURCE_DIR;
+using testing::kRoot;
 const std::string kBinary = HANDJOG_BINARY;
 
 // A still interval of the scripted hands (recording time, s).
@@ -65,9 +65,7 @@ std::vector<Pause> ScriptedPauses(const hand::Trace& trace, double t_start, doub
 }
 
 TEST(TeachPickPlace, RecordedByGesturesSegmentsAtItsPauses) {
-  const fs::path out = fs::temp_directory_path() /
-                       ("handjog_teach_pp_" + std::to_string(::getpid()));
-  fs::remove_all(out);
+  const fs::path out = testing::TempDir("");
   scenario::RunOptions o;
   o.out_dir = out.string();
   o.render = false;
@@ -158,8 +156,7 @@ TEST(TeachPickPlace, RecordedByGesturesSegmentsAtItsPauses) {
                              play_out.string()});
     p.Wait(Clock::now() + std::chrono::seconds(120));
     ASSERT_EQ(p.exit_code(), 0) << p.output();
-    std::ifstream in(play_out / "play.json");
-    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json j = testing::ReadJson(play_out / "play.json");
     EXPECT_TRUE(j["inside_limits"].get<bool>()) << j.dump();
     EXPECT_GT(j["min_wall_distance_mm"].get<double>(), 0.0);
     EXPECT_LT(j["joint_excess_rad"].get<double>(), 0.0);

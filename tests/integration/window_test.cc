@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <string>
 #include <vector>
@@ -14,7 +13,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "child_process.h"
+#include "common/child_process.h"
+#include "common/files.h"
 #include "render/image.h"
 
 namespace {
@@ -22,7 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 using handjog::testing::ChildProcess;
 using Clock = std::chrono::steady_clock;
-const std::string kRoot = HANDJOG_SOURCE_DIR;
+using handjog::testing::kRoot;
+using handjog::testing::TempDir;
 
 bool HaveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
 
@@ -31,13 +32,6 @@ ChildProcess UnderXvfb(const std::vector<std::string>& args) {
   std::vector<std::string> a = {"-a", "-s", "-screen 0 1280x1024x24 -nolisten tcp", HANDJOG_BINARY};
   a.insert(a.end(), args.begin(), args.end());
   return ChildProcess("/usr/bin/xvfb-run", a);
-}
-
-fs::path TempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("handjog_window_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
 }
 
 std::size_t Colours(const handjog::render::Image& img) {
@@ -54,8 +48,7 @@ TEST(Window, RunViewShowsFramesWhileTheLoopRuns) {
                                 "--view", "--duration", "3", "--out", dir.string()});
   run.Wait(Clock::now() + std::chrono::seconds(60));
   ASSERT_EQ(run.exit_code(), 0) << run.output();
-  std::ifstream in(dir / "run.json");
-  const nlohmann::json j = nlohmann::json::parse(in);
+  const nlohmann::json j = handjog::testing::ReadJson(dir / "run.json");
   // 3 s at 30 snapshots a second; the window draws what it can of them
   EXPECT_GT(j["view_frames"].get<long>(), 5) << run.output();
   EXPECT_LE(j["view_frames"].get<long>(), 92) << run.output();

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/files.h"
 #include "core/allocation_counter.h"  // replaces operator new: this binary only
 #include "kinematics/kinematics.h"
 #include "kinematics/robot_model.h"
@@ -28,7 +29,7 @@ TEST(AllocationTest, CounterSeesAllocations) {
 TEST(AllocationTest, CycleFunctionsDoNotAllocate) {
   // configure (allocates freely)
   const RobotModel model =
-      RobotModel::FromUrdfFile(std::string(HANDJOG_SOURCE_DIR) + "/models/irb140.urdf");
+      RobotModel::FromUrdfFile(handjog::testing::kRoot + "/models/irb140.urdf");
   Vector6d q;
   q << 0.3, 0.2, -0.5, 0.4, 0.8, -0.3;
   const Vector6d twist = (Vector6d() << 0.1, -0.05, 0.2, 0.3, -0.1, 0.05).finished();

@@ -10,22 +10,22 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include "common/mujoco_model.h"
 #include "kinematics/robot_model.h"
-#include "mujoco_helpers.h"
 
 namespace handjog::kinematics {
 namespace {
 
-using testing::FailOnMujocoWarning;
-using testing::IdOf;
-using testing::LoadMjcf;
+using handjog::testing::FailOnMujocoWarning;
+using handjog::testing::IdOf;
+using handjog::testing::LoadMjcf;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kSamples = 1000;
 constexpr unsigned kSeed = 140;
 
 RobotModel Irb140() {
-  return RobotModel::FromUrdfFile(std::string(HANDJOG_SOURCE_DIR) + "/models/irb140.urdf");
+  return RobotModel::FromUrdfFile(handjog::testing::kRoot + "/models/irb140.urdf");
 }
 
 Vector6d RandomConfiguration(const RobotModel& model, std::mt19937* rng) {
@@ -288,7 +288,7 @@ namespace {
 
 // the control cycle's fast smallest singular value agrees with the SVD's
 TEST(MinSingularValueFast, AgreesWithTheSvd) {
-  const RobotModel m = RobotModel::FromUrdfFile(std::string(HANDJOG_SOURCE_DIR) + "/models/irb140.urdf");
+  const RobotModel m = RobotModel::FromUrdfFile(handjog::testing::kRoot + "/models/irb140.urdf");
   std::mt19937 rng(11);
   double worst = 0.0;
   for (int k = 0; k < 1000; ++k) {

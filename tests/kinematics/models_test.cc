@@ -8,19 +8,19 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include "common/mujoco_model.h"
 #include "kinematics/kinematics.h"
 #include "kinematics/robot_model.h"
-#include "mujoco_helpers.h"
 
 namespace handjog::kinematics {
 namespace {
 
-using testing::FailOnMujocoWarning;
-using testing::IdOf;
-using testing::LoadMjcf;
+using handjog::testing::FailOnMujocoWarning;
+using handjog::testing::IdOf;
+using handjog::testing::LoadMjcf;
 
 RobotModel Irb140() {
-  return RobotModel::FromUrdfFile(std::string(HANDJOG_SOURCE_DIR) + "/models/irb140.urdf");
+  return RobotModel::FromUrdfFile(handjog::testing::kRoot + "/models/irb140.urdf");
 }
 
 class ModelFileTest : public ::testing::TestWithParam<const char*> {};

@@ -8,6 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "common/files.h"
 #include "core/errors.h"
 #include "kinematics/kinematics.h"
 
@@ -20,7 +21,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 double Deg(double deg) { return deg * kPi / 180.0; }
 
-std::string UrdfPath() { return std::string(HANDJOG_SOURCE_DIR) + "/models/irb140.urdf"; }
+std::string UrdfPath() { return handjog::testing::kRoot + "/models/irb140.urdf"; }
 
 std::string ReadText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/files.h"
+
 namespace handjog::render {
 namespace {
 
@@ -22,11 +24,7 @@ namespace fs = std::filesystem;
 class PngTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("handjog_png_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = handjog::testing::TempDir("");
   }
   void TearDown() override { fs::remove_all(dir_); }
 

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/mujoco_model.h"
 #include "render/image.h"
 
 namespace handjog::render {
@@ -44,15 +45,11 @@ constexpr char kSceneXml[] = R"(
 </mujoco>
 )";
 
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
+using handjog::testing::MjDataPtr;
+using handjog::testing::MjModelPtr;
 
 // Loads an MJCF string through MuJoCo's virtual file system.
-std::unique_ptr<mjModel, ModelDeleter> LoadXmlString(const char* xml) {
+MjModelPtr LoadXmlString(const char* xml) {
   auto vfs = std::make_unique<mjVFS>();  // ~2 MB: keep it off the stack
   mj_defaultVFS(vfs.get());
   const int size = static_cast<int>(std::strlen(xml));
@@ -62,7 +59,7 @@ std::unique_ptr<mjModel, ModelDeleter> LoadXmlString(const char* xml) {
   mjModel* m = mj_loadXML("scene.xml", vfs.get(), error, sizeof(error));
   mj_deleteVFS(vfs.get());
   EXPECT_NE(m, nullptr) << error;
-  return std::unique_ptr<mjModel, ModelDeleter>(m);
+  return MjModelPtr(m);
 }
 
 class RendererTest : public ::testing::Test {
@@ -87,8 +84,8 @@ class RendererTest : public ::testing::Test {
     return cam;
   }
 
-  std::unique_ptr<mjModel, ModelDeleter> model_;
-  std::unique_ptr<mjData, DataDeleter> data_;
+  MjModelPtr model_;
+  MjDataPtr data_;
 };
 
 const std::uint8_t* Pixel(const Image& image, int x, int y) {
@@ -278,9 +275,7 @@ TEST_F(RendererTest, BadSizeIsAnError) {
 TEST_F(RendererTest, ImageRoundTripsThroughPng) {
   OffscreenRenderer renderer(model_.get(), 640, 480);
   const Image image = RenderWith(renderer, Front());
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            ("handjog_render_" + std::to_string(::getpid()) + ".png"))
-                               .string();
+  const std::string path = (handjog::testing::TempDir("") / "round_trip.png").string();
   WritePng(path, image);
   const Image read = ReadPng(path);
   std::filesystem::remove(path);
@@ -297,22 +292,21 @@ std::filesystem::path BuildDir() {
 // Renders the lab cell from its overview camera into <build>/cell.png, for a human
 // to look at the framing.
 TEST(LabCellRender, OverviewCameraToPng) {
-  const std::string path = std::string(HANDJOG_SOURCE_DIR) + "/models/lab_cell.xml";
+  const std::string path = handjog::testing::ModelPath("lab_cell.xml");
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " does not exist yet";
-  char error[1000] = "";
-  std::unique_ptr<mjModel, ModelDeleter> m(
-      mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
-  ASSERT_NE(m, nullptr) << error;
-  std::unique_ptr<mjData, DataDeleter> d(mj_makeData(m.get()));
-  mj_forward(m.get(), d.get());
+  const handjog::testing::LoadedMjcf cell = handjog::testing::LoadMjcf("lab_cell.xml");
+  ASSERT_NE(cell.model, nullptr) << cell.load_error;
+  mjModel* m = cell.model.get();
+  mjData* d = cell.data.get();
+  mj_forward(m, d);
 
-  OffscreenRenderer renderer(m.get(), 640, 480);
+  OffscreenRenderer renderer(m, 640, 480);
   CameraSpec cam;
   cam.fixed_camera = "overview";
   OverlayText overlay;
   overlay.top_left = {"cell", "lab_cell.xml"};
   Image image;
-  renderer.Render(m.get(), d.get(), cam, overlay, &image);
+  renderer.Render(m, d, cam, overlay, &image);
   const std::string out = (BuildDir() / "cell.png").string();
   WritePng(out, image);
   EXPECT_TRUE(std::filesystem::exists(out));

@@ -11,9 +11,13 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <string>
 #include <thread>
+
+#include "common/child_process.h"
+#include "common/mujoco_model.h"
 
 namespace handjog::render {
 namespace {
@@ -24,29 +28,26 @@ class Xvfb {
   Xvfb() {
     if (std::system("command -v Xvfb >/dev/null 2>&1") != 0) return;
     display_ = ":" + std::to_string(90 + getpid() % 500);
-    pid_ = fork();
-    if (pid_ == 0) {
+    server_.emplace([this] {
       execlp("Xvfb", "Xvfb", display_.c_str(), "-screen", "0", "1280x1024x24", "-nolisten",
              "tcp", static_cast<char*>(nullptr));
       _exit(127);
-    }
+    });
     // wait for its socket
     const std::string socket = "/tmp/.X11-unix/X" + display_.substr(1);
     for (int i = 0; i < 100 && !std::filesystem::exists(socket); ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     setenv("DISPLAY", display_.c_str(), 1);
   }
+  // SIGTERM: the server removes its socket and lock file
   ~Xvfb() {
-    if (pid_ > 0) {
-      kill(pid_, SIGTERM);
-      waitpid(pid_, nullptr, 0);
-    }
+    if (server_) server_->Kill(SIGTERM);
   }
-  bool running() const { return pid_ > 0; }
+  bool running() const { return server_.has_value(); }
 
  private:
   std::string display_;
-  pid_t pid_ = -1;
+  std::optional<handjog::testing::ForkedChild> server_;
 };
 
 std::size_t Colours(const Image& img) {
@@ -59,11 +60,10 @@ std::size_t Colours(const Image& img) {
 TEST(WindowViewerTest, OpensUnderXvfbAndRendersTheCellMarkersAndOverlay) {
   Xvfb x;
   if (!x.running()) GTEST_SKIP() << "Xvfb not installed (scripts/install-deps.sh installs xvfb)";
-  char error[1000] = "";
-  mjModel* m = mj_loadXML((std::string(HANDJOG_SOURCE_DIR) + "/models/lab_cell.xml").c_str(),
-                          nullptr, error, sizeof(error));
-  ASSERT_NE(m, nullptr) << error;
-  mjData* d = mj_makeData(m);
+  const handjog::testing::LoadedMjcf cell = handjog::testing::LoadMjcf("lab_cell.xml");
+  ASSERT_NE(cell.model, nullptr) << cell.load_error;
+  mjModel* m = cell.model.get();
+  mjData* d = cell.data.get();
   mj_forward(m, d);
   {
     WindowViewer viewer(m, "handjog test", CameraSpec{}, 640, 480);
@@ -89,8 +89,6 @@ TEST(WindowViewerTest, OpensUnderXvfbAndRendersTheCellMarkersAndOverlay) {
     EXPECT_GT(magenta, 200);
     EXPECT_FALSE(viewer.closed());
   }
-  mj_deleteData(d);
-  mj_deleteModel(m);
 }
 
 }  // namespace

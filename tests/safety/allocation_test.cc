@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/files.h"
 #include "core/allocation_counter.h"  // replaces operator new: this binary only
 #include "safety/safety_filter.h"
 
@@ -30,7 +31,7 @@ TEST(SafetyAllocationTest, CounterSeesAllocations) {
 }
 
 TEST(SafetyAllocationTest, FilterDoesNotAllocate) {
-  const std::string src = HANDJOG_SOURCE_DIR;
+  const std::string& src = handjog::testing::kRoot;
   SafetyFilter filter;
   filter.Configure(kinematics::RobotModel::FromUrdfFile(src + "/models/irb140.urdf"),
                    LoadSafetyConfig(src + "/models/cell_safety.yaml"), 0.004);

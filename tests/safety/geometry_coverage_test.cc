@@ -24,6 +24,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/mujoco_model.h"
 #include "kinematics/kinematics.h"
 #include "kinematics/robot_model.h"
 #include "safety/geometry.h"
@@ -33,7 +34,7 @@
 namespace handjog::safety {
 namespace {
 
-const std::string kSrc = HANDJOG_SOURCE_DIR;
+using handjog::testing::kRoot;
 constexpr double kSpacing = 0.002;    // m: surface samples at most this far apart
 constexpr double kMaxExcess = 0.015;  // m: how far a shape may reach beyond its geoms
 constexpr double kOnSurface = 1e-9;   // m: a sample on a shape's boundary is inside
@@ -195,14 +196,12 @@ struct Coverage {
   int poses = 0;
 };
 
-class GeometryCoverage : public ::testing::Test {
+class GeometryCoverage : public handjog::testing::LabCellTest {
  protected:
   void SetUp() override {
-    char err[512] = "";
-    m_ = mj_loadXML((kSrc + "/models/lab_cell.xml").c_str(), nullptr, err, sizeof err);
-    ASSERT_NE(m_, nullptr) << err;
-    d_ = mj_makeData(m_);
-    robot_ = kinematics::RobotModel::FromUrdfFile(kSrc + "/models/irb140.urdf");
+    LabCellTest::SetUp();
+    if (HasFatalFailure()) return;
+    robot_ = kinematics::RobotModel::FromUrdfFile(kRoot + "/models/irb140.urdf");
     for (int i = 0; i < kNumJoints; ++i)
       qadr_[i] = m_->jnt_qposadr[mj_name2id(m_, mjOBJ_JOINT, ("joint_" + std::to_string(i + 1)).c_str())];
     finger_adr_[0] = m_->jnt_qposadr[mj_name2id(m_, mjOBJ_JOINT, "finger_left")];
@@ -231,11 +230,6 @@ class GeometryCoverage : public ::testing::Test {
       }
     }
   }
-  void TearDown() override {
-    if (d_) mj_deleteData(d_);
-    if (m_) mj_deleteModel(m_);
-  }
-
   // Poses q (rad) and finger opening (m) on the twin.
   void Pose(const Vector6d& q, double opening) {
     for (int i = 0; i < kNumJoints; ++i) d_->qpos[qadr_[i]] = q[i];
@@ -338,15 +332,13 @@ class GeometryCoverage : public ::testing::Test {
     return SegmentDistance(s.p0, s.p1, p, p, &a, &b) - s.radius;
   }
 
-  mjModel* m_ = nullptr;
-  mjData* d_ = nullptr;
   kinematics::RobotModel robot_;
   std::array<int, kNumJoints> qadr_{};
   std::array<int, 2> finger_adr_{};
   std::vector<RobotGeom> geoms_;
 };
 
-SafetyConfig Cell() { return LoadSafetyConfig(kSrc + "/models/cell_safety.yaml"); }
+SafetyConfig Cell() { return LoadSafetyConfig(kRoot + "/models/cell_safety.yaml"); }
 
 TEST_F(GeometryCoverage, EveryRobotGeomLiesInsideTheShapesAtTenThousandPoses) {
   // the robot has the geoms the config mirrors

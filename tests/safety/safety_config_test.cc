@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/mujoco_model.h"
 #include "core/errors.h"
 #include "kinematics/kinematics.h"
 #include "kinematics/robot_model.h"
@@ -20,9 +21,9 @@
 namespace handjog::safety {
 namespace {
 
-const std::string kSrc = HANDJOG_SOURCE_DIR;
+using handjog::testing::kRoot;
 
-SafetyConfig Cell() { return LoadSafetyConfig(kSrc + "/models/cell_safety.yaml"); }
+SafetyConfig Cell() { return LoadSafetyConfig(kRoot + "/models/cell_safety.yaml"); }
 
 std::string ErrorOf(const std::string& yaml) {
   try {
@@ -174,22 +175,7 @@ TEST(SafetyConfig, TheGripperTakesHoldWhenTheInnerFingerTravelOverlapsTheObject)
   EXPECT_FALSE(ClosesOn(c, cube, frames));   // the outer finger travel does not grip
 }
 
-class CellModel : public ::testing::Test {
- protected:
-  void SetUp() override {
-    char err[512] = "";
-    m_ = mj_loadXML((kSrc + "/models/lab_cell.xml").c_str(), nullptr, err, sizeof err);
-    ASSERT_NE(m_, nullptr) << err;
-    d_ = mj_makeData(m_);
-    mj_forward(m_, d_);
-  }
-  void TearDown() override {
-    if (d_) mj_deleteData(d_);
-    if (m_) mj_deleteModel(m_);
-  }
-  mjModel* m_ = nullptr;
-  mjData* d_ = nullptr;
-};
+using CellModel = handjog::testing::LabCellTest;
 
 TEST_F(CellModel, WallsMatchTheVirtualWallGeoms) {
   for (const Wall& w : Cell().walls) {

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/files.h"
 #include "kinematics/kinematics.h"
 #include "safety/limits.h"
 
@@ -20,12 +21,12 @@ constexpr double kPeriod = 0.004;
 constexpr double kDeg = M_PI / 180.0;
 
 kinematics::RobotModel Robot() {
-  return kinematics::RobotModel::FromUrdfFile(std::string(HANDJOG_SOURCE_DIR) +
+  return kinematics::RobotModel::FromUrdfFile(handjog::testing::kRoot +
                                               "/models/irb140.urdf");
 }
 
 SafetyConfig Cell() {
-  return LoadSafetyConfig(std::string(HANDJOG_SOURCE_DIR) + "/models/cell_safety.yaml");
+  return LoadSafetyConfig(handjog::testing::kRoot + "/models/cell_safety.yaml");
 }
 
 Vector6d Deg(double a, double b, double c, double d, double e, double f) {

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include "common/files.h"
 #include "hand/trace.h"
 #include "scenario/runner.h"
 #include "scenario/scenario_spec.h"
@@ -23,12 +24,12 @@ namespace handjog::scenario {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kSrc = HANDJOG_SOURCE_DIR;
+using handjog::testing::kRoot;
 constexpr double kDeg = M_PI / 180.0;
 
 struct CellFiles {
-  kinematics::RobotModel robot = kinematics::RobotModel::FromUrdfFile(kSrc + "/models/irb140.urdf");
-  safety::SafetyConfig safety = safety::LoadSafetyConfig(kSrc + "/models/cell_safety.yaml");
+  kinematics::RobotModel robot = kinematics::RobotModel::FromUrdfFile(kRoot + "/models/irb140.urdf");
+  safety::SafetyConfig safety = safety::LoadSafetyConfig(kRoot + "/models/cell_safety.yaml");
 };
 const CellFiles& Files() {
   static const CellFiles files;
@@ -163,12 +164,11 @@ nlohmann::json Deterministic(nlohmann::json j) {
 
 TEST(FuzzCampaign, TwoThreadsReportExactlyWhatOneDoes) {
   // the zones-off fixture, so that there are failures and shrunk replays to compare
-  const fs::path out = fs::temp_directory_path() / "handjog_fuzz_jobs";
-  fs::remove_all(out);
+  const fs::path out = testing::TempDir("");
   FuzzOptions o;
   o.traces = 24;
   o.seed = 3;
-  o.safety = kSrc + "/tests/fixtures/safety_zones_off.yaml";
+  o.safety = kRoot + "/tests/fixtures/safety_zones_off.yaml";
   o.shrink_runs = 12;
   o.jobs = 1;
   o.out_dir = (out / "one").string();
@@ -209,8 +209,7 @@ int CountOf(const YAML::Node& n) { return n && n.IsSequence() ? static_cast<int>
 
 TEST(FuzzCampaign, ShrunkReplaysFailTheSamePropertyAndAreSmaller) {
   // zones off: the arm crosses walls and enters boxes (run 12 of seed 3 does)
-  const fs::path out = fs::temp_directory_path() / "handjog_fuzz_shrink";
-  fs::remove_all(out);
+  const fs::path out = testing::TempDir("");
   // an earlier campaign's run does not stay among this one's
   fs::create_directories(out / "runs");
   std::ofstream(out / "runs" / "run_00099_min.yaml") << "version: 1\n";
@@ -218,7 +217,7 @@ TEST(FuzzCampaign, ShrunkReplaysFailTheSamePropertyAndAreSmaller) {
   o.traces = 13;
   o.seed = 3;
   o.jobs = 2;
-  o.safety = kSrc + "/tests/fixtures/safety_zones_off.yaml";
+  o.safety = kRoot + "/tests/fixtures/safety_zones_off.yaml";
   o.out_dir = out.string();
   const FuzzResult r = RunFuzz(o);
   EXPECT_FALSE(r.ok());

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace handjog::scenario {
@@ -454,22 +455,29 @@ void CheckAgainstSampling(GeomType type, const GeomShape& zone, std::uint64_t se
 const GeomShape kFloorTilted = Shape(GeomType::kPlane, {0, 0, 0.05}, Vector3d::Zero(),
                                      Rot(Vector3d(1, 2, 0), 20));
 
-TEST(GeomSeparationSampled, Sphere) {
-  CheckAgainstSampling(GeomType::kSphere, kTable, 1);
-  CheckAgainstSampling(GeomType::kSphere, kFloorTilted, 2);
+// each robot geom type against the table and a tilted floor, with its own seeds
+struct SampledCase {
+  const char* name;
+  GeomType type;
+  unsigned table_seed, floor_seed;
+};
+
+class GeomSeparationSampledType : public ::testing::TestWithParam<SampledCase> {};
+
+TEST_P(GeomSeparationSampledType, TableAndTiltedFloor) {
+  CheckAgainstSampling(GetParam().type, kTable, GetParam().table_seed);
+  CheckAgainstSampling(GetParam().type, kFloorTilted, GetParam().floor_seed);
 }
-TEST(GeomSeparationSampled, Capsule) {
-  CheckAgainstSampling(GeomType::kCapsule, kTable, 3);
-  CheckAgainstSampling(GeomType::kCapsule, kFloorTilted, 4);
-}
-TEST(GeomSeparationSampled, Cylinder) {
-  CheckAgainstSampling(GeomType::kCylinder, kTable, 5);
-  CheckAgainstSampling(GeomType::kCylinder, kFloorTilted, 6);
-}
-TEST(GeomSeparationSampled, Box) {
-  CheckAgainstSampling(GeomType::kBox, kTable, 7);
-  CheckAgainstSampling(GeomType::kBox, kFloorTilted, 8);
-}
+
+INSTANTIATE_TEST_SUITE_P(GeomSeparationSampled, GeomSeparationSampledType,
+                         ::testing::Values(SampledCase{"Sphere", GeomType::kSphere, 1, 2},
+                                           SampledCase{"Capsule", GeomType::kCapsule, 3, 4},
+                                           SampledCase{"Cylinder", GeomType::kCylinder, 5, 6},
+                                           SampledCase{"Box", GeomType::kBox, 7, 8}),
+                         [](const ::testing::TestParamInfo<SampledCase>& i) {
+                           return std::string(i.param.name);
+                         });
+
 TEST(GeomSeparationSampled, RotatedZoneBox) {
   // the zone itself turned: a cabinet-like box at an angle
   const GeomShape zone = Shape(GeomType::kBox, {0.1, 0.0, 0.0}, {0.4, 0.3, 0.12},

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "backend/sim/sim_backend.h"
+#include "common/files.h"
 #include "core/allocation_counter.h"  // replaces operator new: this binary only
 #include "core/errors.h"
 #include "safety/safety_config.h"
@@ -24,11 +25,11 @@
 namespace handjog::scenario {
 namespace {
 
-const std::string kSrc = HANDJOG_SOURCE_DIR;
+using handjog::testing::kRoot;
 constexpr double kDeg = M_PI / 180.0;
 
 std::unique_ptr<backend::SimBackend> Cell(const Vector6d& deg, double gripper = 0.0) {
-  auto sim = backend::SimBackend::Load(kSrc + "/models/lab_cell.xml");
+  auto sim = backend::SimBackend::Load(kRoot + "/models/lab_cell.xml");
   sim->Reset(deg * kDeg, gripper);
   return sim;
 }
@@ -175,7 +176,7 @@ TEST(SafetyGroundTruth, CullingNeverHidesTheNearestPair) {
 TEST(SafetyGroundTruth, JudgingAPhysicsStepAllocatesNothing) {
   // the monitors that run every physics step, on an arm moving down over the cube
   auto sim = Cell(Pose(0, 15, -15, 0, 90, 0));
-  const safety::SafetyConfig cell = safety::LoadSafetyConfig(kSrc + "/models/cell_safety.yaml");
+  const safety::SafetyConfig cell = safety::LoadSafetyConfig(kRoot + "/models/cell_safety.yaml");
   const MonitorContext ctx{*sim, cell, "x.yaml"};
   std::vector<std::unique_ptr<Monitor>> monitors;
   for (const auto& [kind, params] : std::vector<std::pair<std::string, std::string>>{
@@ -183,7 +184,7 @@ TEST(SafetyGroundTruth, JudgingAPhysicsStepAllocatesNothing) {
            {"tcp_speed_max", "{max_mm_s: 255, sites: [tcp, tool0]}"},
            {"angular_speed_max", "{max_deg_s: 58.44}"},
            {"no_self_contact", "{}"},
-           {"joint_speed_max", "{urdf: " + kSrc + "/models/irb140.urdf}"}})
+           {"joint_speed_max", "{urdf: " + kRoot + "/models/irb140.urdf}"}})
     monitors.push_back(MakeMonitor({kind, 1, YAML::Load(params)}, ctx));
   JointCommand down;
   down.position = Pose(0, 15, -15, 0, 90, 0) * kDeg;
@@ -238,7 +239,7 @@ ScenarioResult RunQuiet(ScenarioSpec spec) {
 
 // the scenario with its zone_clearance expectation replaced
 ScenarioSpec WithZoneClearance(const std::string& scenario, const std::string& params) {
-  ScenarioSpec spec = LoadScenario(kSrc + "/scenarios/" + scenario);
+  ScenarioSpec spec = LoadScenario(kRoot + "/scenarios/" + scenario);
   for (ExpectationSpec& e : spec.expect)
     if (e.kind == "zone_clearance") e.params = YAML::Load(params);
   return spec;

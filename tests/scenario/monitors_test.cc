@@ -9,6 +9,7 @@
 #include <cmath>
 #include <string>
 
+#include "common/files.h"
 #include "core/errors.h"
 #include "scenario/runner.h"
 #include "scenario/scenario_spec.h"
@@ -16,7 +17,7 @@
 namespace handjog::scenario {
 namespace {
 
-const std::string kSrc = HANDJOG_SOURCE_DIR;
+using handjog::testing::kRoot;
 constexpr double kRadToDeg = 180.0 / M_PI;
 
 const ExpectationResult* Find(const ScenarioResult& r, const std::string& name) {
@@ -42,7 +43,7 @@ TEST(TcpSpeedMax, EverySiteIsCheckedAndThePeakNamesItsSite) {
   // tests/fixtures/speed_limits_tiny.yaml: the tool turns about the still TCP at
   // 0.1 rad/s (scenarios/linear_rotation.yaml checks that within 2 %), so tool0, 0.160 m
   // from it, is the fast one
-  const ScenarioResult r = RunQuiet(LoadScenario(kSrc + "/tests/fixtures/speed_limits_tiny.yaml"));
+  const ScenarioResult r = RunQuiet(LoadScenario(kRoot + "/tests/fixtures/speed_limits_tiny.yaml"));
   EXPECT_FALSE(r.passed);
   const ExpectationResult* v = Find(r, "tcp_speed_max");
   const ExpectationResult* w = Find(r, "angular_speed_max");
@@ -70,7 +71,7 @@ TEST(TcpSpeedMax, EverySiteIsCheckedAndThePeakNamesItsSite) {
 TEST(TcpSpeedMax, TheFuzzsSpeedCapsHoldOnAFullSpeedJog) {
   // exactly what the fuzz emits: the T1 cap 250 mm/s + 2 % on tcp and tool0, 1 rad/s
   // + 2 % (58.44 deg/s) on the tool; wall_stop jogs at full speed into the table guard
-  ScenarioSpec spec = LoadScenario(kSrc + "/scenarios/wall_stop.yaml");
+  ScenarioSpec spec = LoadScenario(kRoot + "/scenarios/wall_stop.yaml");
   spec.expect.push_back({"tcp_speed_max", 0, YAML::Load("{max_mm_s: 255, sites: [tcp, tool0]}")});
   spec.expect.push_back({"angular_speed_max", 0, YAML::Load("{max_deg_s: 58.44}")});
   const ScenarioResult r = RunQuiet(spec);
@@ -89,7 +90,7 @@ TEST(TcpSpeedMax, TheFuzzsSpeedCapsHoldOnAFullSpeedJog) {
 }
 
 TEST(TcpSpeedMax, AnUnknownSiteIsBadInput) {
-  ScenarioSpec spec = LoadScenario(kSrc + "/scenarios/wall_stop.yaml");
+  ScenarioSpec spec = LoadScenario(kRoot + "/scenarios/wall_stop.yaml");
   spec.expect.push_back({"tcp_speed_max", 7, YAML::Load("{max_mm_s: 255, sites: [tcp, elbow]}")});
   try {
     (void)RunQuiet(spec);

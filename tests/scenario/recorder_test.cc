@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "common/files.h"
 #include "scenario/runner.h"
 #include "scenario/scenario_plots.h"
 #include "scenario/scenario_spec.h"
@@ -28,7 +29,7 @@ const ScenarioResult& JointLimitRun() {
     RunOptions o;
     o.render = false;
     o.write = false;
-    return RunScenario(LoadScenario(std::string(HANDJOG_SOURCE_DIR) + "/scenarios/joint_limit.yaml"), o);
+    return RunScenario(LoadScenario(handjog::testing::kRoot + "/scenarios/joint_limit.yaml"), o);
   }();
   return result;
 }
@@ -136,7 +137,7 @@ TEST(ScenarioPlotsTest, ResponsePlotShowsTheLimitAndTheReference) {
 
 TEST(RecorderTest, SeriesCsvHasAWholeBodyColumnPairPerWall) {
   const Recording& rec = JointLimitRun().recording;
-  const std::string path = (std::filesystem::temp_directory_path() / "handjog_series_test.csv").string();
+  const std::string path = (testing::TempDir("") / "series.csv").string();
   WriteRecordingCsv(rec, path);
   std::ifstream in(path);
   std::string header, first;

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/files.h"
 #include "scenario/fuzz.h"
 #include "scenario/runner.h"
 #include "scenario/scenario_spec.h"
@@ -15,7 +16,7 @@
 namespace handjog::scenario {
 namespace {
 
-const std::string kSrc = HANDJOG_SOURCE_DIR;
+using handjog::testing::kRoot;
 
 const ExpectationResult* Find(const ScenarioResult& r, const std::string& name) {
   for (const auto& e : r.expectations)
@@ -24,8 +25,8 @@ const ExpectationResult* Find(const ScenarioResult& r, const std::string& name) 
 }
 
 ScenarioResult RunWith(const std::string& scenario, const std::string& safety) {
-  ScenarioSpec spec = LoadScenario(kSrc + "/scenarios/" + scenario);
-  if (!safety.empty()) spec.safety = kSrc + "/" + safety;
+  ScenarioSpec spec = LoadScenario(kRoot + "/scenarios/" + scenario);
+  if (!safety.empty()) spec.safety = kRoot + "/" + safety;
   RunOptions o;
   o.render = false;
   o.write = false;
@@ -50,7 +51,7 @@ TEST(SafetyProof, TheWholeBodySeesTheCapsuleTheOldPointsMissed) {
   o.render = false;
   o.write = false;
   const ScenarioResult r =
-      RunScenario(LoadScenario(kSrc + "/tests/fixtures/elbow_under_table_guard.yaml"), o);
+      RunScenario(LoadScenario(kRoot + "/tests/fixtures/elbow_under_table_guard.yaml"), o);
   const ExpectationResult* z = Find(r, "zone_clearance");
   ASSERT_NE(z, nullptr);
   EXPECT_FALSE(z->passed);
@@ -85,21 +86,21 @@ TEST(SafetyProof, SelfCollisionOffLetsTheFoldTouch) {
 }
 
 TEST(SafetyProof, FuzzReportsViolationsWithZonesOffAndNoneWithTheCellConfig) {
-  const std::string out = (std::filesystem::temp_directory_path() / "handjog_fuzz_proof").string();
+  const std::string out = testing::TempDir("").string();
   FuzzOptions o;
   o.traces = 13;  // run 12 of seed 3 takes a fingertip through the right wall
   o.seed = 3;
   o.jobs = 2;
   o.shrink_runs = 0;  // tests/scenario/fuzz_test.cc proves the shrinking
   o.out_dir = out + "/off";
-  o.safety = kSrc + "/tests/fixtures/safety_zones_off.yaml";
+  o.safety = kRoot + "/tests/fixtures/safety_zones_off.yaml";
   const FuzzResult bad = RunFuzz(o);
   EXPECT_EQ(bad.runs, 13);
   EXPECT_FALSE(bad.ok());
   EXPECT_GT(bad.violations[0] + bad.violations[3], 0);  // zone penetration or obstacle contact
   EXPECT_TRUE(std::filesystem::exists(o.out_dir + "/fuzz.json"));
   o.out_dir = out + "/on";
-  o.safety = kSrc + "/models/cell_safety.yaml";
+  o.safety = kRoot + "/models/cell_safety.yaml";
   const FuzzResult good = RunFuzz(o);
   EXPECT_TRUE(good.ok()) << good.json.dump(2);
 }

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/files.h"
 #include "core/errors.h"
 #include "scenario/runner.h"
 #include "scenario/scenario_spec.h"
@@ -17,11 +18,11 @@
 namespace handjog::scenario {
 namespace {
 
-const std::string kSrc = HANDJOG_SOURCE_DIR;
+using handjog::testing::kRoot;
 
 ScenarioResources CellResources(const std::string& safety = "models/cell_safety.yaml") {
-  return ScenarioResources(kSrc + "/models/lab_cell.xml", kSrc + "/models/irb140.urdf",
-                           kSrc + "/" + safety);
+  return ScenarioResources(kRoot + "/models/lab_cell.xml", kRoot + "/models/irb140.urdf",
+                           kRoot + "/" + safety);
 }
 
 ScenarioResult RunOver(const ScenarioSpec& spec, const ScenarioResources* resources) {
@@ -36,7 +37,7 @@ TEST(ScenarioResources, ARunOverThemIsTheRunThatLoadsItsFiles) {
   const ScenarioResources res = CellResources();
   // a teaching scenario too: its action library lives in a directory of its own
   for (const char* name : {"safety_wall_table.yaml", "teach_record_play.yaml"}) {
-    const ScenarioSpec spec = LoadScenario(kSrc + "/scenarios/" + name);
+    const ScenarioSpec spec = LoadScenario(kRoot + "/scenarios/" + name);
     ASSERT_TRUE(res.Serves(spec)) << name;
     const ScenarioResult own = RunOver(spec, nullptr);
     const ScenarioResult shared = RunOver(spec, &res);
@@ -57,7 +58,7 @@ TEST(ScenarioResources, ARunOverThemIsTheRunThatLoadsItsFiles) {
 
 TEST(ScenarioResources, OtherFilesAreRefused) {
   const ScenarioResources res = CellResources("tests/fixtures/safety_zones_off.yaml");
-  const ScenarioSpec spec = LoadScenario(kSrc + "/scenarios/safety_wall_table.yaml");
+  const ScenarioSpec spec = LoadScenario(kRoot + "/scenarios/safety_wall_table.yaml");
   EXPECT_FALSE(res.Serves(spec));
   try {
     RunOver(spec, &res);
@@ -71,7 +72,7 @@ TEST(ScenarioResources, OtherFilesAreRefused) {
 
 TEST(ScenarioResources, ATimestepTheSharedModelLacksIsAnInputError) {
   const ScenarioResources res = CellResources();
-  ScenarioSpec spec = LoadScenario(kSrc + "/scenarios/safety_wall_table.yaml");
+  ScenarioSpec spec = LoadScenario(kRoot + "/scenarios/safety_wall_table.yaml");
   spec.physics_dt_s = 0.0005;
   try {
     RunOver(spec, &res);

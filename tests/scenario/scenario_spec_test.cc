@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/files.h"
 #include "core/errors.h"
 
 namespace handjog::scenario {
@@ -36,7 +37,7 @@ std::string ErrorOf(const std::string& file) {
 const std::string kHead = "version: 1\ntrace: traces/wall_stop.yaml\n";
 
 TEST(ScenarioSpec, LoadsWallStop) {
-  const ScenarioSpec s = LoadScenario(std::string(HANDJOG_SOURCE_DIR) + "/scenarios/wall_stop.yaml");
+  const ScenarioSpec s = LoadScenario(handjog::testing::kRoot + "/scenarios/wall_stop.yaml");
   EXPECT_EQ(s.name, "wall_stop");
   EXPECT_EQ(s.mode, "linear");
   EXPECT_EQ(s.speed, "fast");

@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +16,8 @@
 #include <sstream>
 #include <string>
 
+#include "common/child_process.h"
+#include "common/files.h"
 #include "render/image.h"
 #include "scenario/runner.h"
 #include "scenario/scenario_spec.h"
@@ -25,20 +26,8 @@ namespace handjog::scenario {
 namespace {
 namespace fs = std::filesystem;
 
-// Runs a shell command, returns its stdout; sets *status to its exit status.
-std::string Capture(const std::string& cmd, int* status) {
-  std::string out;
-  std::FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) {
-    *status = -1;
-    return out;
-  }
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  *status = pclose(p);
-  return out;
-}
+using handjog::testing::CommandResult;
+using handjog::testing::RunCommand;
 
 bool OnPath(const char* tool) {
   return std::system((std::string("command -v ") + tool + " >/dev/null 2>&1").c_str()) == 0;
@@ -53,12 +42,9 @@ class SuiteTest : public ::testing::Test {
   static void SetUpTestSuite() {
     const char* shared = std::getenv("HANDJOG_SUITE_DIR");
     owns_dir_ = shared == nullptr || *shared == '\0';
-    dir_ = new std::string(owns_dir_ ? (fs::temp_directory_path() /
-                                        ("handjog-suite-" + std::to_string(getpid()))).string()
-                                     : std::string(shared));
-    if (owns_dir_) fs::remove_all(*dir_);
+    dir_ = new std::string(owns_dir_ ? handjog::testing::TempDir("").string() : std::string(shared));
     results_ = new std::vector<ScenarioResult>();
-    for (const auto& e : fs::directory_iterator(fs::path(HANDJOG_SOURCE_DIR) / "scenarios")) {
+    for (const auto& e : fs::directory_iterator(fs::path(handjog::testing::kRoot) / "scenarios")) {
       if (e.path().extension() != ".yaml") continue;
       const ScenarioSpec spec = LoadScenario(e.path().string());
       names_.insert(spec.name);
@@ -152,12 +138,12 @@ TEST_F(SuiteTest, WallStopVideoPlaysAt25FpsForTheScenarioDuration) {
   const ScenarioResult* r = Find("wall_stop");
   ASSERT_NE(r, nullptr);
   ASSERT_FALSE(r->video.empty());
-  int status = 0;
-  const std::string out = Capture(
+  const CommandResult probe = RunCommand(
       "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
       "stream=codec_name,width,height,r_frame_rate,nb_read_frames:format=duration "
-      "-of default=noprint_wrappers=1 '" + r->video + "'", &status);
-  ASSERT_EQ(status, 0) << out;
+      "-of default=noprint_wrappers=1 '" + r->video + "'");
+  ASSERT_EQ(probe.exit_code, 0) << probe.output;
+  const std::string& out = probe.output;
   const double sim_s = r->report["sim_time_s"].get<double>();
   const long frames = static_cast<long>(std::ceil(sim_s * 25.0 - 1e-9));
   EXPECT_NE(out.find("codec_name=h264"), std::string::npos) << out;
@@ -174,10 +160,9 @@ TEST_F(SuiteTest, IndexRendersInHeadlessChromium) {
   if (browser == nullptr)
     GTEST_SKIP() << "chromium not installed here; `make test` installs it (scripts/install-deps.sh --test)";
   // the browser's profile and the screenshot go to a scratch folder, not the report's
-  const fs::path scratch = fs::temp_directory_path() / ("handjog-chromium-" + std::to_string(getpid()));
+  const fs::path scratch = handjog::testing::TempDir("chromium");
   const fs::path profile = scratch / "profile";
   const fs::path shot = scratch / "index-screenshot.png";
-  fs::remove_all(scratch);
   fs::create_directories(profile);
   const std::string cmd = std::string("timeout 120 ") + browser +
                           " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
@@ -186,9 +171,8 @@ TEST_F(SuiteTest, IndexRendersInHeadlessChromium) {
                           "' --screenshot='" + shot.string() +
                           "' --window-size=1200,800 'file://" + fs::absolute(*index_).string() +
                           "' 2>&1";
-  int status = 0;
-  const std::string log = Capture(cmd, &status);
-  ASSERT_EQ(status, 0) << log;
+  const CommandResult browse = RunCommand(cmd);
+  ASSERT_EQ(browse.exit_code, 0) << browse.output;
   const render::Image img = render::ReadPng(shot.string());
   ASSERT_EQ(img.width, 1200);
   ASSERT_EQ(img.height, 800);
@@ -217,8 +201,7 @@ namespace {
 // One CTest per scenario writes into one folder: each run's index must list every
 // scenario reported there so far, and skip a report.json that is not one.
 TEST(SuiteIndex, SeparateRunsIntoOneFolderAddUpToOneSuite) {
-  const fs::path dir = fs::temp_directory_path() / ("handjog_suite_index_" + std::to_string(getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = handjog::testing::TempDir("");
   const auto write_report = [&](const std::string& name, bool passed) {
     fs::create_directories(dir / name);
     nlohmann::json j;

@@ -1,6 +1,7 @@
 #pragma once
-// Test-only helpers: load an MJCF file with MuJoCo, owning the model and data, and
-// turn MuJoCo warnings into test failures (MuJoCo's own test fixture does the same).
+// The tests' MuJoCo models: an MJCF file of models/ loaded with its model and data
+// owned, a fixture on the lab cell, and MuJoCo warnings turned into test failures
+// (MuJoCo's own test fixture does the same). For test targets that link MuJoCo.
 
 #include <memory>
 #include <string>
@@ -8,11 +9,12 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
-namespace handjog::kinematics::testing {
+#include "common/files.h"
 
-inline std::string ModelPath(const std::string& file) {
-  return std::string(HANDJOG_SOURCE_DIR) + "/models/" + file;
-}
+namespace handjog::testing {
+
+// models/<file> in the source tree.
+inline std::string ModelPath(const std::string& file) { return kRoot + "/models/" + file; }
 
 struct MjModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
@@ -20,14 +22,17 @@ struct MjModelDeleter {
 struct MjDataDeleter {
   void operator()(mjData* d) const { mj_deleteData(d); }
 };
+using MjModelPtr = std::unique_ptr<mjModel, MjModelDeleter>;
+using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
 
 // A loaded MJCF file; `load_error` holds MuJoCo's message (empty on a clean load).
 struct LoadedMjcf {
-  std::unique_ptr<mjModel, MjModelDeleter> model;
-  std::unique_ptr<mjData, MjDataDeleter> data;
+  MjModelPtr model;
+  MjDataPtr data;
   std::string load_error;
 };
 
+// models/<file>, with data made for it (not yet forward-computed).
 inline LoadedMjcf LoadMjcf(const std::string& file) {
   LoadedMjcf out;
   char error[1024] = "";
@@ -36,6 +41,22 @@ inline LoadedMjcf LoadMjcf(const std::string& file) {
   if (out.model) out.data.reset(mj_makeData(out.model.get()));
   return out;
 }
+
+// A test on models/lab_cell.xml at its home pose, forward-computed: m_ and d_.
+class LabCellTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    cell_ = LoadMjcf("lab_cell.xml");
+    ASSERT_NE(cell_.model, nullptr) << cell_.load_error;
+    m_ = cell_.model.get();
+    d_ = cell_.data.get();
+    mj_forward(m_, d_);
+  }
+
+  LoadedMjcf cell_;
+  mjModel* m_ = nullptr;
+  mjData* d_ = nullptr;
+};
 
 // every MuJoCo warning printed while one of these is alive fails the current test
 class FailOnMujocoWarning {
@@ -57,4 +78,4 @@ inline int IdOf(const mjModel* m, mjtObj type, const char* name) {
   return id;
 }
 
-}  // namespace handjog::kinematics::testing
+}  // namespace handjog::testing
