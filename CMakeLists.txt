@@ -243,6 +243,12 @@ if(HANDJOG_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # the tests' shared helpers (tests/common: files, child processes, MuJoCo models),
+  # header-only, with the tests' own path to the source tree
+  add_library(handjog_test_common INTERFACE)
+  target_include_directories(handjog_test_common INTERFACE ${CMAKE_SOURCE_DIR}/tests)
+  target_compile_definitions(handjog_test_common INTERFACE HANDJOG_TEST_ROOT="${CMAKE_SOURCE_DIR}")
+  target_link_libraries(handjog_test_common INTERFACE GTest::gtest nlohmann_json::nlohmann_json)
   # one test executable per tests/ folder, linking the module it mirrors
   function(handjog_tests name)
     file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${name}/*_test.cc)
@@ -251,10 +257,10 @@ if(HANDJOG_BUILD_TESTS)
     endif()
     add_executable(${name}_tests ${_srcs})
     target_compile_options(${name}_tests PRIVATE ${HANDJOG_WARNINGS})
-    # tests read the checkout's files (fixtures too), the binaries never do
-    target_compile_definitions(${name}_tests PRIVATE HANDJOG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-    target_include_directories(${name}_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-    target_link_libraries(${name}_tests PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
+    # tests read the checkout's files (fixtures too), the binaries never do: kRoot in
+    # tests/common/files.h
+    target_link_libraries(${name}_tests PRIVATE ${ARGN} handjog_test_common GTest::gtest_main
+                          GTest::gmock)
     set(_filter "")
     if(DEFINED HANDJOG_TESTS_FILTER_${name})
       set(_filter TEST_FILTER ${HANDJOG_TESTS_FILTER_${name}})

@@ -3,6 +3,7 @@
 // MUJOCO_LOG.TXT in the current directory.
 
 #include "backend/sim/mujoco_messages.h"
+#include "common/files.h"
 
 #include <unistd.h>
 
@@ -22,7 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kFullCell =
-    std::string(HANDJOG_SOURCE_DIR) + "/tests/fixtures/contact_buffer_full.xml";
+    ::handjog::testing::kRoot + "/tests/fixtures/contact_buffer_full.xml";
 // what MuJoCo 2.2.2 says about that cell, at t = 0 (the reset's forward pass)
 const std::string kFullText =
     "Pre-allocated contact buffer is full. Increase nconmax above 2. Time = 0.0000.";

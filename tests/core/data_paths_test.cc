@@ -1,3 +1,4 @@
+#include "common/files.h"
 #include "core/data_paths.h"
 
 #include <unistd.h>
@@ -135,7 +136,7 @@ TEST(FindDataDir, ThisTestBinaryFindsItsCheckoutThroughTheMarker) {
   const ScopedEnv unset(kDataDirEnv, nullptr);
   const DataDir d = FindDataDir();
   EXPECT_EQ(d.origin, DataOrigin::kBuildTree);
-  EXPECT_EQ(d.path, fs::path(HANDJOG_SOURCE_DIR).lexically_normal());
+  EXPECT_EQ(d.path, fs::path(::handjog::testing::kRoot).lexically_normal());
 }
 
 TEST(InDataDir, JoinsTheDataFolder) {

@@ -26,7 +26,6 @@ function(fuzz_library name)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer-no-link ${FUZZ_SANITIZE}
                          ${FUZZ_WARNINGS})
   target_include_directories(${name} PUBLIC ${HANDJOG_ROOT} ${HANDJOG_ROOT}/src)
-  target_compile_definitions(${name} PUBLIC HANDJOG_SOURCE_DIR="${HANDJOG_ROOT}")
   target_link_libraries(${name} PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
   set_property(GLOBAL APPEND PROPERTY HANDJOG_FUZZ_LIBS ${name})
 endfunction()

@@ -17,7 +17,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "child_process.h"
+#include "common/child_process.h"
+#include "common/files.h"
 #include "kinematics/kinematics.h"
 #include "kinematics/robot_model.h"
 #include "safety/safety_config.h"
@@ -32,7 +33,7 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 using testing::ChildProcess;
 
-const std::string kRoot = HANDJOG_SOURCE_DIR;
+using ::handjog::testing::kRoot;
 const std::string kBinary = HANDJOG_BINARY;
 
 Vector6d Deg(double a, double b, double c, double d, double e, double f) {

@@ -19,14 +19,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "child_process.h"
+#include "common/child_process.h"
+#include "common/files.h"
 #include "scenario/scenario_spec.h"
 
 namespace handjog {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kRoot = HANDJOG_SOURCE_DIR;
+using ::handjog::testing::kRoot;
 
 struct Result {
   int exit_code = -1;

@@ -15,13 +15,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "child_process.h"
+#include "common/child_process.h"
+#include "common/files.h"
 
 namespace handjog {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kRoot = HANDJOG_SOURCE_DIR;
+using ::handjog::testing::kRoot;
 
 // an empty folder of its own for each test, removed afterwards
 class MujocoLog : public ::testing::Test {

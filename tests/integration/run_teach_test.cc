@@ -16,7 +16,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "child_process.h"
+#include "common/child_process.h"
+#include "common/files.h"
 #include "kinematics/kinematics.h"
 #include "kinematics/robot_model.h"
 #include "scenario/runner.h"
@@ -30,7 +31,7 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 using testing::ChildProcess;
 
-const std::string kRoot = HANDJOG_SOURCE_DIR;
+using ::handjog::testing::kRoot;
 const std::string kBinary = HANDJOG_BINARY;
 
 fs::path TempDir(const std::string& what) {

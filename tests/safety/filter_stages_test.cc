@@ -1,6 +1,7 @@
 // The SafetyFilter's stages called alone (src/safety/filter_stages.h), with exact
 // numbers: each is a function of the filter's model, state and scratch.
 
+#include "common/files.h"
 #include "safety/filter_stages.h"
 #include "safety/safety_config_yaml.h"
 
@@ -17,11 +18,11 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 
 kinematics::RobotModel Robot() {
-  return kinematics::RobotModel::FromUrdfFile(std::string(HANDJOG_SOURCE_DIR) + "/models/irb140.urdf");
+  return kinematics::RobotModel::FromUrdfFile(::handjog::testing::kRoot + "/models/irb140.urdf");
 }
 
 SafetyConfig Cell() {
-  return LoadSafetyConfig(std::string(HANDJOG_SOURCE_DIR) + "/models/cell_safety.yaml");
+  return LoadSafetyConfig(::handjog::testing::kRoot + "/models/cell_safety.yaml");
 }
 
 // a model, a state at q (deg) and its scratch, as the filter holds them

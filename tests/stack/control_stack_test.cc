@@ -2,6 +2,7 @@
 // watchdog, against the ideal robot (tests/common/ideal_backend.h), and the
 // real-time promise: after Configure, Step performs zero heap allocations.
 
+#include "common/files.h"
 #include "stack/control_stack.h"
 
 #include <atomic>
@@ -26,7 +27,7 @@
 namespace handjog::stack {
 namespace {
 
-const std::string kRoot = HANDJOG_SOURCE_DIR;
+using ::handjog::testing::kRoot;
 
 StackConfig MakeConfig() {
   StackConfig c;

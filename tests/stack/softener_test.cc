@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/files.h"
 #include "common/ideal_backend.h"
 #include "hand/trace.h"
 #include "hand/trace_source.h"
@@ -17,7 +18,7 @@
 namespace handjog::stack {
 namespace {
 
-const std::string kRoot = HANDJOG_SOURCE_DIR;
+using ::handjog::testing::kRoot;
 
 // a clap at 0.5 s engages linear mode with the hands still, 150 mm apart, at the
 // origin (a zero twist); both hands lost on [1.0, 1.5) s; no noise

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/files.h"
 #include "kinematics/robot_model.h"
 #include "safety/safety_config.h"
 #include "safety/safety_config_yaml.h"
@@ -16,7 +17,7 @@
 
 namespace handjog::teach::testing {
 
-inline const std::string kSrc = HANDJOG_SOURCE_DIR;
+inline const std::string kSrc = ::handjog::testing::kRoot;
 
 inline const kinematics::RobotModel& Robot() {
   static const kinematics::RobotModel m =

@@ -1,6 +1,8 @@
 #pragma once
-// ChildProcess: the handjog binary (or any program) run as a child of the test, its
-// stdout and stderr on one pipe. The destructor SIGKILLs and reaps a child that is
+// The tests' child processes. ChildProcess: the handjog binary (or any program)
+// run as a child of the test, its stdout and stderr on one pipe. ForkedChild: a
+// function of the test run in a forked copy of it. RunCommand: a shell command run
+// to its end, its output captured. The destructors SIGKILL and reap a child that is
 // still running, so a failing test (an ASSERT returning early) never leaves one
 // behind. Every wait has a deadline.
 
@@ -13,7 +15,9 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -155,5 +159,66 @@ class ChildProcess {
   int status_ = 0;
   std::string output_;
 };
+
+// A function run in a forked child of the test (fork before the test starts any
+// thread). The child runs `body` and exits with 0 when it returns, 1 when it
+// throws; the destructor SIGKILLs and reaps a child still running.
+class ForkedChild {
+ public:
+  // Throws std::runtime_error when fork fails.
+  explicit ForkedChild(const std::function<void()>& body) {
+    pid_ = ::fork();
+    if (pid_ < 0) throw std::runtime_error("fork: " + std::string(std::strerror(errno)));
+    if (pid_ == 0) {
+      int code = 0;
+      try {
+        body();
+      } catch (...) {
+        code = 1;
+      }
+      ::_exit(code);
+    }
+  }
+  ~ForkedChild() { Kill(SIGKILL); }
+  ForkedChild(const ForkedChild&) = delete;
+  ForkedChild& operator=(const ForkedChild&) = delete;
+
+  pid_t pid() const { return pid_; }
+  // Sends `signal` and returns at once (Kill reaps).
+  void Signal(int signal) {
+    if (pid_ > 0 && !reaped_) ::kill(pid_, signal);
+  }
+  // Sends `signal` and reaps the child; returns its wait status.
+  int Kill(int signal) {
+    if (pid_ <= 0 || reaped_) return status_;
+    ::kill(pid_, signal);
+    ::waitpid(pid_, &status_, 0);
+    reaped_ = true;
+    return status_;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  bool reaped_ = false;
+  int status_ = 0;
+};
+
+struct CommandResult {
+  int exit_code = -1;   // -1: killed by a signal, or the shell could not start
+  std::string output;   // what it wrote to stdout (add 2>&1 to the command for stderr)
+};
+
+// Runs a shell command (sh -c) to its end.
+inline CommandResult RunCommand(const std::string& command) {
+  CommandResult r;
+  std::FILE* p = ::popen(command.c_str(), "r");
+  if (p == nullptr) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+  const int status = ::pclose(p);
+  r.exit_code = status >= 0 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
 
 }  // namespace handjog::testing
