@@ -3,7 +3,6 @@
 // MUJOCO_LOG.TXT in the current directory.
 
 #include "backend/sim/mujoco_messages.h"
-#include "common/files.h"
 
 #include <unistd.h>
 
@@ -16,6 +15,7 @@
 #include <mujoco/mujoco.h>
 
 #include "backend/sim/sim_backend.h"
+#include "common/files.h"
 
 namespace handjog::backend {
 namespace {
@@ -34,10 +34,7 @@ class MujocoMessages : public ::testing::Test {
   void SetUp() override {
     InstallMujocoHandlers();
     old_cwd_ = fs::current_path();
-    dir_ = fs::temp_directory_path() /
-           ("handjog_mujoco_messages_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = ::handjog::testing::TempDir("");
     fs::current_path(dir_);
   }
   void TearDown() override {

@@ -1,4 +1,3 @@
-#include "common/files.h"
 #include "core/data_paths.h"
 
 #include <unistd.h>
@@ -11,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/files.h"
 #include "core/errors.h"
 
 namespace handjog {
@@ -22,11 +22,7 @@ namespace fs = std::filesystem;
 class TempTree {
  public:
   explicit TempTree(const std::string& name)
-      : root_(fs::temp_directory_path() /
-              ("handjog_data_paths_" + name + "_" + std::to_string(::getpid()))) {
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
+      : root_(::handjog::testing::TempDir(name)) {}
   ~TempTree() { fs::remove_all(root_); }
   const fs::path& root() const { return root_; }
   fs::path Dir(const std::string& relative) const {

@@ -64,8 +64,7 @@ Played Play(const fs::path& lib, const std::string& name, const fs::path& out,
 }
 
 TEST(ActionsPlay, AnActionThroughTheTableGuardIsHeldAtTheWall) {
-  const fs::path d = fs::temp_directory_path() / ("handjog_play_" + std::to_string(::getpid()));
-  fs::remove_all(d);
+  const fs::path d = ::handjog::testing::TempDir("");
   const auto robot = kinematics::RobotModel::FromUrdfFile(kRoot + "/models/irb140.urdf");
   const auto cell = safety::LoadSafetyConfig(kRoot + "/models/cell_safety.yaml");
   // a hand-edited action: from home down through the table guard (z = 0.22 m)
@@ -123,8 +122,7 @@ TEST(ActionsPlay, AnActionThroughTheTableGuardIsHeldAtTheWall) {
 }
 
 TEST(ActionsPlay, AStartPoseOutsideTheCellIsRefused) {
-  const fs::path d = fs::temp_directory_path() / ("handjog_play_from_" + std::to_string(::getpid()));
-  fs::remove_all(d);
+  const fs::path d = ::handjog::testing::TempDir("");
   const auto robot = kinematics::RobotModel::FromUrdfFile(kRoot + "/models/irb140.urdf");
   const auto cell = safety::LoadSafetyConfig(kRoot + "/models/cell_safety.yaml");
   teach::Action nod;

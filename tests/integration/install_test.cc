@@ -58,9 +58,7 @@ void LinkBinary(const fs::path& from, const fs::path& to) {
 class Install : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    root_ = fs::temp_directory_path() / ("handjog_install_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
+    root_ = ::handjog::testing::TempDir("");
     const fs::path staged = root_ / "staged";
     const Result r = RunIn(root_, {}, HANDJOG_CMAKE,
                            std::string("--install '") + HANDJOG_BUILD_DIR + "' --prefix '" +

@@ -28,11 +28,7 @@ using ::handjog::testing::kRoot;
 class MujocoLog : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("handjog_mujoco_log_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = ::handjog::testing::TempDir("");
   }
   void TearDown() override { fs::remove_all(dir_); }
 

@@ -34,12 +34,7 @@ using testing::ChildProcess;
 using ::handjog::testing::kRoot;
 const std::string kBinary = HANDJOG_BINARY;
 
-fs::path TempDir(const std::string& what) {
-  const fs::path d =
-      fs::temp_directory_path() / ("handjog_run_teach_" + what + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
+using ::handjog::testing::TempDir;
 
 // The one action the lockstep scenario records from the same trace.
 teach::Action ScenarioRecording(const fs::path& out) {
@@ -128,7 +123,6 @@ TEST(RunTeach, TheLibraryDefaultsToActionsOfTheCell) {
   // a one-second run from a scratch directory: the library is actions/lab_cell/
   // there, as `handjog actions` uses it
   const fs::path dir = TempDir("default");
-  fs::create_directories(dir);
   const fs::path cwd = fs::current_path();
   fs::current_path(dir);
   ChildProcess run(kBinary, {"run", "--input", "trace:" + kRoot + "/traces/teach_record_play.yaml",
@@ -144,7 +138,6 @@ TEST(RunTeach, TheLibraryDefaultsToActionsOfTheCell) {
 
 TEST(RunTeach, ALibraryThatIsAFileIsBadInput) {
   const fs::path dir = TempDir("file");
-  fs::create_directories(dir);
   const fs::path file = dir / "not_a_dir";
   std::ofstream(file) << "x\n";
   ChildProcess run(kBinary, {"run", "--input", "trace:" + kRoot + "/traces/teach_record_play.yaml",

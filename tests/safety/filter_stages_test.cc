@@ -1,16 +1,16 @@
 // The SafetyFilter's stages called alone (src/safety/filter_stages.h), with exact
 // numbers: each is a function of the filter's model, state and scratch.
 
-#include "common/files.h"
 #include "safety/filter_stages.h"
-#include "safety/safety_config_yaml.h"
 
 #include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "common/files.h"
 #include "core/errors.h"
+#include "safety/safety_config_yaml.h"
 
 namespace handjog::safety {
 namespace {

@@ -18,11 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string Write(const std::string& name, const std::string& text) {
-  const fs::path d = fs::temp_directory_path() / "handjog_spec_test";
-  fs::create_directories(d);
-  const fs::path p = d / name;
-  std::ofstream(p) << text;
-  return p.string();
+  // a folder per file and test: writing the same name again in a test replaces it
+  return ::handjog::testing::WriteText(::handjog::testing::TempDir(name) / name, text);
 }
 
 std::string ErrorOf(const std::string& file) {

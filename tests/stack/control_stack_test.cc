@@ -2,7 +2,6 @@
 // watchdog, against the ideal robot (tests/common/ideal_backend.h), and the
 // real-time promise: after Configure, Step performs zero heap allocations.
 
-#include "common/files.h"
 #include "stack/control_stack.h"
 
 #include <atomic>
@@ -13,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/files.h"
 #include "common/ideal_backend.h"
 #include "core/allocation_counter.h"  // replaces operator new: this binary only
 #include "hand/trace.h"

@@ -32,13 +32,7 @@ inline const safety::SafetyConfig& Cell() {
 
 // A fresh, empty directory named after the running test.
 inline std::string ScratchDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path p = std::filesystem::temp_directory_path() /
-                                  ("handjog_teach_" + std::string(info->test_suite_name()) + "_" +
-                                   info->name() + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(p);
-  std::filesystem::create_directories(p);
-  return p.string();
+  return ::handjog::testing::TempDir("").string();
 }
 
 inline Vector6d Deg(double a, double b, double c, double d, double e, double f) {
