@@ -44,6 +44,16 @@ std::string LibraryHost::AfterCycle(TimeNs now) {
   return what;
 }
 
+void LibraryHost::SaveNew(Action* a, const std::string& base, const char* source, TimeNs now) {
+  a->name = FreeName(base);
+  a->created = Created(now);
+  a->source = source;
+  a->robot_hash = config_.robot.hash();
+  a->cell = config_.cell;
+  library_->Save(*a);
+  library_->Refresh();
+}
+
 std::string LibraryHost::Handle(TimeNs now) {
   const TeachStatus& status = cycle_->status();
   char at_text[32];
@@ -53,13 +63,7 @@ std::string LibraryHost::Handle(TimeNs now) {
   if (status.recorded) {
     Action a = cycle_->TakeRecording();
     if (a.samples.size() < 2) return at + "recording too short, dropped";
-    a.name = FreeName(Stamp(now));
-    a.created = Created(now);
-    a.source = "gesture";
-    a.robot_hash = config_.robot.hash();
-    a.cell = config_.cell;
-    library_->Save(a);
-    library_->Refresh();
+    SaveNew(&a, Stamp(now), "gesture", now);
     recorded_.push_back(a.name);
     return at + "recorded " + a.name + " (" + std::to_string(a.samples.size()) + " samples)";
   }
@@ -118,13 +122,7 @@ std::string LibraryHost::Handle(TimeNs now) {
       build_.clear();
       const std::vector<std::string> problems = ValidateAction(a, config_.robot, config_.safety);
       if (!problems.empty()) return at + "build refused: " + problems.front();
-      a.name = FreeName("build_" + Stamp(now));
-      a.created = Created(now);
-      a.source = "build: gestures";
-      a.robot_hash = config_.robot.hash();
-      a.cell = config_.cell;
-      library_->Save(a);
-      library_->Refresh();
+      SaveNew(&a, "build_" + Stamp(now), "build: gestures", now);
       return at + "built " + a.name;
     }
     case TeachAction::kNone: break;

@@ -61,6 +61,8 @@ class LibraryHost {
   std::string FreeName(const std::string& base) const;
   std::string Stamp(TimeNs now) const;
   std::string Created(TimeNs now) const;
+  // names a new action after `base` (a free name), stamps it and saves it
+  void SaveNew(Action* a, const std::string& base, const char* source, TimeNs now);
 
   // the library's names as the menu's action list
   class Catalog final : public ActionCatalog {
