@@ -308,6 +308,18 @@ if(HANDJOG_BUILD_TESTS)
     set_tests_properties(Install.IntoATemporaryPrefix PROPERTIES LABELS unit TIMEOUT 300)
   endif()
 
+  # the hostile-input suites (tests/hostile/<format>/cases.yaml): every case runs the
+  # real binary on a bad input and checks its one-line refusal and exit code
+  handjog_tests(hostile yaml-cpp)
+  if(TARGET hostile_tests)
+    target_compile_definitions(hostile_tests PRIVATE HANDJOG_BINARY="$<TARGET_FILE:handjog>")
+    add_dependencies(hostile_tests handjog)
+    # a new or edited case is discovered when the suites' manifests change
+    file(GLOB _hostile_cases CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/hostile/*/cases.yaml)
+    set_property(SOURCE ${CMAKE_SOURCE_DIR}/tests/hostile/hostile_test.cc APPEND PROPERTY
+                 OBJECT_DEPENDS ${_hostile_cases})
+  endif()
+
   # the module graph, checked by the compiler (build_graph.* tests)
   include(tests/build_graph/probes.cmake)
 

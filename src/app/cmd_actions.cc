@@ -26,6 +26,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "app/commands.h"
+#include "app/flags.h"
 #include "backend/sim/sim_backend.h"
 #include "core/data_paths.h"
 #include "core/errors.h"
@@ -411,14 +412,19 @@ void AddActionsCommand(CLI::App& app, Commands* out) {
   out->push_back({build, [a] { return Build(*a); }});
   CLI::App* seg = actions->add_subcommand("segment", "split at pauses and gripper events into NAME_segK");
   seg->add_option("name", a->name)->required();
-  seg->add_option("--pause-speed", a->pause_speed, "rad/s below which every joint is still (0.02)");
-  seg->add_option("--min-pause", a->min_pause_s, "s of stillness that make a pause (0.3)");
+  seg->add_option("--pause-speed", a->pause_speed, "rad/s below which every joint is still (0.02)")
+      ->check(PositiveUpTo(10.0));
+  seg->add_option("--min-pause", a->min_pause_s, "s of stillness that make a pause (0.3)")
+      ->check(PositiveUpTo(60.0));
   out->push_back({seg, [a] { return SegmentCmd(*a); }});
   CLI::App* play = actions->add_subcommand("play", "play on the twin headless through the safety filter");
   play->add_option("name", a->name)->required();
-  play->add_option("--scale", a->scale, "speed factor (0, 4], 1 = as recorded");
-  play->add_option("--out", a->out, "directory for play.json and play_tcp.csv");
-  play->add_option("--from-deg", a->from_deg, "start pose of the twin (6 angles, deg)")->expected(6);
+  play->add_option("--scale", a->scale, "speed factor (0, 4], 1 = as recorded")
+      ->check(PositiveUpTo(4.0));
+  play->add_option("--out", a->out, "directory for play.json and play_tcp.csv")->check(kOutputDir);
+  play->add_option("--from-deg", a->from_deg, "start pose of the twin (6 angles, deg)")
+      ->expected(6)
+      ->check(InRange(-360.0, 360.0));
   out->push_back({play, [a] { return PlayCmd(*a); }});
 }
 

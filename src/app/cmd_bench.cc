@@ -13,13 +13,17 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/flags.h"
 #include "core/data_paths.h"
 
 namespace handjog::app {
 namespace {
 
 struct BenchArgs {
-  std::vector<std::string> rest;
+  std::string json;
+  long cycles = 0;  // 0: the bench's default
+  bool quick = false;
+  std::string only;
 };
 
 int RunBench(const BenchArgs& a) {
@@ -34,9 +38,14 @@ int RunBench(const BenchArgs& a) {
     return kExitInternal;
   }
   // hand over the process: handjog-bench's output and exit code are the command's
+  std::vector<std::string> rest;
+  if (!a.json.empty()) rest.insert(rest.end(), {"--json", a.json});
+  if (a.quick) rest.push_back("--quick");  // before --cycles, which then wins
+  if (a.cycles > 0) rest.insert(rest.end(), {"--cycles", std::to_string(a.cycles)});
+  if (!a.only.empty()) rest.insert(rest.end(), {"--only", a.only});
   std::vector<char*> argv;
   argv.push_back(const_cast<char*>(bench.c_str()));
-  for (const auto& s : a.rest) argv.push_back(const_cast<char*>(s.c_str()));
+  for (const auto& s : rest) argv.push_back(const_cast<char*>(s.c_str()));
   argv.push_back(nullptr);
   execv(bench.c_str(), argv.data());
   throw std::runtime_error("cannot run " + bench);
@@ -47,12 +56,15 @@ int RunBench(const BenchArgs& a) {
 void AddBenchCommand(CLI::App& app, Commands* out) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* sub = app.add_subcommand("bench", "run the benchmark suite (table + --json FILE)");
-  sub->allow_extras();
-  sub->prefix_command();
-  out->push_back({sub, [args, sub] {
-                    args->rest = sub->remaining();
-                    return RunBench(*args);
-                  }});
+  // the options are declared here, so that --help lists them and bad values stop
+  // before the bench binary starts; handjog-bench checks them again on its own
+  sub->add_option("--json", args->json, "also write the figures as JSON to FILE")->check(kOutputFile);
+  sub->add_option("--cycles", args->cycles, "control cycles measured (default 1000000)")
+      ->check(CLI::Range(1L, 1000000000L));
+  sub->add_flag("--quick", args->quick, "fewer cycles and shorter benchmarks (a smoke run)");
+  sub->add_option("--only", args->only, "one part")
+      ->check(CLI::IsMember({"cycle", "kinematics", "throughput", "labcomm"}));
+  out->push_back({sub, [args] { return RunBench(*args); }});
 }
 
 }  // namespace handjog::app

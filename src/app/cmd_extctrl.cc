@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/flags.h"
 #include "backend/labcomm/extctrl_twin.h"
 #include "backend/labcomm/link_backend.h"
 #include "backend/sim/sim_backend.h"
@@ -87,8 +88,11 @@ void AddExtctrlCommand(CLI::App& app, Commands* out) {
   c->add_option("--labcomm-version", args->version, "2014 | 2014-pre | 2013 | 2006 (default 2014)");
   c->add_option("--wire", args->wire, "legacy | joint (default joint)");
   c->add_option("--cell", args->cell, "MJCF of the cell (default models/lab_cell.xml)");
-  c->add_option("--start-pose-deg", args->start_deg, "start joint angles, degrees")->delimiter(',');
-  c->add_option("--period-s", args->period_s, "control period in s (default 0.004)");
+  c->add_option("--start-pose-deg", args->start_deg, "start joint angles, degrees")
+      ->delimiter(',')
+      ->check(InRange(-360.0, 360.0));
+  c->add_option("--period-s", args->period_s, "control period in s (default 0.004)")
+      ->check(InRange(0.001, 0.1));
   out->push_back({c, [args] { return RunExtctrl(*args); }});
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/flags.h"
 #include "scenario/fuzz.h"
 
 namespace handjog::app {
@@ -16,10 +17,11 @@ void AddFuzzCommand(CLI::App& app, Commands* out) {
   sub->add_option("--traces", opts->traces, "number of random traces (default 100)")
       ->check(CLI::Range(1, 1000000));
   sub->add_option("--seed", opts->seed, "campaign seed (default 1)");
-  sub->add_option("--out", opts->out_dir, "output directory: fuzz.json, failing runs (default out/fuzz)");
+  sub->add_option("--out", opts->out_dir, "output directory: fuzz.json, failing runs (default out/fuzz)")
+      ->check(kOutputDir);
   sub->add_option("--safety", opts->safety, "safety config (default models/cell_safety.yaml)");
   sub->add_option("--duration", opts->duration_s, "simulated seconds per trace (default 4)")
-      ->check(CLI::Range(1.5, 60.0));
+      ->check(InRange(1.5, 60.0));
   sub->add_option("--jobs", opts->jobs, "threads running traces, 0 = every core (default 1)")
       ->check(CLI::Range(0, 1024));
   sub->add_option("--shrink-runs", opts->shrink_runs,

@@ -17,6 +17,7 @@
 #include <boost/asio.hpp>
 
 #include "app/commands.h"
+#include "app/flags.h"
 #include "backend/labcomm/link_bench.h"
 #include "backend/labcomm/labcomm_peer.h"
 #include "core/errors.h"
@@ -147,7 +148,8 @@ void AddLabcommCommand(CLI::App& app, Commands* out) {
                     return args->file.empty() ? DumpListen(args->listen) : DumpFile(args->file);
                   }});
   CLI::App* bench = lc->add_subcommand("bench", "codec time per sample and loopback round-trip latency");
-  bench->add_option("--samples", args->samples, "samples per measurement (default 20000)");
+  bench->add_option("--samples", args->samples, "samples per measurement (default 20000)")
+      ->check(CLI::Range(1, 10000000));
   out->push_back({bench, [args] { return Bench(args->samples); }});
 }
 

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "app/commands.h"
+#include "app/flags.h"
 #include "app/stop_signal.h"
 #include "core/errors.h"
 #include "hand/leap_service.h"
@@ -62,7 +63,8 @@ void AddLeapServeCommand(CLI::App& app, Commands* out) {
   auto args = std::make_shared<ServeArgs>();
   cmd->add_option("file", args->file, "trace to serve: traces/*.yaml or a .jsonl recording")
       ->required();
-  cmd->add_option("--port", args->port, "TCP port on 127.0.0.1 (0: the OS chooses)");
+  cmd->add_option("--port", args->port, "TCP port on 127.0.0.1 (0: the OS chooses)")
+      ->check(CLI::Range(0, 65535));
   cmd->add_flag("--loop", args->loop, "start over after the last frame");
   out->push_back({cmd, [args] { return Serve(*args); }});
 }

@@ -25,6 +25,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/flags.h"
 #include "app/stop_signal.h"
 #include "backend/labcomm/link_backend.h"
 #include "backend/sim/sim_backend.h"
@@ -363,8 +364,9 @@ void AddRunCommand(CLI::App& app, Commands* out) {
       ->capture_default_str();
   cmd->add_flag("--view", args->view, "show the twin in a window (GLFW) with the overlay");
   cmd->add_option("--duration", args->duration_s,
-                  "seconds (0: the trace's length, or until Ctrl-C for leap)");
-  cmd->add_option("--out", args->out, "write DIR/run.json at the end");
+                  "seconds (0: the trace's length, or until Ctrl-C for leap)")
+      ->check(InRange(0.0, 86400.0));
+  cmd->add_option("--out", args->out, "write DIR/run.json at the end")->check(kOutputDir);
   cmd->add_option("--library", args->library,
                   "the teaching mode's action library (default: actions/<cell>/)");
   cmd->add_option("--cell", args->cell, "MJCF of the cell")->capture_default_str();
@@ -372,7 +374,9 @@ void AddRunCommand(CLI::App& app, Commands* out) {
   cmd->add_option("--safety", args->safety, "safety config")->capture_default_str();
   cmd->add_option("--mode", args->mode, "linear, joint, imitation or menu (start at the main menu)")
       ->capture_default_str();
-  cmd->add_option("--joint", args->joint, "joint mode: the joint to start on, 1..6")->capture_default_str();
+  cmd->add_option("--joint", args->joint, "joint mode: the joint to start on, 1..6")
+      ->check(CLI::Range(1, 6))
+      ->capture_default_str();
   cmd->add_option("--scaling", args->scaling, "imitation: precise, normal or big")->capture_default_str();
   cmd->add_option("--speed", args->speed, "slow, medium or fast")->capture_default_str();
   out->push_back({cmd, [args] { return Run(*args); }});

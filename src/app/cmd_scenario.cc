@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/flags.h"
 #include "core/errors.h"
 #include "scenario/runner.h"
 #include "scenario/scenario_spec.h"
@@ -62,7 +63,8 @@ void AddScenarioCommand(CLI::App& app, Commands* out) {
   auto args = std::make_shared<ScenarioArgs>();
   CLI::App* sub = app.add_subcommand("scenario", "run headless closed-loop scenarios");
   sub->add_option("files", args->files, "scenario files (scenarios/*.yaml)")->required();
-  sub->add_option("--out", args->out_dir, "output directory for reports and frames (default out)");
+  sub->add_option("--out", args->out_dir, "output directory for reports and frames (default out)")
+      ->check(kOutputDir);
   sub->add_flag("--no-render", args->no_render, "skip rendering frames, plots and video");
   sub->add_flag("--video", args->video, "also write <out>/<name>/video.mp4 at 25 fps (ffmpeg)");
   out->push_back({sub, [args] { return RunScenarios(*args); }});

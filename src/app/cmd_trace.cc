@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "app/commands.h"
+#include "app/flags.h"
 #include "app/stop_signal.h"
 #include "core/errors.h"
 #include "hand/leap_json.h"
@@ -205,19 +206,22 @@ void AddTraceCommand(CLI::App& app, Commands* out) {
   auto args = std::make_shared<ExpandArgs>();
   CLI::App* expand = trace->add_subcommand("expand", "expand a scripted trace to Leap v6 JSON Lines");
   expand->add_option("file", args->file, "trace file (traces/*.yaml)")->required();
-  expand->add_option("-o,--output", args->out, "output .jsonl file")->required();
-  expand->add_option("--rate", args->rate, "frame rate in Hz (default: the trace's own)");
+  expand->add_option("-o,--output", args->out, "output .jsonl file")->required()->check(kOutputFile);
+  expand->add_option("--rate", args->rate, "frame rate in Hz (default: the trace's own)")
+      ->check(PositiveUpTo(10000.0));
   out->push_back({expand, [args] { return Expand(*args); }});
 
   auto rec = std::make_shared<RecordArgs>();
   CLI::App* record = trace->add_subcommand("record", "record a live Leap session to JSON Lines");
   record->add_option("--leap", rec->leap, "the service: ws://HOST:PORT/v6.json")
       ->capture_default_str();
-  record->add_option("-o,--output", rec->out, "output .jsonl file")->required();
+  record->add_option("-o,--output", rec->out, "output .jsonl file")->required()->check(kOutputFile);
   record->add_option("--duration", rec->duration_s, "seconds from the first frame")
+      ->check(PositiveUpTo(3600.0))
       ->capture_default_str();
   record->add_option("--connect-wait", rec->connect_wait_s,
                      "give up when no frame came within this many seconds")
+      ->check(PositiveUpTo(3600.0))
       ->capture_default_str();
   out->push_back({record, [rec] { return Record(*rec); }});
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/flags.h"
 #include "core/errors.h"
 #include "scenario/runner.h"
 #include "scenario/scenario_spec.h"
@@ -50,10 +51,10 @@ void AddViewCommand(CLI::App& app, Commands* out) {
   CLI::App* sub = app.add_subcommand("view", "run a scenario in real time in a window (GLFW)");
   sub->add_option("file", args->file, "scenario file (scenarios/*.yaml)")->required();
   sub->add_option("--speed", args->speed, "sim seconds per wall second (default 1)")
-      ->check(CLI::Range(0.01, 100.0));
+      ->check(InRange(0.01, 100.0));
   sub->add_option("--width", args->width, "window width in pixels")->check(CLI::Range(64, 8192));
   sub->add_option("--height", args->height, "window height in pixels")->check(CLI::Range(64, 8192));
-  sub->add_option("--snapshot", args->snapshot, "write the last frame shown as PNG");
+  sub->add_option("--snapshot", args->snapshot, "write the last frame shown as PNG")->check(kOutputFile);
   out->push_back({sub, [args] { return RunView(*args); }});
 }
 

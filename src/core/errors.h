@@ -24,4 +24,11 @@ class InputError : public std::runtime_error {
   }
 };
 
+// The environment failed us: a directory that cannot be written, a port that cannot be
+// bound, no OpenGL (exit code 3). Not the user's input, and not a verdict.
+class EnvironmentError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace handjog
