@@ -49,9 +49,14 @@ struct HostileCase {
   std::string stdout_text;
 };
 
+// the case's name in gtest's and ctest's listings
+void PrintTo(const HostileCase& c, std::ostream* os) { *os << c.format << "/" << c.name; }
+
 std::vector<std::string> Strings(const YAML::Node& n) {
   std::vector<std::string> out;
-  if (n) for (const auto& v : n) out.push_back(v.as<std::string>());
+  if (n) {
+    for (const auto& v : n) out.push_back(v.as<std::string>());
+  }
   return out;
 }
 
@@ -154,9 +159,15 @@ TEST_P(Case, Refused) {
     EXPECT_EQ(err.back(), '\n');
     EXPECT_NE(err.find(c.error), std::string::npos) << "the line does not say: " << c.error;
   }
-  if (!c.stdout_text.empty()) EXPECT_NE(out.find(c.stdout_text), std::string::npos) << c.stdout_text;
-  for (const auto& a : c.absent) EXPECT_FALSE(fs::exists(Expand(a, c, tmp))) << a << " was left behind";
-  for (const auto& u : c.unchanged) EXPECT_EQ(Snapshot(Expand(u, c, tmp)), before[u]) << u << " changed";
+  if (!c.stdout_text.empty()) {
+    EXPECT_NE(out.find(c.stdout_text), std::string::npos) << c.stdout_text;
+  }
+  for (const auto& a : c.absent) {
+    EXPECT_FALSE(fs::exists(Expand(a, c, tmp))) << a << " was left behind";
+  }
+  for (const auto& u : c.unchanged) {
+    EXPECT_EQ(Snapshot(Expand(u, c, tmp)), before[u]) << u << " changed";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Hostile, Case, ::testing::ValuesIn(LoadCases()),
