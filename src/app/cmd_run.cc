@@ -125,8 +125,11 @@ void PrintStatus(const scenario::LiveStatus& s, void* user) {
     const auto code = static_cast<SafetyCode>(c);
     if (s.status.Has(code)) codes += (codes.empty() ? "" : ",") + std::string(SafetyCodeName(code));
   }
-  std::printf("t %7.1f s | cycles %ld (%ld overruns, worst late %.2f ms) | frames %ld",
-              NsToSeconds(s.now), s.cycles, s.overruns, s.max_lateness * 1e-6, s.fresh_frames);
+  // a cycle late by a period or more is counted, whether or not a deadline was skipped
+  std::printf("t %7.1f s | cycles %ld (%ld late by a period or more, %ld skipped, worst late %.2f ms)"
+              " | frames %ld",
+              NsToSeconds(s.now), s.cycles, s.late_cycles, s.overruns, s.max_lateness * 1e-6,
+              s.fresh_frames);
   if (source != nullptr) {
     const hand::LeapSourceStats ls = source->stats();
     long dropped = 0;
@@ -134,7 +137,7 @@ void PrintStatus(const scenario::LiveStatus& s, void* user) {
     std::printf(" | leap %s%s, %ld dropped", ls.connected ? "connected" : "disconnected",
                 source->stale() ? " STALE" : "", dropped);
   }
-  std::printf(" | %s | tcp [%.0f %.0f %.0f] mm | %s\n", s.engaged ? "engaged" : "idle",
+  std::printf(" | %s | tcp [%.0f %.0f %.0f] mm | safety %s\n", s.engaged ? "engaged" : "disengaged",
               s.tcp.x() * 1e3, s.tcp.y() * 1e3, s.tcp.z() * 1e3, codes.empty() ? "ok" : codes.c_str());
   std::fflush(stdout);
 }
@@ -143,8 +146,6 @@ int Run(const RunArgs& a) {
   // configure everything before anything moves: bad input stops here
   const bool over_link = IsLinkBackend(a.backend);
   const InputSpec input = ParseInput(a.input);
-  if (a.duration_s < 0.0 || !std::isfinite(a.duration_s))
-    throw InputError("", 0, "--duration must be >= 0 seconds (0: until Ctrl-C)");
   // the same options as a scenario file's, checked the same way
   scenario::ScenarioSpec spec;
   spec.robot = a.robot;
@@ -173,6 +174,8 @@ int Run(const RunArgs& a) {
   }
   hand::Trace trace;
   if (!input.leap) trace = hand::LoadTraceFile(input.file);
+  // the report's folder is proved writable now, not after the session (exit 3)
+  if (!a.out.empty()) PrepareOutputDir(a.out);
   // the teaching mode's library, hosted between cycles (the clock's epoch is set
   // when the loop's clock starts)
   const std::string cell_name = std::filesystem::path(a.cell).stem().string();
@@ -293,8 +296,10 @@ int Run(const RunArgs& a) {
     }
     loop.join();
   }
-  std::printf("stopped after %.1f s: %ld cycles, %ld overruns, %ld physics steps%s\n",
-              NsToSeconds(stats.last.now), stats.last.cycles, stats.last.overruns,
+  std::printf("stopped after %.1f s: %ld cycles (%ld late by a period or more, %ld skipped), "
+              "%ld physics steps%s\n",
+              NsToSeconds(stats.last.now), stats.last.cycles, stats.last.late_cycles,
+              stats.last.overruns,
               stats.physics_steps,
               g_window_closed.load() ? " (window closed)" : StopRequested() ? " (Ctrl-C)" : "");
   if (feed)
@@ -310,7 +315,8 @@ int Run(const RunArgs& a) {
     j["wall_time_s"] = NsToSeconds(stats.last.now);
     j["control_cycles"] = stats.last.cycles;
     j["fresh_frames"] = stats.last.fresh_frames;
-    j["overruns"] = stats.last.overruns;
+    j["overruns"] = stats.last.overruns;  // deadlines skipped
+    j["late_cycles"] = stats.last.late_cycles;
     j["max_lateness_ms"] = stats.last.max_lateness * 1e-6;
     j["max_between_ms"] = stats.last.max_between * 1e-6;
     j["library"] = teach.library().dir();
@@ -336,12 +342,13 @@ int Run(const RunArgs& a) {
       for (int r = 0; r < hand::kNumLeapDrops; ++r)
         j["leap"]["drops"][hand::LeapDropName(static_cast<hand::LeapDrop>(r))] = ls.drops[r];
     }
-    std::filesystem::create_directories(a.out);
     const std::string path = a.out + "/run.json";
-    std::ofstream o(path + ".tmp");
-    o << j.dump(2) << "\n";
-    if (!o) throw std::runtime_error("cannot write " + path);
-    o.close();
+    {
+      std::ofstream o(path + ".tmp");
+      o << j.dump(2) << "\n";
+      o.close();
+      if (!o) throw EnvironmentError(path + ": cannot write the report");
+    }
     std::filesystem::rename(path + ".tmp", path);
     std::printf("report: %s\n", path.c_str());
   }

@@ -33,6 +33,8 @@ int RunScenarios(const ScenarioArgs& a) {
   options.render = !a.no_render;
   options.video = a.video;
   if (a.video && a.no_render) throw InputError("--video cannot be combined with --no-render");
+  // the reports go somewhere writable, or nothing is simulated (exit 3)
+  if (options.write) PrepareOutputDir(a.out_dir);
   int failed = 0;
   std::vector<scenario::ScenarioResult> results;
   for (const auto& spec : specs) {

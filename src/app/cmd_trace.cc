@@ -33,15 +33,25 @@ struct ExpandArgs {
 
 int Expand(const ExpandArgs& a) {
   const hand::Trace trace = hand::LoadTraceFile(a.file, a.rate);
-  // write beside the target, then rename: a half-written file is never visible
+  PrepareOutputFile(a.out);
+  // write beside the target, then rename: a half-written file is never visible, and
+  // a failed write leaves nothing behind
   const std::string tmp = a.out + ".tmp";
+  bool written = false;
   {
     std::ofstream o(tmp);
-    if (!o) throw InputError(a.out, 0, "cannot write the output file");
-    hand::WriteTraceJsonl(trace, o);
-    if (!o) throw InputError(a.out, 0, "cannot write the output file");
+    if (o) {
+      hand::WriteTraceJsonl(trace, o);
+      o.close();
+      written = static_cast<bool>(o);
+    }
   }
-  std::filesystem::rename(tmp, a.out);
+  std::error_code ec;
+  if (written) std::filesystem::rename(tmp, a.out, ec);
+  if (!written || ec) {
+    std::filesystem::remove(tmp, ec);
+    throw EnvironmentError(a.out + ": cannot write the output file");
+  }
   std::printf("%zu frames at %.1f Hz (%.3f s) -> %s\n", trace.frames.size(), trace.rate_hz,
               trace.duration_s, a.out.c_str());
   return kExitOk;

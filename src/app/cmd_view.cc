@@ -41,6 +41,13 @@ int RunView(const ViewArgs& a) {
   for (const auto& e : r.expectations)
     std::printf("  %s %-36s %s\n", e.passed ? "ok  " : "FAIL", e.name.c_str(), e.detail.c_str());
   if (!a.snapshot.empty()) std::printf("  snapshot: %s\n", a.snapshot.c_str());
+  // pacing only slows a run down: say so when the machine could not keep up
+  const double sim_s = r.report["sim_time_s"].get<double>();
+  const double wall_s = r.report["wall_time_s"].get<double>();
+  if (wall_s > 0.0 && sim_s / wall_s < 0.8 * a.speed)
+    std::printf("  note: ran at %.2fx, not the --speed %gx asked for: drawing the window is the "
+                "limit here (a smaller --width/--height draws faster)\n",
+                sim_s / wall_s, a.speed);
   return r.passed ? kExitOk : kExitFailed;
 }
 

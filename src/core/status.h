@@ -22,7 +22,7 @@ enum class SafetyCode : std::uint8_t {
   kHaltJointLimit,       // a joint is at its limit margin: only releasing motion
   kHaltWall,             // at a wall or keep-out box: only motion back or along it
   kHaltCollision,        // two robot links at their stop clearance: only separating
-  kHaltDisengaged,       // no motion requested (not engaged, hold)
+  kHold,                 // no motion requested (disengaged, or engaged with nothing to do)
   kHaltStaleInput,       // no fresh hand frame for too long
   kHaltInvalidInput,     // NaN / Inf / absurd input rejected
   kHaltLinkLost,         // the robot link is down: hold; a fresh engage is needed
@@ -46,7 +46,7 @@ constexpr std::string_view SafetyCodeName(SafetyCode c) {
     case SafetyCode::kScaledForCollision: return "scaled_for_collision";
     case SafetyCode::kHaltWall: return "halt_wall";
     case SafetyCode::kHaltCollision: return "halt_collision";
-    case SafetyCode::kHaltDisengaged: return "halt_disengaged";
+    case SafetyCode::kHold: return "hold";
     case SafetyCode::kHaltStaleInput: return "halt_stale_input";
     case SafetyCode::kHaltInvalidInput: return "halt_invalid_input";
     case SafetyCode::kHaltLinkLost: return "halt_link_lost";

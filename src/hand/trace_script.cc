@@ -34,6 +34,27 @@ double TimeIn(const Parser& p, const YAML::Node& n, const std::string& name, dou
   return v;
 }
 
+// A point over the tracker (mm): anything past 2 m is no hand a tracker sees, and
+// far past what the mapping and the filters were made for.
+constexpr double kMaxPointMm = 2000.0;
+// An orientation (deg): a turn or two either way is as far as a script needs.
+constexpr double kMaxAngleDeg = 720.0;
+
+Vector3d Bounded(const Parser& p, const YAML::Node& n, const std::string& name, double max_abs,
+                 const char* unit) {
+  const Vector3d v = p.Vec3(n, name);
+  if (v.cwiseAbs().maxCoeff() > max_abs)
+    p.Fail(n, name + " [" + Num(v.x()) + ", " + Num(v.y()) + ", " + Num(v.z()) + "] is outside +-" +
+                  Num(max_abs) + " " + unit);
+  return v;
+}
+Vector3d PointMm(const Parser& p, const YAML::Node& n, const std::string& name) {
+  return Bounded(p, n, name, kMaxPointMm, "mm");
+}
+Vector3d AnglesDeg(const Parser& p, const YAML::Node& n, const std::string& name) {
+  return Bounded(p, n, name, kMaxAngleDeg, "deg");
+}
+
 // "left" | "right" | "both" (or only the first two)
 std::array<bool, 2> ParseHands(const Parser& p, const YAML::Node& n, const std::string& name,
                                bool allow_both) {
@@ -65,8 +86,8 @@ void ParseHand(const Parser& p, const YAML::Node& node, int key_line, HandSide s
   // start pose at t = 0
   const Fields start(p, f.Require("start"), name + " start", {"palm_mm", "rpy_deg"});
   PoseKey key;
-  key.palm_mm = p.Vec3(start.Require("palm_mm"), "palm_mm");
-  if (const YAML::Node* r = start.Find("rpy_deg")) key.rpy_deg = p.Vec3(*r, "rpy_deg");
+  key.palm_mm = PointMm(p, start.Require("palm_mm"), "palm_mm");
+  if (const YAML::Node* r = start.Find("rpy_deg")) key.rpy_deg = AnglesDeg(p, *r, "rpy_deg");
   hand->keys.push_back(key);
 
   // later keys: missing fields keep the previous pose
@@ -87,8 +108,8 @@ void ParseHand(const Parser& p, const YAML::Node& node, int key_line, HandSide s
     PoseKey next = hand->keys.back();
     next.t_s = t;
     next.ease = Ease::kLinear;
-    if (const YAML::Node* n = kf.Find("palm_mm")) next.palm_mm = p.Vec3(*n, "palm_mm");
-    if (const YAML::Node* n = kf.Find("rpy_deg")) next.rpy_deg = p.Vec3(*n, "rpy_deg");
+    if (const YAML::Node* n = kf.Find("palm_mm")) next.palm_mm = PointMm(p, *n, "palm_mm");
+    if (const YAML::Node* n = kf.Find("rpy_deg")) next.rpy_deg = AnglesDeg(p, *n, "rpy_deg");
     if (const YAML::Node* n = kf.Find("ease")) {
       const std::string e = p.Name(*n, "ease");
       if (e == "smooth") {
@@ -184,12 +205,12 @@ void ParseGhostFinger(const EventArgs& a, const YAML::Node& value, StateEvent* e
   e->hands = ParseHands(a.p, hn, "hand", false);
   RequireListed(a, e->hands, hn);
   e->finger = ParseFinger(a.p, gf.Require("finger"), true);
-  e->point_mm = a.p.Vec3(gf.Require("tip_mm"), "tip_mm");
+  e->point_mm = PointMm(a.p, gf.Require("tip_mm"), "tip_mm");
 }
 
 void ParseExtraHand(const EventArgs& a, const YAML::Node& value, StateEvent* e) {
   const Fields xf(a.p, value, "extra_hand", {"palm_mm"}, {}, a.f.KeyLine(a.key));
-  e->point_mm = a.p.Vec3(xf.Require("palm_mm"), "palm_mm");
+  e->point_mm = PointMm(a.p, xf.Require("palm_mm"), "palm_mm");
 }
 
 // a hand state's value: the hands it holds for (left, right or both)

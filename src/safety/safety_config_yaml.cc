@@ -136,15 +136,26 @@ SafetyConfig ParseSafetyConfig(const std::string& yaml, const std::string& origi
     Optional(r, f, "wall_stop_m", 0.0, 0.5, &c.wall_stop);
     Optional(r, f, "joint_rad", 0.0, 1.0, &c.joint_margin);
     Optional(r, f, "joint_stop_rad", 0.0, 0.5, &c.joint_stop);
+    // the stop lies inside the ramp: the speed ramps down across the band and reaches
+    // zero at the stop distance, so a stop at or beyond the band's edge has no ramp
+    if (c.wall_stop >= c.wall_margin)
+      r.Fail(f.Find("wall_stop_m") ? *f.Find("wall_stop_m") : *f.Find("wall_m"),
+             "wall_stop_m (" + config::FormatNumber(c.wall_stop) + ") must be less than wall_m (" +
+                 config::FormatNumber(c.wall_margin) + ")");
+    if (c.joint_stop >= c.joint_margin)
+      r.Fail(f.Find("joint_stop_rad") ? *f.Find("joint_stop_rad") : *f.Find("joint_rad"),
+             "joint_stop_rad (" + config::FormatNumber(c.joint_stop) + ") must be less than joint_rad (" +
+                 config::FormatNumber(c.joint_margin) + ")");
   }
   if (const YAML::Node* s = top.Find("speeds")) {
     const YamlFields f(r, *s, "speeds",
                        {"cartesian_mps", "angular_radps", "tracking_headroom", "joint_scale",
                         "joint_accel_radps2", "stop_accel_radps2"});
-    Optional(r, f, "cartesian_mps", 0.0, 2.5, &c.cartesian_speed);
-    Optional(r, f, "angular_radps", 0.0, 10.0, &c.angular_speed);
+    // a cap of zero is an arm that never moves: the caps start at 1 mm/s, 0.001 rad/s, 1 %
+    Optional(r, f, "cartesian_mps", 0.001, 2.5, &c.cartesian_speed);
+    Optional(r, f, "angular_radps", 0.001, 10.0, &c.angular_speed);
     Optional(r, f, "tracking_headroom", 0.0, 0.5, &c.tracking_headroom);
-    Optional(r, f, "joint_scale", 0.0, 1.0, &c.joint_speed_scale);
+    Optional(r, f, "joint_scale", 0.01, 1.0, &c.joint_speed_scale);
     Optional(r, f, "joint_accel_radps2", 0.1, 1000.0, &c.joint_accel);
     Optional(r, f, "stop_accel_radps2", 0.1, 1000.0, &c.stop_accel);
   }

@@ -28,7 +28,7 @@ void SafetyFilter::Filter(const MotionRequest& request, double softener, TimeNs 
   const bool finite = request.twist.allFinite() && request.joint_velocity.allFinite() &&
                       std::isfinite(softener);
   if (!finite || request.kind == MotionKind::kHold) {
-    status->Raise(finite ? SafetyCode::kHaltDisengaged : SafetyCode::kHaltInvalidInput);
+    status->Raise(finite ? SafetyCode::kHold : SafetyCode::kHaltInvalidInput);
     ControlledStop(model_, state_, scratch_, &qd, status);
   } else {
     const double soft = std::clamp(softener, 0.0, 1.0);

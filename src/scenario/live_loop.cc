@@ -33,6 +33,7 @@ LiveStats RunLiveLoop(stack::ControlStack& stack, hand::HandSource& source,
     std::this_thread::sleep_until(options.origin + std::chrono::nanoseconds(deadline));
     const TimeNs late = wall() - deadline;
     st.max_lateness = std::max(st.max_lateness, late);
+    if (late >= options.period) ++st.late_cycles;
     while (link == nullptr && twin.time() + twin_offset + dt <= deadline) {
       twin.Step();
       ++stats.physics_steps;

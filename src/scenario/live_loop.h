@@ -33,6 +33,7 @@ struct LiveStatus {
   long cycles = 0;
   long fresh_frames = 0;        // cycles that got a new frame, since the start
   long overruns = 0;            // deadlines skipped because a cycle was late
+  long late_cycles = 0;         // cycles that started a period or more after their deadline
   TimeNs max_lateness = 0;      // worst start of a cycle after its deadline (ns)
   TimeNs max_between = 0;       // longest between-cycles hook (ns)
   bool engaged = false;

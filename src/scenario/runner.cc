@@ -128,6 +128,16 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   const stack::StackConfig config = shared ? MakeStackConfig(spec, shared->robot(), shared->safety())
                                            : MakeStackConfig(spec);
   const hand::Trace trace = hand::LoadTraceFile(spec.trace);
+  // the run's end, and no still asked for past it (with duration_s given, the
+  // scenario's reader checked that already)
+  const double duration = spec.duration_s > 0.0 ? spec.duration_s : trace.duration_s;
+  if (!spec.render.times_s.empty() && spec.render.times_s.back() > duration) {
+    char what[160];
+    std::snprintf(what, sizeof what,
+                  "render time %g s is past the scenario's end (%g s, the length of its trace)",
+                  spec.render.times_s.back(), duration);
+    throw InputError(spec.file, spec.render.times_line, what);
+  }
   std::unique_ptr<backend::SimBackend> sim = shared ? backend::SimBackend::Share(shared->model(), spec.cell)
                                                     : backend::SimBackend::Load(spec.cell);
   if (spec.physics_dt_s > 0.0) {
@@ -154,14 +164,14 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   for (const auto& e : spec.expect) monitors.push_back(MakeMonitor(e, context));
   monitors.push_back(MakePhysicsMonitor());
 
+  // the frame writer checks its camera before the scenario's folder exists
   const fs::path dir = fs::path(options.out_dir) / spec.name;
-  if (options.write) fs::create_directories(dir);
   std::unique_ptr<FrameWriter> frames;
   if (options.render && options.write && !spec.render.times_s.empty())
     frames = std::make_unique<FrameWriter>(spec, *sim, dir.string());
+  if (options.write) fs::create_directories(dir);
 
   // one simulated clock drives everything
-  const double duration = spec.duration_s > 0.0 ? spec.duration_s : trace.duration_s;
   const TimeNs end = SecondsToNs(duration);
   hand::TraceSource source(trace);
   std::vector<LoopObserver*> observers;

@@ -1,6 +1,7 @@
 #include "scenario/scenario_spec.h"
 
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <iomanip>
 #include <sstream>
@@ -19,6 +20,12 @@ using config::YamlFields;
 using config::YamlReader;
 
 constexpr double kDegToRad = M_PI / 180.0;
+
+std::string Seconds(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g s", t);
+  return buf;
+}
 
 }  // namespace
 
@@ -118,7 +125,21 @@ ScenarioSpec LoadScenario(const std::string& path) {
     const YamlFields f(r, *n, "render", {"times_s", "camera", "width", "height"});
     if (const YAML::Node* t = f.Find("times_s")) {
       if (!t->IsSequence()) r.Fail(*t, "times_s must be a list of times");
-      for (const auto& x : *t) s.render.times_s.push_back(r.InRange(x, "render time", 0, 3600));
+      if (t->size() > static_cast<std::size_t>(kMaxRenderTimes))
+        r.Fail(*t, "times_s has " + std::to_string(t->size()) + " entries, at most " +
+                       std::to_string(kMaxRenderTimes) + " (use --video to see more)");
+      s.render.times_s.reserve(t->size());
+      for (const auto& x : *t) {
+        const double time = r.InRange(x, "render time", 0, 3600);
+        if (s.duration_s > 0.0 && time > s.duration_s)
+          r.Fail(x, "render time " + Seconds(time) + " is past the scenario's end (duration_s " +
+                        Seconds(s.duration_s) + ")");
+        if (!s.render.times_s.empty() && time < s.render.times_s.back() + kMinRenderSpacingS)
+          r.Fail(x, "render time " + Seconds(time) + " is not at least 1 ms after the one before (" +
+                        Seconds(s.render.times_s.back()) + "): list the times ascending, 1 ms apart");
+        s.render.times_s.push_back(time);
+      }
+      s.render.times_line = config::LineOf(*t);
     }
     if (const YAML::Node* v = f.Find("camera")) s.render.camera = r.Name(*v, "camera");
     if (const YAML::Node* v = f.Find("width")) s.render.width = r.Integer(*v, "width", 16, 4096);

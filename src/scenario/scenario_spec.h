@@ -19,8 +19,15 @@ struct ExpectationSpec {
   YAML::Node params;                 // the mapping under the kind (may be null)
 };
 
+// A scenario renders at most this many stills (a video is the way to see more).
+inline constexpr int kMaxRenderTimes = 100;
+// Stills closer than this fall into one physics step and one file name.
+inline constexpr double kMinRenderSpacingS = 1e-3;
+
 struct RenderSpec {
-  std::vector<double> times_s;       // frames to render, sim seconds
+  std::vector<double> times_s;       // frames to render, sim seconds (at most
+                                     // kMaxRenderTimes, ascending, >= 1 ms apart)
+  int times_line = 0;                // the line of times_s in the file
   std::string camera = "overview";   // a camera of the cell, or "free"
   int width = 640;
   int height = 480;

@@ -192,7 +192,7 @@ TEST(SafetyFilter, AHoldIsAControlledStopAlongThePath) {
   g.Step(r);
   ASSERT_DOUBLE_EQ(g.cmd.velocity[0], 0.3);
   StepStatus st = g.Step(MotionRequest{});
-  EXPECT_EQ(st.worst, SafetyCode::kHaltDisengaged);
+  EXPECT_EQ(st.worst, SafetyCode::kHold);
   EXPECT_NEAR(g.cmd.velocity[0], 0.2, 1e-12);
   EXPECT_NEAR(g.cmd.velocity[1], 0.1, 1e-12);   // the direction is kept
   st = g.Step(MotionRequest{});
@@ -210,7 +210,7 @@ TEST(SafetyFilter, AHoldIsAControlledStopAlongThePath) {
 TEST(SafetyFilter, HoldReportsDisengaged) {
   Fixture f(Unsmoothed(), Deg(0, 0, 0, 0, 90, 0));
   const StepStatus st = f.Step(MotionRequest{});
-  EXPECT_EQ(st.worst, SafetyCode::kHaltDisengaged);
+  EXPECT_EQ(st.worst, SafetyCode::kHold);
   EXPECT_EQ(f.cmd.velocity, Vector6d::Zero());
 }
 

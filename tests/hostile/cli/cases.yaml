@@ -1,5 +1,170 @@
-# The command line: every subcommand refuses a bad flag in one line, exit 2.
+# The command line: a mistyped command, and for every subcommand its flags out of range,
+# not numbers, NaN or inf, or an output that cannot be. One line on stderr, exit 2 (3 for
+# an output folder the machine cannot write), and nothing run or written.
 - name: unknown_command
   args: [scenarioo, scenarios/demo.yaml]
   exit: 2
   error: "unknown command 'scenarioo'"
+- name: no_command
+  args: []
+  exit: 2
+  error: "subcommand"
+- name: unknown_flag
+  args: [scenario, --speeed, "{root}/scenarios/demo.yaml"]
+  exit: 2
+  error: "--speeed"
+# run
+- name: run_no_input
+  args: [run]
+  exit: 2
+  error: "--input is required"
+- name: run_input_bogus
+  args: [run, --input, "camera:0"]
+  exit: 2
+  error: "--input"
+- name: run_duration_nan
+  args: [run, --input, "trace:{root}/traces/demo.yaml", --duration, nan]
+  exit: 2
+  error: "--duration: 'nan' is not a finite number"
+- name: run_duration_negative
+  args: [run, --input, "trace:{root}/traces/demo.yaml", --duration, "-1"]
+  exit: 2
+  error: "--duration: -1 is outside [0, 86400]"
+- name: run_joint_seven
+  args: [run, --input, "trace:{root}/traces/demo.yaml", --mode, joint, --joint, "7"]
+  exit: 2
+  error: "--joint"
+- name: run_mode_bogus
+  args: [run, --input, "trace:{root}/traces/demo.yaml", --mode, warp]
+  exit: 2
+  error: "--mode 'warp'"
+- name: run_backend_bogus
+  args: [run, --input, "trace:{root}/traces/demo.yaml", --backend, egm]
+  exit: 2
+  error: "unknown backend"
+- name: run_out_unwritable_before_the_session
+  args: [run, --input, "trace:{root}/traces/demo.yaml", --duration, "0.5", --out, "/proc/handjog-no/run"]
+  exit: 3
+  error: "/proc/handjog-no/run"
+- name: run_out_is_a_file
+  args: [run, --input, "trace:{root}/traces/demo.yaml", --out, "{root}/README.md"]
+  exit: 2
+  error: "exists and is not a directory"
+# trace
+- name: trace_no_subcommand
+  args: [trace]
+  exit: 2
+  error: "subcommand"
+- name: trace_record_connect_wait_nan
+  args: [trace, record, -o, "{tmp}/r.jsonl", --connect-wait, nan]
+  exit: 2
+  error: "--connect-wait: 'nan' is not a finite number"
+  absent: ["{tmp}/r.jsonl"]
+- name: trace_record_connect_wait_inf
+  args: [trace, record, -o, "{tmp}/r.jsonl", --connect-wait, inf]
+  exit: 2
+  error: "--connect-wait: 'inf' is not a finite number"
+  absent: ["{tmp}/r.jsonl"]
+- name: trace_record_duration_zero
+  args: [trace, record, -o, "{tmp}/r.jsonl", --duration, "0"]
+  exit: 2
+  error: "--duration: 0 is outside (0, 3600]"
+  absent: ["{tmp}/r.jsonl"]
+- name: trace_record_output_is_a_directory
+  args: [trace, record, -o, "{tmp}"]
+  exit: 2
+  error: "is a directory, not a file"
+# extctrl-sim
+- name: extctrl_period_nan
+  args: [extctrl-sim, --listen, "0", --period-s, nan]
+  exit: 2
+  error: "--period-s: 'nan' is not a finite number"
+- name: extctrl_period_zero
+  args: [extctrl-sim, --listen, "0", --period-s, "0"]
+  exit: 2
+  error: "--period-s: 0 is outside [0.001, 0.1]"
+- name: extctrl_start_pose_inf
+  args: [extctrl-sim, --listen, "0", --start-pose-deg, "0,0,inf,0,90,0"]
+  exit: 2
+  error: "--start-pose-deg: 'inf' is not a finite number"
+# leap-serve
+- name: leap_serve_port_too_big
+  args: [leap-serve, "{root}/traces/demo.yaml", --port, "70000"]
+  exit: 2
+  error: "--port"
+# actions
+- name: actions_play_scale_zero
+  args: [actions, play, anything, --scale, "0"]
+  exit: 2
+  error: "--scale: 0 is outside (0, 4]"
+- name: actions_play_from_deg_nan
+  args: [actions, play, anything, --from-deg, "0", "0", nan, "0", "90", "0"]
+  exit: 2
+  error: "--from-deg: 'nan' is not a finite number"
+- name: actions_play_from_deg_900
+  args: [actions, play, anything, --from-deg, "0", "0", "0", "0", "900", "0"]
+  exit: 2
+  error: "--from-deg: 900 is outside [-360, 360]"
+- name: actions_segment_pause_nan
+  args: [actions, segment, anything, --pause-speed, nan]
+  exit: 2
+  error: "--pause-speed: 'nan' is not a finite number"
+# view
+- name: view_speed_nan
+  args: [view, "{root}/scenarios/demo.yaml", --speed, nan]
+  exit: 2
+  error: "--speed: 'nan' is not a finite number"
+- name: view_width_tiny
+  args: [view, "{root}/scenarios/demo.yaml", --width, "10"]
+  exit: 2
+  error: "--width"
+# bench
+- name: bench_cycles_zero
+  args: [bench, --cycles, "0"]
+  exit: 2
+  error: "--cycles"
+- name: bench_only_bogus
+  args: [bench, --only, everything]
+  exit: 2
+  error: "--only"
+- name: bench_json_is_a_directory
+  args: [bench, --json, "{tmp}"]
+  exit: 2
+  error: "is a directory, not a file"
+- name: bench_help_lists_json
+  args: [bench, --help]
+  exit: 0
+  stdout: "--json"
+# fuzz
+- name: fuzz_traces_zero
+  args: [fuzz, --traces, "0", --out, "{tmp}/f"]
+  exit: 2
+  error: "--traces"
+  absent: ["{tmp}/f"]
+- name: fuzz_duration_nan
+  args: [fuzz, --duration, nan, --out, "{tmp}/f"]
+  exit: 2
+  error: "--duration: 'nan' is not a finite number"
+  absent: ["{tmp}/f"]
+- name: fuzz_jobs_negative
+  args: [fuzz, --jobs, "-1", --out, "{tmp}/f"]
+  exit: 2
+  error: "--jobs"
+  absent: ["{tmp}/f"]
+- name: fuzz_out_empty
+  args: [fuzz, --out, ""]
+  exit: 2
+  error: "--out: the output directory name is empty"
+# labcomm
+- name: labcomm_no_subcommand
+  args: [labcomm]
+  exit: 2
+  error: "subcommand"
+- name: labcomm_bench_samples_zero
+  args: [labcomm, bench, --samples, "0"]
+  exit: 2
+  error: "--samples"
+- name: labcomm_dump_file_and_listen
+  args: [labcomm, dump, "{here}/cases.yaml", --listen, "0"]
+  exit: 2
+  error: "excludes"

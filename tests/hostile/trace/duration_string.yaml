@@ -1,0 +1,3 @@
+version: 1
+duration_s: three
+hands: {}

@@ -1,0 +1,3 @@
+version: 9
+duration_s: 2
+hands: {}
