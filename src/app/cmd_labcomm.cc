@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <memory>
@@ -27,8 +28,9 @@
 namespace handjog::app {
 namespace {
 
-// prints every event the decoder has; false on a decoding error
-bool DumpEvents(labcomm::StreamDecoder* d, const std::string& source) {
+// prints every event the decoder has; a decoding error is bad input, thrown once as
+// InputError("<source>: byte N: ...") for main to print as the one line
+void DumpEvents(labcomm::StreamDecoder* d, const std::string& source) {
   labcomm::DecodeEvent ev;
   labcomm::DecodeStatus st;
   while ((st = d->Next(&ev)) == labcomm::DecodeStatus::kEvent) {
@@ -41,6 +43,13 @@ bool DumpEvents(labcomm::StreamDecoder* d, const std::string& source) {
       case labcomm::DecodeEvent::Kind::kDeclaration:
         std::printf("%8zu  declare 0x%02x %s\n", ev.offset, ev.index, labcomm::DeclToLc(*ev.decl).c_str());
         break;
+      case labcomm::DecodeEvent::Kind::kTypeDef: {
+        // DeclToLc writes `sample TYPE NAME;`: the same with the typedef keyword
+        std::string lc = labcomm::DeclToLc(*ev.decl);
+        lc.replace(0, lc.find(' '), "typedef");
+        std::printf("%8zu  declare 0x%02x %s\n", ev.offset, ev.index, lc.c_str());
+        break;
+      }
       case labcomm::DecodeEvent::Kind::kSample:
         std::printf("%8zu  0x%02x %s %s\n", ev.offset, ev.index, ev.decl->name.c_str(),
                     labcomm::FormatValue(ev.decl->type, *ev.value).c_str());
@@ -51,28 +60,30 @@ bool DumpEvents(labcomm::StreamDecoder* d, const std::string& source) {
     }
   }
   std::fflush(stdout);
-  if (st == labcomm::DecodeStatus::kError) {
-    std::fprintf(stderr, "handjog: %s: %s\n", source.c_str(), d->error().c_str());
-    return false;
-  }
-  return true;
+  if (st == labcomm::DecodeStatus::kError) throw InputError(source, 0, d->error());
+}
+
+// the end of the stream: between packets, or bad input naming what was cut
+void DumpEnd(labcomm::StreamDecoder* d, const std::string& source) {
+  if (!d->Finish()) throw InputError(source, 0, d->error());
 }
 
 int DumpFile(const std::string& file) {
+  std::error_code ec;
+  // a folder given as the stream is the user's mistake, not the environment's
+  if (std::filesystem::is_directory(file, ec))
+    throw InputError(file, 0, "is a directory, not a file holding a LabComm stream");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file, 0, "cannot open the file");
   const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
                                         std::istreambuf_iterator<char>());
+  if (in.bad()) throw InputError(file, 0, "cannot read the file");
   labcomm::DecoderLimits lim;
   lim.max_buffered_bytes = std::max<std::size_t>(lim.max_buffered_bytes, bytes.size());
   labcomm::StreamDecoder d(std::nullopt, lim);
   d.Feed(bytes.data(), bytes.size());
-  if (!DumpEvents(&d, file)) return kExitBadInput;
-  if (d.bytes_consumed() != bytes.size()) {
-    std::fprintf(stderr, "handjog: %s: byte %zu: the stream ends inside a packet (%zu bytes left)\n",
-                 file.c_str(), d.bytes_consumed(), bytes.size() - d.bytes_consumed());
-    return kExitBadInput;
-  }
+  DumpEvents(&d, file);
+  DumpEnd(&d, file);
   return kExitOk;
 }
 
@@ -102,11 +113,11 @@ int DumpListen(const std::string& where) {
     const std::size_t n = s.read_some(asio::buffer(buf), ec);
     if (ec == asio::error::eof) break;
     if (ec) throw std::runtime_error("receive failed: " + ec.message());
-    if (!d.Feed(buf, n) || !DumpEvents(&d, peer)) {
-      std::fprintf(stderr, "handjog: %s: %s\n", peer.c_str(), d.error().c_str());
-      return kExitBadInput;
-    }
+    if (!d.Feed(buf, n)) throw InputError(peer, 0, d.error());
+    DumpEvents(&d, peer);
   }
+  // the peer closed: the same verdict on a cut stream as a file's end gets
+  DumpEnd(&d, peer);
   std::printf("connection closed after %zu bytes\n", d.bytes_consumed());
   return kExitOk;
 }

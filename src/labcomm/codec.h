@@ -45,6 +45,10 @@ enum Tag : std::uint32_t {
   kTagTypeBinding = 0x05,
   kTagPragma = 0x3f,
 };
+// LabComm 2013's TYPEDEF (the reference encoders emit it for an explicit `typedef`):
+// `01 index name signature`, like a sample declaration; later signatures name the
+// type by its index.
+inline constexpr std::uint32_t kTag2013TypeDef = 0x01;
 
 class Encoder {
  public:
@@ -86,7 +90,8 @@ struct DecoderLimits {
   std::uint32_t max_fields = 256;
   std::uint32_t max_dims = 8;
   int max_depth = 16;
-  std::size_t max_declarations = 256;
+  std::size_t max_declarations = 256;      // samples and typedefs together
+  std::size_t max_type_nodes = 16384;      // one signature, typedef references expanded
 };
 
 struct DecodeEvent {
@@ -95,6 +100,7 @@ struct DecodeEvent {
     kDeclaration,  // a sample was declared (index, decl)
     kSample,       // a sample arrived (index, decl, value)
     kSkipped,      // a packet the decoder accepts and ignores (tag: its tag)
+    kTypeDef,      // a 2013 TYPEDEF was declared (index, decl: its name and type)
   };
   Kind kind = Kind::kVersion;
   std::uint32_t index = 0;
@@ -104,6 +110,18 @@ struct DecodeEvent {
   std::size_t offset = 0;         // stream offset of the packet's first byte
   std::size_t size = 0;           // packet size in bytes
 };
+
+namespace internal {
+// A LabComm 2013 TYPEDEF the stream declared: signatures refer to it by its index
+// (a type code >= 0x40) and decode through its type. `nodes` and `depth` are those
+// of `decl.type` (a primitive: 1 and 0), kept to cap what a reference expands to.
+struct TypeDefEntry {
+  std::uint32_t index = 0;
+  SampleDecl decl;
+  std::size_t nodes = 1;
+  int depth = 0;
+};
+}  // namespace internal
 
 enum class DecodeStatus : std::uint8_t { kEvent, kNeedMore, kError };
 
@@ -122,6 +140,13 @@ class StreamDecoder {
   // The next event from the bytes fed so far. After kError the decoder stays in
   // error until Reset(); error() says what and where ("byte 40: ...").
   DecodeStatus Next(DecodeEvent* event);
+
+  // The stream ended (end of file, the peer closed): true when it ended between
+  // packets. False, with error() naming the offset and what was cut ("byte 243: the
+  // stream ends inside sample 0x40 'leap2extctrl' (20 bytes of it)"), when bytes of
+  // an incomplete packet are pending or when there were no bytes at all. Call after
+  // Next() returned kNeedMore; not real-time.
+  bool Finish();
 
   bool failed() const { return failed_; }
   const std::string& error() const { return error_; }
@@ -142,6 +167,7 @@ class StreamDecoder {
   DecodeStatus Fail(std::size_t offset, const std::string& what);
   DecodeStatus DetectVersion(DecodeEvent* event);
   Declared* FindMutable(std::uint32_t index);
+  const internal::TypeDefEntry* FindTypeDef(std::uint32_t index) const;
 
   std::optional<Version> expect_;
   DecoderLimits limits_;
@@ -150,6 +176,7 @@ class StreamDecoder {
   std::size_t head_ = 0;             // first unconsumed byte in buf_
   std::size_t consumed_total_ = 0;   // stream offset of buf_[head_]
   std::vector<Declared> declared_;
+  std::vector<internal::TypeDefEntry> typedefs_;
   bool failed_ = false;
   std::string error_;
 };

@@ -47,6 +47,15 @@ std::uint64_t ValueNodes(const Type& t) {
   return n;
 }
 
+// how deep a type nests (a primitive 0, an array or struct one more than its parts)
+int TypeDepth(const Type& t) {
+  int d = 0;
+  if (t.code == TypeCode::kArray) d = 1 + TypeDepth(t.element[0]);
+  for (const Field& f : t.fields) d = std::max(d, 1 + TypeDepth(f.type));
+  if (t.code == TypeCode::kStruct) d = std::max(d, 1);
+  return d;
+}
+
 // the fewest bytes a value of this type takes (to cap fixed arrays of a declaration)
 std::uint64_t MinBytes(Version ver, const Type& t) {
   switch (t.code) {
@@ -86,6 +95,7 @@ void StreamDecoder::Reset() {
   head_ = 0;
   consumed_total_ = 0;
   declared_.clear();
+  typedefs_.clear();
   failed_ = false;
   error_.clear();
 }
@@ -119,6 +129,12 @@ StreamDecoder::Declared* StreamDecoder::FindMutable(std::uint32_t index) {
   return nullptr;
 }
 
+const internal::TypeDefEntry* StreamDecoder::FindTypeDef(std::uint32_t index) const {
+  for (const internal::TypeDefEntry& t : typedefs_)
+    if (t.index == index) return &t;
+  return nullptr;
+}
+
 std::optional<std::uint32_t> StreamDecoder::IndexOf(const SampleDecl& decl) const {
   for (const Declared& d : declared_)
     if (d.decl.name == decl.name && d.decl.type == decl.type) return d.index;
@@ -129,6 +145,37 @@ DecodeStatus StreamDecoder::Fail(std::size_t offset, const std::string& what) {
   failed_ = true;
   error_ = "byte " + std::to_string(offset) + ": " + what;
   return DecodeStatus::kError;
+}
+
+bool StreamDecoder::Finish() {
+  if (failed_) return false;
+  const std::size_t n = buf_.size() - head_;
+  if (n == 0 && consumed_total_ == 0) {
+    Fail(0, "no bytes (an empty stream is not a LabComm stream)");
+    return false;
+  }
+  if (n == 0) return true;
+  // name what was cut: the header, or the packet its tag announces
+  std::string what = "a packet";
+  if (!version_) {
+    what = "the version header";
+  } else {
+    internal::WireReader c(buf_.data() + head_, buf_.data() + buf_.size(), *version_, limits_);
+    const std::uint32_t tag = c.Int();
+    if (!c.ok()) {
+      what = "a packet's tag";
+    } else if (tag == kTagSampleDef) {
+      what = "a declaration";
+    } else if (*version_ == Version::k2013 && tag == kTag2013TypeDef) {
+      what = "a typedef";
+    } else if (const Declared* d = FindMutable(tag)) {
+      what = "sample " + Hex(tag) + " '" + d->decl.name + "'";
+    } else {
+      what = "a packet with tag " + Hex(tag);
+    }
+  }
+  Fail(consumed_total_, "the stream ends inside " + what + " (" + std::to_string(n) + " bytes of it)");
+  return false;
 }
 
 DecodeStatus StreamDecoder::DetectVersion(DecodeEvent* ev) {
@@ -231,7 +278,11 @@ DecodeStatus StreamDecoder::Next(DecodeEvent* ev) {
     consumed_total_ += head_len + body;
   };
 
-  if (tag == kTagSampleDef) {
+  // LabComm 2013 has one more declaration: TYPEDEF, which later signatures name
+  const bool type_def = ver == Version::k2013 && tag == kTag2013TypeDef;
+  if (tag == kTagSampleDef || type_def) {
+    const char* what = type_def ? "typedef" : "declaration";
+    b.SetTypeDefs(ver == Version::k2013 ? &typedefs_ : nullptr);
     Declared d;
     d.index = b.Int();
     b.String(&d.decl.name);
@@ -244,20 +295,48 @@ DecodeStatus StreamDecoder::Next(DecodeEvent* ev) {
     b.Signature(&d.decl.type, 0);
     if (!b.ok()) return incomplete();
     if (v2014 && (b.pos() != sig_end || b.pos() != len))
-      return Fail(at, "declaration of '" + d.decl.name + "' has trailing or missing bytes");
-    if (d.index < kFirstUserIndex) return Fail(at, "declaration under reserved index " + Hex(d.index));
-    if (!ShapeOk(d.decl.type)) return Fail(at, "declaration of '" + d.decl.name + "' is malformed");
+      return Fail(at, std::string(what) + " of '" + d.decl.name + "' has trailing or missing bytes");
+    if (d.index < kFirstUserIndex)
+      return Fail(at, std::string(what) + " under reserved index " + Hex(d.index));
+    if (!ShapeOk(d.decl.type)) return Fail(at, std::string(what) + " of '" + d.decl.name + "' is malformed");
     if (ValueNodes(d.decl.type) > (1u << 20))
-      return Fail(at, "sample '" + d.decl.name + "' declares more than 1048576 values");
+      return Fail(at, std::string(type_def ? "typedef '" : "sample '") + d.decl.name +
+                          "' declares more than 1048576 values");
     d.min_bytes = MinBytes(ver, d.decl.type);
     if (d.min_bytes > limits_.max_packet_bytes)
-      return Fail(at, "sample '" + d.decl.name + "' would exceed the packet cap");
+      return Fail(at, std::string(type_def ? "typedef '" : "sample '") + d.decl.name +
+                          "' would exceed the packet cap");
     const std::uint32_t index = d.index;
+    // samples and typedefs share the index space
+    if (type_def ? FindMutable(index) != nullptr : FindTypeDef(index) != nullptr)
+      return Fail(at, "index " + Hex(index) + " is already a " + (type_def ? "sample" : "typedef"));
+    const std::size_t known = declared_.size() + typedefs_.size();
+    if (type_def) {
+      if (const internal::TypeDefEntry* old = FindTypeDef(index)) {
+        if (!(old->decl.name == d.decl.name && old->decl.type == d.decl.type))
+          return Fail(at, "index " + Hex(index) + " redeclared as a different typedef");
+      } else {
+        if (known >= limits_.max_declarations)
+          return Fail(at, "more than " + std::to_string(limits_.max_declarations) + " declarations");
+        internal::TypeDefEntry e;
+        e.index = index;
+        e.nodes = b.type_nodes();
+        e.depth = TypeDepth(d.decl.type);
+        e.decl = std::move(d.decl);
+        typedefs_.push_back(std::move(e));
+      }
+      consume(b.pos());
+      ev->kind = DecodeEvent::Kind::kTypeDef;
+      ev->index = index;
+      ev->decl = &FindTypeDef(index)->decl;
+      ev->value = nullptr;
+      return DecodeStatus::kEvent;
+    }
     if (const Declared* old = FindMutable(index)) {
       if (!(old->decl.name == d.decl.name && old->decl.type == d.decl.type))
         return Fail(at, "index " + Hex(index) + " redeclared as a different sample");
     } else {
-      if (declared_.size() >= limits_.max_declarations)
+      if (known >= limits_.max_declarations)
         return Fail(at, "more than " + std::to_string(limits_.max_declarations) + " declarations");
       d.value = MakeValue(d.decl.type);
       declared_.push_back(std::move(d));
@@ -271,6 +350,8 @@ DecodeStatus StreamDecoder::Next(DecodeEvent* ev) {
   }
   if (tag >= kFirstUserIndex) {
     Declared* d = FindMutable(tag);
+    if (!d && FindTypeDef(tag))
+      return Fail(at, "data under index " + Hex(tag) + ", which is a typedef, not a sample");
     if (!d) return Fail(at, "sample with unknown index " + Hex(tag) + " (never declared)");
     if (v2014 && len < d->min_bytes)
       return Fail(at, "sample '" + d->decl.name + "' of " + std::to_string(len) + " bytes is too short");

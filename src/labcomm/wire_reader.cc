@@ -24,8 +24,30 @@ bool WireReader::Signature(Type* t, int depth) {
     Bad("signature nested deeper than " + std::to_string(lim_.max_depth));
     return false;
   }
+  if (++type_nodes_ > lim_.max_type_nodes) {
+    Bad("signature of more than " + std::to_string(lim_.max_type_nodes) + " type nodes");
+    return false;
+  }
   const std::uint32_t code = Int();
   if (!ok()) return false;
+  if (code >= kFirstUserIndex && typedefs_ != nullptr) {
+    for (const TypeDefEntry& e : *typedefs_) {
+      if (e.index != code) continue;
+      if (depth + e.depth > lim_.max_depth) {
+        Bad("signature nested deeper than " + std::to_string(lim_.max_depth) + " through typedef '" +
+            e.decl.name + "'");
+        return false;
+      }
+      type_nodes_ += e.nodes - 1;
+      if (type_nodes_ > lim_.max_type_nodes) {
+        Bad("signature of more than " + std::to_string(lim_.max_type_nodes) + " type nodes through typedef '" +
+            e.decl.name + "'");
+        return false;
+      }
+      *t = e.decl.type;
+      return true;
+    }
+  }
   if (IsPrimitive(code)) {
     t->code = static_cast<TypeCode>(code);
     return true;
@@ -102,7 +124,8 @@ bool WireReader::Data(const Type& t, Value* v) {
       std::memcpy(&v->real, &u, 8);
       return ok();
     }
-    case TypeCode::kByte: v->integer = static_cast<std::int8_t>(Big(1)); return ok();
+    // byte is unsigned on the wire, 0..255, as the reference implementation reads it
+    case TypeCode::kByte: v->integer = static_cast<std::uint8_t>(Big(1)); return ok();
     case TypeCode::kShort: v->integer = static_cast<std::int16_t>(Big(2)); return ok();
     case TypeCode::kInt: v->integer = static_cast<std::int32_t>(Big(4)); return ok();
     case TypeCode::kLong: v->integer = static_cast<std::int64_t>(Big(8)); return ok();

@@ -6,11 +6,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "labcomm/codec.h"
 #include "labcomm/types.h"
 
 namespace handjog::labcomm::internal {
+
 
 // Reads from [p, end); a read past the end sets `short_`, a malformed value sets
 // `bad_` with a message. Callers check ok() at block ends.
@@ -18,6 +20,11 @@ class WireReader {
  public:
   WireReader(const std::uint8_t* p, const std::uint8_t* end, Version v, const DecoderLimits& lim)
       : begin_(p), p_(p), end_(end), v2006_(v == Version::k2006), lim_(lim) {}
+
+  // The typedefs a signature may refer to (2013); none unless set.
+  void SetTypeDefs(const std::vector<TypeDefEntry>* defs) { typedefs_ = defs; }
+  // Type nodes the signatures read so far expand to (typedef references counted whole).
+  std::size_t type_nodes() const { return type_nodes_; }
 
   bool ok() const { return !short_ && !bad_; }
   bool is_short() const { return short_ && !bad_; }
@@ -73,7 +80,8 @@ class WireReader {
 
   // A protocol string (length, bytes) within max_string_bytes.
   bool String(std::string* s);
-  // A signature, nested at most max_depth deep, within the caps on dims and fields.
+  // A signature, nested at most max_depth deep, within the caps on dims, fields and
+  // type nodes; a type code naming a typedef (SetTypeDefs) is replaced by its type.
   bool Signature(Type* t, int depth);
   // A value of type t into v (v has t's shape from MakeValue; variable arrays are
   // resized, reusing their storage once they have been seen at that size).
@@ -85,6 +93,8 @@ class WireReader {
   const std::uint8_t* end_;
   bool v2006_;
   const DecoderLimits& lim_;
+  const std::vector<TypeDefEntry>* typedefs_ = nullptr;
+  std::size_t type_nodes_ = 0;
   bool short_ = false;
   bool bad_ = false;
   std::string message_;

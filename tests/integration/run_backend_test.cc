@@ -1,10 +1,17 @@
+// `labcomm dump --listen`: a stream cut by the peer closing is judged as a file's
+// end is (exit 2, one line naming the offset), and an error is printed once.
+//
 // `handjog run` with the flag that switches to hardware: the same trace drives the
 // twin in process (--backend sim) and over a real LabComm link on loopback
 // (--backend labcomm:listen:..., with `handjog extctrl-sim --connect` as the robot
 // side, both wire contracts). The robot must end where the in-process twin ends,
 // judged by the MuJoCo ground truth each side reports, not by the controller.
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <signal.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -14,6 +21,7 @@
 #include <filesystem>
 #include <regex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -102,6 +110,85 @@ void ExpectSameEndOverTheLink(const std::string& wire, const std::string& versio
   ASSERT_FALSE(std::isnan(end[0])) << robot_out;
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(end[i], reference[i], 2.0) << "axis " << i << "\n" << robot_out;
   EXPECT_GT(end[2], 220.0) << "above the table guard (models/cell_safety.yaml)";
+}
+
+// the lines of `text` that hold `needle`
+std::vector<std::string> LinesWith(const std::string& text, const std::string& needle) {
+  std::vector<std::string> out;
+  std::size_t from = 0;
+  for (std::size_t nl; (nl = text.find('\n', from)) != std::string::npos; from = nl + 1) {
+    const std::string line = text.substr(from, nl - from);
+    if (line.find(needle) != std::string::npos) out.push_back(line);
+  }
+  return out;
+}
+
+// Runs `labcomm dump --listen`, connects, sends the file's bytes, closes; returns the
+// exit code and everything it printed.
+std::pair<int, std::string> DumpOverTcp(const std::string& file) {
+  ChildProcess dump = Handjog({"labcomm", "dump", "--listen", "127.0.0.1:0"});
+  const std::string line = dump.WaitForLine("listening on 127.0.0.1:", In(10.0));
+  EXPECT_FALSE(line.empty()) << dump.output();
+  if (line.empty()) return {-1, dump.output()};
+  const int port = std::stoi(line.substr(line.find("127.0.0.1:") + 10));
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<std::uint16_t>(port));
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  EXPECT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)), 0);
+  const std::string bytes = handjog::testing::ReadText(file);
+  EXPECT_EQ(::send(fd, bytes.data(), bytes.size(), 0), static_cast<ssize_t>(bytes.size()));
+  ::close(fd);
+  const int code = ExitCode(dump, 10.0);
+  return {code, dump.output()};
+}
+
+// Runs `labcomm dump FILE`; returns the exit code and the output.
+std::pair<int, std::string> DumpFile(const std::string& file) {
+  ChildProcess dump = Handjog({"labcomm", "dump", file});
+  const int code = ExitCode(dump, 10.0);
+  return {code, dump.output()};
+}
+
+// "handjog: SOURCE: byte N: what" -> "byte N: what"
+std::string AfterSource(const std::string& line) {
+  const std::size_t at = line.find(": byte ");
+  return at == std::string::npos ? line : line.substr(at + 2);
+}
+
+TEST(LabcommDumpListen, ACutStreamIsBadInputWithTheLineFileModePrints) {
+  const std::string cut = kRoot + "/tests/hostile/labcomm/cut_2014.bin";
+  const auto [file_code, file_out] = DumpFile(cut);
+  const auto [tcp_code, tcp_out] = DumpOverTcp(cut);
+  EXPECT_EQ(file_code, 2) << file_out;
+  EXPECT_EQ(tcp_code, 2) << tcp_out;
+  const std::vector<std::string> file_err = LinesWith(file_out, "handjog: ");
+  const std::vector<std::string> tcp_err = LinesWith(tcp_out, "handjog: ");
+  ASSERT_EQ(file_err.size(), 1u) << file_out;
+  ASSERT_EQ(tcp_err.size(), 1u) << tcp_out;
+  EXPECT_EQ(tcp_err[0], "handjog: 127.0.0.1: byte 57: the stream ends inside sample 0x40 'leap2extctrl' (42 bytes of it)");
+  EXPECT_EQ(AfterSource(tcp_err[0]), AfterSource(file_err[0]));
+  // what came complete was shown, and no "closed after" verdict of a clean end
+  EXPECT_EQ(LinesWith(tcp_out, "declare 0x40").size(), 1u) << tcp_out;
+  EXPECT_TRUE(LinesWith(tcp_out, "connection closed after").empty()) << tcp_out;
+}
+
+TEST(LabcommDumpListen, ADecodingErrorIsPrintedOnce) {
+  const std::string bad = kRoot + "/tests/hostile/labcomm/unknown_tag_2013.bin";
+  const auto [code, out] = DumpOverTcp(bad);
+  EXPECT_EQ(code, 2) << out;
+  const std::vector<std::string> err = LinesWith(out, "unknown tag");
+  ASSERT_EQ(err.size(), 1u) << out;
+  EXPECT_EQ(err[0], "handjog: 127.0.0.1: byte 50: unknown tag 0x07 (LabComm 2013 cannot skip it)");
+}
+
+TEST(LabcommDumpListen, AWholeStreamEndsCleanly) {
+  const std::string good = kRoot + "/tests/hostile/labcomm/typedef_2013.bin";
+  const auto [code, out] = DumpOverTcp(good);
+  EXPECT_EQ(code, 0) << out;
+  EXPECT_EQ(LinesWith(out, "0x41 state {p: [1, 2, 3], n: 255}").size(), 1u) << out;
+  EXPECT_EQ(LinesWith(out, "connection closed after 65 bytes").size(), 1u) << out;
 }
 
 TEST(RunBackend, JointContractOverLabcommEndsWhereTheTwinEnds) {

@@ -3,6 +3,7 @@
 #include "labcomm/codec.h"
 
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -290,6 +291,131 @@ TEST(Decoder, BufferCapIsAnError) {
   const Bytes b(17, 0);
   EXPECT_FALSE(d.Feed(b.data(), b.size()));
   EXPECT_NE(d.error().find("pending without a complete packet"), std::string::npos);
+}
+
+// LabComm 2013's TYPEDEF (tag 0x01, as the reference Python encoder emits for an
+// explicit `typedef`): declared like a sample, named by its index in later signatures
+const std::string k2013 = "0b 'LabComm2013' ";
+const std::string kTypedefPose = "01 40 04 'pose' 10 01 03 26 ";
+const std::string kSampleOfPose = "02 41 05 'state' 11 02 01 'p' 40 01 'n' 21 ";
+const std::string kPoseData =
+    "41 3ff0000000000000 4000000000000000 4008000000000000 ff";
+
+TEST(Version2013, TypedefIsDeclaredAndASampleDecodesThroughIt) {
+  const Bytes s = B(k2013 + kTypedefPose + kSampleOfPose + kPoseData);
+  StreamDecoder d;
+  d.Feed(s.data(), s.size());
+  DecodeEvent ev;
+  std::vector<DecodeEvent::Kind> kinds;
+  std::string typedef_lc, sample_lc, value;
+  while (d.Next(&ev) == DecodeStatus::kEvent) {
+    kinds.push_back(ev.kind);
+    if (ev.kind == DecodeEvent::Kind::kTypeDef) typedef_lc = DeclToLc(*ev.decl);
+    if (ev.kind == DecodeEvent::Kind::kDeclaration) sample_lc = DeclToLc(*ev.decl);
+    if (ev.kind == DecodeEvent::Kind::kSample) value = FormatValue(ev.decl->type, *ev.value);
+  }
+  ASSERT_FALSE(d.failed()) << d.error();
+  EXPECT_EQ(kinds, (std::vector<DecodeEvent::Kind>{DecodeEvent::Kind::kVersion, DecodeEvent::Kind::kTypeDef,
+                                                    DecodeEvent::Kind::kDeclaration, DecodeEvent::Kind::kSample}));
+  EXPECT_EQ(typedef_lc, "sample double pose[3];");
+  EXPECT_EQ(sample_lc, "sample struct { double p[3]; byte n; } state;");
+  // the byte is unsigned, 0..255, as the reference reads it
+  EXPECT_EQ(value, "{p: [1, 2, 3], n: 255}");
+  EXPECT_TRUE(d.Finish());
+}
+
+TEST(Version2013, TypedefErrorsAreClear) {
+  // a type that refers to itself: its index is not a type until it is declared
+  ExpectError(B(k2013 + "01 40 01 't' 11 01 01 'a' 40"), "byte 12: unknown type code 0x40");
+  // data under a typedef's index
+  ExpectError(B(k2013 + kTypedefPose + "40 00"), "which is a typedef, not a sample");
+  // a typedef and a sample under one index
+  ExpectError(B(k2013 + kTypedefPose + "02 40 01 'x' 23"), "index 0x40 is already a typedef");
+  // each typedef twice the one before: the expansion is capped, not allocated
+  std::string chain = k2013 + "01 40 01 't' 23 ";
+  for (int i = 1; i < 20; ++i) {
+    char idx[4];
+    std::snprintf(idx, sizeof(idx), "%02x", 0x40 + i - 1);
+    char me[4];
+    std::snprintf(me, sizeof(me), "%02x", 0x40 + i);
+    chain += std::string("01 ") + me + " 01 't' 11 02 01 'a' " + idx + " 01 'b' " + idx + " ";
+  }
+  ExpectError(B(chain), "type nodes");
+  // typedefs nested through each other count toward the depth cap
+  std::string deep = k2013 + "01 40 01 't' 23 ";
+  for (int i = 1; i < 20; ++i) {
+    char idx[4], me[4];
+    std::snprintf(idx, sizeof(idx), "%02x", 0x40 + i - 1);
+    std::snprintf(me, sizeof(me), "%02x", 0x40 + i);
+    deep += std::string("01 ") + me + " 01 't' 11 01 01 'a' " + idx + " ";
+  }
+  ExpectError(B(deep), "nested deeper than 16 through typedef");
+}
+
+TEST(Decoder, ByteIsShownUnsigned) {
+  const Bytes s = V1("02 05 40 01 'b' 01 21 40 01 ff 40 01 7f 40 01 80");
+  StreamDecoder d;
+  d.Feed(s.data(), s.size());
+  DecodeEvent ev;
+  std::vector<std::string> shown;
+  while (d.Next(&ev) == DecodeStatus::kEvent)
+    if (ev.kind == DecodeEvent::Kind::kSample) shown.push_back(FormatValue(ev.decl->type, *ev.value));
+  EXPECT_EQ(shown, (std::vector<std::string>{"255", "127", "128"}));
+  // and it encodes back to the same byte
+  Bytes out;
+  Value v;
+  v.integer = 255;
+  Type byte;
+  byte.code = TypeCode::kByte;
+  ASSERT_TRUE(Encoder(Version::k2014).Sample(0x40, byte, v, &out));
+  EXPECT_EQ(out, B("40 01 ff"));
+}
+
+TEST(Decoder, FinishNamesWhatTheEndOfTheStreamCut) {
+  const Bytes full = V1("02 26 40 0c 'leap2extctrl' 17 " + kSig + " 40 3c " + kDbl + " 00000003");
+  {
+    StreamDecoder d;
+    d.Feed(full.data(), full.size());
+    DecodeEvent ev;
+    while (d.Next(&ev) == DecodeStatus::kEvent) {
+    }
+    EXPECT_TRUE(d.Finish()) << d.error();
+  }
+  {
+    // the last 20 bytes of the sample never came
+    StreamDecoder d;
+    d.Feed(full.data(), full.size() - 20);
+    DecodeEvent ev;
+    while (d.Next(&ev) == DecodeStatus::kEvent) {
+    }
+    EXPECT_FALSE(d.Finish());
+    EXPECT_EQ(d.error(), "byte 57: the stream ends inside sample 0x40 'leap2extctrl' (42 bytes of it)");
+  }
+  {
+    // 2013 has no lengths: a cut declaration is only known at the end
+    const Bytes s13 = B(k2013 + "02 40 0c 'leap2extctrl' 11 02 04 'da'");
+    StreamDecoder d;
+    d.Feed(s13.data(), s13.size());
+    DecodeEvent ev;
+    while (d.Next(&ev) == DecodeStatus::kEvent) {
+    }
+    EXPECT_FALSE(d.Finish());
+    EXPECT_EQ(d.error(), "byte 12: the stream ends inside a declaration (20 bytes of it)");
+  }
+  {
+    StreamDecoder d;
+    EXPECT_FALSE(d.Finish());
+    EXPECT_EQ(d.error(), "byte 0: no bytes (an empty stream is not a LabComm stream)");
+  }
+  {
+    const Bytes cut = B("0b 'LabCo'");
+    StreamDecoder d;
+    d.Feed(cut.data(), cut.size());
+    DecodeEvent ev;
+    EXPECT_EQ(d.Next(&ev), DecodeStatus::kNeedMore);
+    EXPECT_FALSE(d.Finish());
+    EXPECT_EQ(d.error(), "byte 0: the stream ends inside the version header (6 bytes of it)");
+  }
 }
 
 TEST(Lc, ParsesAndPrintsTheProjectSamples) {
