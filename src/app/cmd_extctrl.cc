@@ -6,6 +6,9 @@
 // commands, integrates (legacy) or tracks (joint) them, runs the drives' watchdog
 // (no command for 3 cycles -> decelerate to standstill), steps physics in real
 // time and sends extctrl2leap / joint_state back. Runs until SIGINT / SIGTERM.
+// It refuses references outside the joint ranges, non-finite, or faster than the
+// joint speed limits (holding the last accepted one) and counts them by reason in
+// its last line.
 
 #include <atomic>
 #include <cmath>
@@ -72,8 +75,16 @@ int RunExtctrl(const ExtctrlArgs& a) {
   // where the twin ended, from MuJoCo: what a test of the controller side checks
   const mjData* d = sim->data();
   const int tcp = sim->tcp_site();
-  std::printf("extctrl-sim: stopped after %d connection(s), %lld commands; tcp [%.2f %.2f %.2f] mm\n",
-              connections, static_cast<long long>(twin.commands()), d->site_xpos[3 * tcp] * 1e3,
+  // the references it refused (and held through), by reason
+  std::printf("extctrl-sim: stopped after %d connection(s), %lld commands, %lld refused (%s %lld, %s %lld, "
+              "%s %lld); tcp [%.2f %.2f %.2f] mm\n",
+              connections, static_cast<long long>(twin.commands()), static_cast<long long>(twin.refused()),
+              backend::RefusalName(backend::Refusal::kNonFinite),
+              static_cast<long long>(twin.refused(backend::Refusal::kNonFinite)),
+              backend::RefusalName(backend::Refusal::kOutOfRange),
+              static_cast<long long>(twin.refused(backend::Refusal::kOutOfRange)),
+              backend::RefusalName(backend::Refusal::kTooFast),
+              static_cast<long long>(twin.refused(backend::Refusal::kTooFast)), d->site_xpos[3 * tcp] * 1e3,
               d->site_xpos[3 * tcp + 1] * 1e3, d->site_xpos[3 * tcp + 2] * 1e3);
   return kExitOk;
 }

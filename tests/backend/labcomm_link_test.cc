@@ -152,6 +152,110 @@ TEST(LabcommLink, LegacyTwistComesBackAsTheSameJointVelocity) {
   EXPECT_EQ(s.position, p.sim->ReadState().position);
 }
 
+// The robot side supervises the references (issue 16, item 9): absurd ones are
+// refused, counted by reason and held through; the next sane one is followed.
+TEST(LabcommLink, TheTwinRefusesAbsurdReferencesHoldsAndRecovers) {
+  Pair p = Connect(labcomm::Version::k2014, WireContract::kJoint, true);
+  const Vector6d start = StartPose();
+  JointCommand c;
+  c.position = start;
+  c.velocity << 0.1, 0, 0, 0, 0, 0;
+  p.link->WriteCommand(c);
+  ASSERT_TRUE(p.twin->ReceiveCommand(2.0));
+  EXPECT_EQ(p.twin->commands(), 1);
+  EXPECT_FALSE(p.twin->holding());
+  const JointCommand accepted = p.twin->last_command();
+
+  auto send = [&](const JointCommand& cmd) {
+    p.link->WriteCommand(cmd);
+    ASSERT_TRUE(p.twin->ReceiveCommand(2.0));
+  };
+  // where the twin holds: the last accepted reference one period on, at standstill
+  auto expect_held = [&](const char* what) {
+    EXPECT_TRUE(p.twin->holding()) << what;
+    EXPECT_EQ(p.twin->commands(), 1) << what;
+    EXPECT_EQ(p.twin->last_command().velocity, Vector6d::Zero()) << what;
+    EXPECT_NEAR(p.twin->last_command().position[0], accepted.position[0] + 0.1 * 0.004, 1e-12) << what;
+    for (int i = 1; i < kNumJoints; ++i) EXPECT_EQ(p.twin->last_command().position[i], start[i]) << what;
+  };
+  JointCommand bad = c;
+  bad.position[0] = 1e300;
+  send(bad);
+  expect_held("1e300");
+  EXPECT_EQ(p.twin->refused(Refusal::kOutOfRange), 1);
+  EXPECT_STREQ(p.twin->last_refusal(), "joint 1 at 1e+300 rad is outside its range -3.142..3.142");
+  bad = c;
+  bad.position[2] = 0.8726646259971648 + 0.01;  // joint 3's upper limit (+50 deg) and a bit
+  send(bad);
+  expect_held("beyond joint 3's range");
+  EXPECT_EQ(p.twin->refused(Refusal::kOutOfRange), 2);
+  bad = c;
+  bad.position[1] += 10 * Irb140MaxJointSpeed()[1] * 0.004;  // a step of 10x joint 2's top speed
+  send(bad);
+  expect_held("10x speed step");
+  EXPECT_EQ(p.twin->refused(Refusal::kTooFast), 1);
+  bad = c;
+  bad.velocity[4] = 3 * Irb140MaxJointSpeed()[4];  // a velocity of 3x the top speed
+  send(bad);
+  expect_held("3x velocity");
+  EXPECT_EQ(p.twin->refused(Refusal::kTooFast), 2);
+  bad = c;
+  bad.position[5] = NAN;
+  send(bad);
+  expect_held("NaN");
+  EXPECT_EQ(p.twin->refused(Refusal::kNonFinite), 1);
+  bad = c;
+  bad.gripper = INFINITY;
+  send(bad);
+  EXPECT_EQ(p.twin->refused(Refusal::kNonFinite), 2);
+  EXPECT_EQ(p.twin->refused(), 6);
+  // the link stays up (a refused reference is not a protocol error) and the next
+  // sane reference is followed; the sequence applied skips the refused ones
+  EXPECT_EQ(p.twin->state(), LinkState::kConnected);
+  JointCommand sane = c;
+  sane.position[0] += 0.1 * 0.004;
+  send(sane);
+  EXPECT_FALSE(p.twin->holding());
+  EXPECT_EQ(p.twin->commands(), 2);
+  EXPECT_EQ(p.twin->last_command().position, sane.position);
+  EXPECT_EQ(p.twin->last_command().velocity, sane.velocity);
+  EXPECT_EQ(p.twin->last_sequence(), 8);
+}
+
+TEST(LabcommLink, TheLegacyTwinRefusesTooFastJogsAndStopsAtTheRange) {
+  Pair p = Connect(labcomm::Version::k2006, WireContract::kLegacy, false);
+  JointCommand c;
+  c.position = StartPose();
+  c.velocity[0] = 10 * Irb140MaxJointSpeed()[0];  // joint 1 jogged at 10x its top speed
+  p.link->WriteCommand(c);
+  ASSERT_TRUE(p.twin->ReceiveCommand(2.0));
+  EXPECT_EQ(p.twin->refused(Refusal::kTooFast), 1);
+  EXPECT_EQ(p.twin->commands(), 0);
+  EXPECT_EQ(p.twin->last_command().position, StartPose());
+  EXPECT_EQ(p.twin->last_command().velocity, Vector6d::Zero());
+  // joint 5 jogged up at its top speed: the integrated reference stops at +115 deg
+  c.velocity = Vector6d::Zero();
+  c.velocity[4] = Irb140MaxJointSpeed()[4];
+  const double upper = 2.007128639793479;
+  int accepted = 0;
+  for (int k = 0; k < 200; ++k) {
+    p.link->WriteCommand(c);
+    ASSERT_TRUE(p.twin->ReceiveCommand(2.0));
+    accepted += !p.twin->holding();
+    EXPECT_LE(p.twin->last_command().position[4] + p.twin->last_command().velocity[4] * 0.004, upper + 1e-12);
+  }
+  // (115 - 68.75) deg at 360 deg/s is 32 periods of 4 ms; then every jog is refused
+  EXPECT_EQ(accepted, static_cast<int>((upper - StartPose()[4]) / (Irb140MaxJointSpeed()[4] * 0.004)));
+  EXPECT_TRUE(p.twin->holding());
+  EXPECT_EQ(p.twin->refused(Refusal::kOutOfRange), 200 - accepted);
+  // and jogging back down is followed at once
+  c.velocity[4] = -0.5;
+  p.link->WriteCommand(c);
+  ASSERT_TRUE(p.twin->ReceiveCommand(2.0));
+  EXPECT_FALSE(p.twin->holding());
+  EXPECT_EQ(p.twin->last_command().velocity[4], -0.5);
+}
+
 TEST(LabcommLink, WrongVersionIsOneClearErrorAndNothingMoves) {
   std::unique_ptr<SimBackend> sim = SimBackend::Load(kCell);
   sim->Reset(StartPose(), 0.0);

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <algorithm>
 #include <thread>
@@ -25,6 +26,28 @@ PeerConfig TwinPeerConfig(const TwinOptions& o) {
 
 }  // namespace
 
+const char* RefusalName(Refusal r) {
+  switch (r) {
+    case Refusal::kNonFinite: return "non_finite";
+    case Refusal::kOutOfRange: return "out_of_range";
+    case Refusal::kTooFast: return "too_fast";
+    case Refusal::kCount: break;
+  }
+  return "unknown";
+}
+
+Vector6d Irb140MaxJointSpeed() {
+  Vector6d deg_s;
+  deg_s << 250, 250, 260, 360, 360, 450;
+  return deg_s * (M_PI / 180.0);
+}
+
+std::int64_t ExtctrlTwin::refused() const {
+  std::int64_t n = 0;
+  for (const auto& r : refused_) n += r.load(std::memory_order_relaxed);
+  return n;
+}
+
 ExtctrlTwin::ExtctrlTwin(SimBackend& sim, const TwinOptions& options)
     : sim_(sim), options_(options), peer_(TwinPeerConfig(options)) {
   if (!(options.period_s > 0.0)) throw InputError("extctrl-sim: the control period must be positive");
@@ -34,7 +57,15 @@ ExtctrlTwin::ExtctrlTwin(SimBackend& sim, const TwinOptions& options)
     if (j < 0) throw InputError("extctrl-sim: the model has no joint_" + std::to_string(i + 1));
     qpos_adr_[i] = m->jnt_qposadr[j];
     dof_adr_[i] = m->jnt_dofadr[j];
+    limited_[i] = m->jnt_limited[j] != 0;
+    lower_[i] = m->jnt_range[2 * j];
+    upper_[i] = m->jnt_range[2 * j + 1];
+    if (!(options.max_speed[i] > 0.0) || !std::isfinite(options.max_speed[i]))
+      throw InputError("extctrl-sim: the top speed of joint " + std::to_string(i + 1) +
+                       " must be positive and finite");
   }
+  if (!(options.speed_tolerance >= 1.0) || !std::isfinite(options.speed_tolerance))
+    throw InputError("extctrl-sim: the speed tolerance must be at least 1 and finite");
   kin_ = mj_makeData(m);
   jacp_.assign(3 * static_cast<std::size_t>(m->nv), 0.0);
   jacr_.assign(3 * static_cast<std::size_t>(m->nv), 0.0);
@@ -48,7 +79,57 @@ ExtctrlTwin::~ExtctrlTwin() {
 void ExtctrlTwin::Resync() noexcept {
   const RobotState s = sim_.ReadState();
   q_ref_ = s.position;
+  accepted_ = s.position;
   gripper_ref_ = s.gripper >= 0.5 ? 1.0 : 0.0;
+  last_command_.gripper = gripper_ref_;
+  holding_ = false;
+}
+
+bool ExtctrlTwin::Supervise(const Vector6d& position, const Vector6d& velocity, bool finite,
+                            Refusal* why) noexcept {
+  for (int i = 0; i < kNumJoints; ++i)
+    finite = finite && std::isfinite(position[i]) && std::isfinite(velocity[i]);
+  if (!finite) {
+    *why = Refusal::kNonFinite;
+    std::snprintf(last_refusal_, sizeof(last_refusal_), "a non-finite joint reference");
+    return false;
+  }
+  for (int i = 0; i < kNumJoints; ++i)
+    if (limited_[i] && !(position[i] >= lower_[i] && position[i] <= upper_[i])) {
+      *why = Refusal::kOutOfRange;
+      std::snprintf(last_refusal_, sizeof(last_refusal_),
+                    "joint %d at %g rad is outside its range %.4g..%.4g", i + 1, position[i], lower_[i],
+                    upper_[i]);
+      return false;
+    }
+  for (int i = 0; i < kNumJoints; ++i) {
+    const double limit = options_.max_speed[i] * options_.speed_tolerance;
+    const double step_speed = std::abs(position[i] - accepted_[i]) / options_.period_s;
+    if (std::abs(velocity[i]) > limit || step_speed > limit) {
+      *why = Refusal::kTooFast;
+      std::snprintf(last_refusal_, sizeof(last_refusal_),
+                    "joint %d at %.3g rad/s (velocity %.3g, step %.3g rad in %.3g s) exceeds %.3g rad/s", i + 1,
+                    std::max(std::abs(velocity[i]), step_speed), velocity[i], position[i] - accepted_[i],
+                    options_.period_s, limit);
+      return false;
+    }
+  }
+  return true;
+}
+
+void ExtctrlTwin::Refuse(Refusal why) noexcept {
+  refused_[static_cast<int>(why)].fetch_add(1, std::memory_order_relaxed);
+  holding_ = true;
+  // hold where the last accepted reference led, at standstill, inside the ranges
+  JointCommand c;
+  for (int i = 0; i < kNumJoints; ++i)
+    c.position[i] = limited_[i] ? std::clamp(q_ref_[i], lower_[i], upper_[i]) : q_ref_[i];
+  c.velocity = Vector6d::Zero();
+  c.gripper = last_command_.gripper;
+  c.stamp = sim_.time();
+  q_ref_ = c.position;
+  sim_.WriteCommand(c);
+  last_command_ = c;
 }
 
 Vector6d ExtctrlTwin::JointVelocityOfTwist(const Vector6d& twist) noexcept {
@@ -77,32 +158,30 @@ void ExtctrlTwin::Apply(const labcomm::Value& v) noexcept {
     Resync();
   }
   JointCommand c;
+  Refusal why = Refusal::kNonFinite;
   if (options_.wire == WireContract::kJoint) {
     labcomm::FromValue(v, &joint_);
-    bool finite = std::isfinite(joint_.gripper);
     for (int i = 0; i < kNumJoints; ++i) {
       c.position[i] = joint_.position[i];
       c.velocity[i] = joint_.velocity[i];
-      finite = finite && std::isfinite(c.position[i]) && std::isfinite(c.velocity[i]);
     }
-    if (!finite) {
-      peer_.Drop("the controller sent a non-finite joint reference");
+    if (!Supervise(c.position, c.velocity, std::isfinite(joint_.gripper), &why)) {
+      Refuse(why);
       return;
     }
     c.gripper = std::clamp(joint_.gripper, 0.0, 1.0);
     last_sequence_ = joint_.sequence;
+    accepted_ = c.position;
     q_ref_ = c.position + c.velocity * options_.period_s;
   } else {
     labcomm::FromValue(v, &legacy_);
     bool finite = true;
     for (double x : legacy_.data) finite = finite && std::isfinite(x);
-    if (!finite) {
-      peer_.Drop("the controller sent a non-finite leap2extctrl");
-      return;
-    }
     Vector6d qd = Vector6d::Zero();
     const int k = legacy_.jogbyjoint;
-    if (k >= 1 && k <= kNumJoints) {
+    if (!finite) {
+      qd.setConstant(NAN);
+    } else if (k >= 1 && k <= kNumJoints) {
       qd[k - 1] = legacy_.data[k - 1];
     } else if (k == 0 || k == -1) {
       Vector6d twist;
@@ -110,6 +189,12 @@ void ExtctrlTwin::Apply(const labcomm::Value& v) noexcept {
       if (twist.squaredNorm() > 0.0) qd = JointVelocityOfTwist(twist);
     } else {
       peer_.Drop("leap2extctrl.jogbyjoint is outside -1..6");
+      return;
+    }
+    // the reference this command leads to after one period, from the integrated one
+    accepted_ = q_ref_;
+    if (!Supervise(q_ref_ + qd * options_.period_s, qd, true, &why)) {
+      Refuse(why);
       return;
     }
     if (legacy_.data[6] > 0.5) gripper_ref_ = 1.0;
@@ -120,6 +205,7 @@ void ExtctrlTwin::Apply(const labcomm::Value& v) noexcept {
     c.gripper = gripper_ref_;
     q_ref_ += qd * options_.period_s;
   }
+  holding_ = false;
   c.stamp = sim_.time();
   sim_.WriteCommand(c);
   last_command_ = c;
@@ -178,8 +264,21 @@ int ExtctrlTwin::Run(const std::atomic<bool>& stop, std::FILE* log) {
                  options_.endpoint.listen ? "listening on" : "connecting to",
                  options_.endpoint.host.c_str(), peer_.port(), labcomm::VersionName(options_.version),
                  WireContractName(options_.wire));
+  bool was_holding = false;
   while (!stop.load(std::memory_order_relaxed)) {
     Poll();
+    if (holding_ != was_holding) {
+      was_holding = holding_;
+      if (log) {
+        if (holding_)
+          std::fprintf(log, "extctrl-sim: reference refused (%s); holding the last accepted one\n",
+                       last_refusal_);
+        else
+          std::fprintf(log, "extctrl-sim: references accepted again (%lld refused so far)\n",
+                       static_cast<long long>(refused()));
+        std::fflush(log);
+      }
+    }
     if (peer_.state() != last) {
       last = peer_.state();
       if (log) {
