@@ -25,6 +25,11 @@ enum class SafetyCode : std::uint8_t {
   kHaltDisengaged,       // no motion requested (not engaged, hold)
   kHaltStaleInput,       // no fresh hand frame for too long
   kHaltInvalidInput,     // NaN / Inf / absurd input rejected
+  // the measured joint state jumped beyond what the joint speeds allow (or is not
+  // finite): hold; resynchronised after consistent states, a fresh engage is needed.
+  // Above invalid input (the robot's own state is in doubt, not one hand frame),
+  // below link lost (a link with no state at all is the graver fault)
+  kHaltInconsistentState,
   kHaltLinkLost,         // the robot link is down: hold; a fresh engage is needed
   kCount
 };
@@ -49,6 +54,7 @@ constexpr std::string_view SafetyCodeName(SafetyCode c) {
     case SafetyCode::kHaltDisengaged: return "halt_disengaged";
     case SafetyCode::kHaltStaleInput: return "halt_stale_input";
     case SafetyCode::kHaltInvalidInput: return "halt_invalid_input";
+    case SafetyCode::kHaltInconsistentState: return "halt_inconsistent_state";
     case SafetyCode::kHaltLinkLost: return "halt_link_lost";
     case SafetyCode::kCount: break;
   }

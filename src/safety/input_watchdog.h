@@ -10,9 +10,14 @@
 //   link loss     a robot state that is not valid: the cycle holds and disengages
 //                 (kHaltLinkLost); the first valid state after it says "resynchronise"
 //                 (the backend decides validity, e.g. its own wire timeout)
+// StateConsistency (below) supervises the robot state itself: a measured joint
+// that jumps farther than its top speed allows is an inconsistent state.
 // Config (immutable) + state (per cycle) + pure functions of them (Model/Data).
 // Configure may throw; Start and Update are noexcept and allocation-free.
 
+#include <cstdint>
+
+#include "core/motion.h"
 #include "core/stale_input.h"
 #include "core/types.h"
 
@@ -79,6 +84,62 @@ class InputWatchdog {
   bool tracked_before_ = false;
   TimeNs ramp_start_ = 0;
   bool link_lost_ = false;
+};
+
+// The measured joint state checked against the one before it (issue 16, item 10):
+// joint i may move at most jump_tolerance * max_speed[i] * dt between two states,
+// dt the time since the previous state first appeared (at least one period, so a
+// state repeated while the robot side sends slower than the cycle does not count
+// against the next one). A jump beyond that, or a non-finite position, is a fault:
+// the stack holds and disengages (kHaltInconsistentState). The fault ends after
+// resync_samples consecutive consistent cycles, each judged against the newest
+// state; then the stack resynchronises its reference with the robot, and motion
+// needs a fresh engage, as after link loss. An invalid state (no link) is not
+// judged; the first valid one after it is the new baseline.
+struct StateCheckConfig {
+  // x the joint's top speed: the drives overshoot a little and a cycle may see two
+  // periods of motion; a 1 rad jump in 4 ms is 57 x joint 1's 250 deg/s
+  double jump_tolerance = 3.0;
+  // consistent cycles in a row that end a fault (0.1 s at 250 Hz)
+  int resync_samples = 25;
+};
+
+// Throws std::invalid_argument naming the field: jump_tolerance at least 1 and
+// finite, resync_samples at least 1.
+void ValidateStateCheckConfig(const StateCheckConfig& config);
+
+struct StateVerdict {
+  bool inconsistent = false;  // hold and disengage this cycle
+  bool resync = false;        // the fault ended this cycle: resynchronise the reference
+};
+
+class StateConsistency {
+ public:
+  // max_speed: the joints' top speeds (rad/s, > 0), period_s the control period.
+  // Throws std::invalid_argument. Not real-time.
+  void Configure(const Vector6d& max_speed, double period_s, const StateCheckConfig& config);
+  // Starts from `state` (the stack's Start). Real-time safe.
+  void Start(const RobotState& state, TimeNs now) noexcept;
+  // One cycle's state at `now` (ns, non-decreasing). Real-time safe.
+  const StateVerdict& Update(TimeNs now, const RobotState& state) noexcept;
+
+  const StateVerdict& verdict() const { return verdict_; }
+  const StateCheckConfig& config() const { return config_; }
+  // Faults (jumps) seen so far, and the largest jump's ratio to what was allowed.
+  std::int64_t faults() const { return faults_; }
+  double worst_ratio() const { return worst_ratio_; }
+
+ private:
+  StateCheckConfig config_;
+  Vector6d max_speed_ = Vector6d::Ones();
+  double period_s_ = 0.004;
+  StateVerdict verdict_;
+  Vector6d last_ = Vector6d::Zero();   // the newest valid state's positions
+  TimeNs last_time_ = 0;               // when they first appeared
+  bool have_last_ = false;
+  int consistent_ = 0;
+  std::int64_t faults_ = 0;
+  double worst_ratio_ = 0.0;
 };
 
 }  // namespace handjog::safety

@@ -11,6 +11,7 @@ void ControlStack::Configure(const StackConfig& config) {
   gestures_.Configure(config_.gestures);
   teleop_.Configure(config_.teleop, config_.mode, config_.joint);
   safety_.Configure(config_.robot, config_.safety, config_.period_s);
+  state_check_.Configure(config_.robot.max_velocity(), config_.period_s, config_.state_check);
   teach_.Configure(config_.robot, config_.safety, config_.period_s, config_.max_record_s);
   result_ = StepResult{};
 }
@@ -18,6 +19,7 @@ void ControlStack::Configure(const StackConfig& config) {
 void ControlStack::Start(const RobotState& state, TimeNs now) noexcept {
   safety_.Reset(state);
   watchdog_.Start(now, state.valid);
+  state_check_.Start(state, now);
   teach_.SetReference(safety_.reference(), result_.command.gripper);
 }
 
@@ -30,15 +32,18 @@ const StepResult& ControlStack::Step(TimeNs now, const HandFrame* fresh_frame,
   if (!g.frame_fresh && fresh_frame != nullptr) r.status.Raise(SafetyCode::kHaltInvalidInput);
   // supervision: stale input, the softener, the robot link
   const safety::InputVerdict& w = watchdog_.Update(now, g.frame_fresh, g.tracking, state.valid);
-  // the robot link came back: resynchronise the reference with where the robot is
-  if (w.link_back) safety_.Reset(state);
+  // the measured state against the last one: a jump is a fault of the robot side
+  const safety::StateVerdict& sv = state_check_.Update(now, state);
+  // the robot link came back, or its state is consistent again after a jump:
+  // resynchronise the reference with where the robot is
+  if (w.link_back || sv.resync) safety_.Reset(state);
   // teleop counts stale input as tracking lost: the watchdog's one limit
   r.request = teleop_.Update(g, now, w.stale);
   r.softener = w.softener;
   MotionRequest request = r.request;
   // teaching mode: claps start/stop a recording; a playback supplies the request
   // (it runs without the hands, so neither stale input nor the softener holds it)
-  const bool playing = teach_.BeforeFilter(teleop_.teach_request(), g.clap, w.link_lost,
+  const bool playing = teach_.BeforeFilter(teleop_.teach_request(), g.clap, w.link_lost || sv.inconsistent,
                                            safety_.reference(), &request);
   if (playing) r.softener = 1.0;
   if (w.stale && !playing) {
@@ -50,6 +55,13 @@ const StepResult& ControlStack::Step(TimeNs now, const HandFrame* fresh_frame,
     teleop_.Disengage();
     request.kind = MotionKind::kHold;
     r.status.Raise(SafetyCode::kHaltLinkLost);
+  }
+  // a state that jumped: hold at the reference and disengage, so motion resumes only
+  // after the state is consistent again and a fresh clap
+  if (sv.inconsistent) {
+    teleop_.Disengage();
+    request.kind = MotionKind::kHold;
+    r.status.Raise(SafetyCode::kHaltInconsistentState);
   }
   safety_.Filter(request, r.softener, now, &r.command, &r.status);
   teach_.AfterFilter(r.command, safety_.reference());

@@ -1,6 +1,7 @@
 #pragma once
 // ControlStack: one control cycle = sanitizer -> gestures -> teleop -> safety, under
-// the input watchdog (stale input, softener, link loss), with the teaching mode's
+// the input watchdog (stale input, softener, link loss) and the check of the robot's
+// measured state (a jump beyond the joints' top speeds holds), with the teaching mode's
 // cycle part (recording, playback). The same stack runs in a scenario (simulated
 // clock) and live (wall clock); only the clock, the hand source and the robot
 // backend differ. Configure may allocate and throw; Step is noexcept and
@@ -36,6 +37,9 @@ struct StackConfig {
   // stale input and the softener ramp: the one configured value of each (teleop's
   // tracking takes the watchdog's stale verdict)
   safety::InputWatchdogConfig watchdog;
+  // the measured joint state checked against the last one (jumps beyond the joints'
+  // top speeds, robot.max_velocity(), hold the stack: kHaltInconsistentState)
+  safety::StateCheckConfig state_check;
   double max_record_s = 300.0;      // longest teaching-mode recording (buffer sized once)
 };
 
@@ -75,6 +79,7 @@ class ControlStack {
   const StackConfig& config() const { return config_; }
   const safety::SafetyFilter& safety() const { return safety_; }
   const safety::InputWatchdog& watchdog() const { return watchdog_; }
+  const safety::StateConsistency& state_check() const { return state_check_; }
   const teleop::Teleop& teleop() const { return teleop_; }
   // The teaching mode's cycle part, for the host between cycles (starting a
   // playback, taking a recording). Not for use during a Step.
@@ -92,6 +97,7 @@ class ControlStack {
   teleop::Teleop teleop_;
   safety::SafetyFilter safety_;
   safety::InputWatchdog watchdog_;
+  safety::StateConsistency state_check_;
   teach::TeachCycle teach_;
   StepResult result_;
 };

@@ -174,6 +174,115 @@ TEST(ControlStack, LinkLossHoldsDisengagesAndResynchronisesOnReturn) {
   EXPECT_FALSE(back.engaged);   // motion resumes only after a fresh clap
 }
 
+// Issue 16, item 10: a measured state that jumps (a fake robot whose joint 1 reads
+// 1 rad further from one cycle to the next and then stands there) holds the stack
+// with kHaltInconsistentState, disengaged; after resync_samples consistent cycles it
+// resynchronises with the robot, and motion resumes only after a fresh clap.
+TEST(ControlStack, AJumpInTheMeasuredStateHoldsResynchronisesAndNeedsANewEngage) {
+  ControlStack stack;
+  stack.Configure(MakeConfig());
+  const int resync = stack.config().state_check.resync_samples;
+  const hand::Trace trace = WallStopTrace();
+  hand::TraceSource source(trace);
+  testing::IdealBackend robot(StartState().position, 0.004);
+  HandFrame frame;
+  stack.Start(robot.ReadState(), 0);
+  TimeNs now = 0;
+  bool follow = true;   // the fake robot follows the commands, or stands still
+  auto cycle = [&]() -> const StepResult& {
+    const bool fresh = source.Poll(now, &frame);
+    const StepResult& r = stack.Step(now, fresh ? &frame : nullptr, robot.ReadState());
+    if (follow) robot.WriteCommand(r.command);
+    now += SecondsToNs(0.004);
+    return r;
+  };
+  // engaged and jogging down by 2.5 s (the clap at 1 s): no fault while it moves
+  while (now < SecondsToNs(2.5)) {
+    const StepResult& r = cycle();
+    EXPECT_FALSE(r.status.Has(SafetyCode::kHaltInconsistentState)) << NsToSeconds(now);
+  }
+  ASSERT_TRUE(stack.last().engaged);
+  ASSERT_GT(stack.last().command.velocity.norm(), 0.0);
+  const Vector6d before = stack.safety().reference();
+  // the measured joint 1 jumps by 1 rad and the robot stands there
+  Vector6d jumped = robot.state().position;
+  jumped[0] += 1.0;
+  robot = testing::IdealBackend(jumped, 0.004);
+  follow = false;
+  for (int k = 0; k < resync; ++k) {
+    const StepResult& r = cycle();
+    EXPECT_TRUE(r.status.Has(SafetyCode::kHaltInconsistentState)) << k;
+    EXPECT_EQ(r.status.worst, SafetyCode::kHaltInconsistentState) << k;
+    EXPECT_FALSE(r.engaged) << k;
+    // held at the old reference (a controlled stop), never toward the jumped state
+    EXPECT_LT((r.command.position - before).cwiseAbs().maxCoeff(), 0.01) << k;
+  }
+  EXPECT_EQ(stack.state_check().faults(), 1);
+  EXPECT_GT(stack.state_check().worst_ratio(), 10.0);
+  // the resync_samples-th consistent state ends the fault: the reference is the robot's
+  const StepResult& back = cycle();
+  EXPECT_FALSE(back.status.Has(SafetyCode::kHaltInconsistentState));
+  EXPECT_FALSE(back.engaged);
+  EXPECT_EQ(back.command.position, jumped);
+  EXPECT_EQ(back.command.velocity, Vector6d::Zero());
+  follow = true;
+  // the hands still ask to jog down (until 5.5 s), but nothing moves before a clap
+  while (now < SecondsToNs(6.5)) {
+    const StepResult& r = cycle();
+    EXPECT_FALSE(r.engaged) << NsToSeconds(now);
+    EXPECT_EQ(r.command.velocity, Vector6d::Zero()) << NsToSeconds(now);
+    EXPECT_FALSE(r.status.Has(SafetyCode::kHaltInconsistentState)) << NsToSeconds(now);
+  }
+  // the clap at 6.6 s engages again
+  while (now < SecondsToNs(7.0)) cycle();
+  EXPECT_TRUE(stack.last().engaged);
+  EXPECT_EQ(stack.state_check().faults(), 1);
+}
+
+TEST(ControlStack, TheStateCheckAllowsTopSpeedAndASlowerRobotSide) {
+  safety::StateConsistency check;
+  Vector6d top;
+  top << 4, 4, 4, 6, 6, 8;
+  check.Configure(top, 0.004, safety::StateCheckConfig{});
+  RobotState s = StartState();
+  check.Start(s, 0);
+  TimeNs now = 0;
+  // joint 6 at 3x its top speed every cycle: just inside the tolerance
+  for (int k = 0; k < 10; ++k) {
+    now += SecondsToNs(0.004);
+    s.position[5] += 3 * 8 * 0.004 * 0.999;
+    EXPECT_FALSE(check.Update(now, s).inconsistent) << k;
+  }
+  // a robot side that sends every third cycle: the same state twice, then three
+  // periods of motion at once, is consistent
+  for (int k = 0; k < 12; ++k) {
+    now += SecondsToNs(0.004);
+    if (k % 3 == 2) s.position[0] += 3 * 4 * 0.004 * 3 * 0.99;
+    EXPECT_FALSE(check.Update(now, s).inconsistent) << k;
+  }
+  // 3x the top speed and a bit, in one period: a fault
+  now += SecondsToNs(0.004);
+  s.position[1] += 3 * 4 * 0.004 * 1.01;
+  EXPECT_TRUE(check.Update(now, s).inconsistent);
+  EXPECT_EQ(check.faults(), 1);
+  // a non-finite position is a fault too; a link loss (invalid) is not judged and
+  // the first valid state after it is the new baseline
+  safety::StateConsistency c2;
+  c2.Configure(top, 0.004, safety::StateCheckConfig{});
+  RobotState t = StartState();
+  c2.Start(t, 0);
+  t.position[2] = NAN;
+  EXPECT_TRUE(c2.Update(SecondsToNs(0.004), t).inconsistent);
+  t = StartState();
+  t.valid = false;
+  EXPECT_FALSE(c2.Update(SecondsToNs(0.008), t).inconsistent);
+  t.valid = true;
+  t.position[0] += 2.0;
+  EXPECT_FALSE(c2.Update(SecondsToNs(0.012), t).inconsistent);
+  EXPECT_THROW(c2.Configure(top, 0.004, safety::StateCheckConfig{0.5, 25}), std::invalid_argument);
+  EXPECT_THROW(c2.Configure(top, 0.004, safety::StateCheckConfig{3.0, 0}), std::invalid_argument);
+}
+
 TEST(ControlStack, APlaybackRunsWithoutTheHands) {
   ControlStack stack;
   StackConfig c = MakeConfig();
