@@ -256,6 +256,21 @@ TEST(LabcommLink, TheLegacyTwinRefusesTooFastJogsAndStopsAtTheRange) {
   EXPECT_EQ(p.twin->last_command().velocity[4], -0.5);
 }
 
+// `run` learns after the session whether the link failed during it, even when a
+// new connection came back (the query the lead turns into run's exit code)
+TEST(LabcommLink, TheBackendTellsThatTheLinkWasLostDuringTheSession) {
+  Pair p = Connect(labcomm::Version::k2014, WireContract::kJoint, true);
+  p.twin->SendState();
+  ASSERT_TRUE(p.link->WaitState(2.0));
+  EXPECT_FALSE(p.link->link_was_lost());
+  EXPECT_EQ(p.link->links_lost(), 0);
+  p.twin.reset();  // the robot side goes away
+  for (int i = 0; i < 200 && p.link->state() != LinkState::kLost; ++i) p.link->WaitState(0.01);
+  ASSERT_EQ(p.link->state(), LinkState::kLost);
+  EXPECT_TRUE(p.link->link_was_lost());
+  EXPECT_EQ(p.link->links_lost(), 1);
+}
+
 TEST(LabcommLink, WrongVersionIsOneClearErrorAndNothingMoves) {
   std::unique_ptr<SimBackend> sim = SimBackend::Load(kCell);
   sim->Reset(StartPose(), 0.0);

@@ -116,6 +116,7 @@ void LabcommPeer::Fail(const char* fmt, const char* arg) noexcept {
   io_->socket.shutdown(tcp::socket::shutdown_both, ec);
   io_->socket.close(ec);
   io_->connecting = false;
+  if (state_ == LinkState::kConnected) ++losses_;
   state_ = LinkState::kLost;
   lost_at_ = Clock::now();
   next_attempt_ = lost_at_ + std::chrono::duration_cast<Clock::duration>(

@@ -78,6 +78,9 @@ class LabcommPeer {
   std::uint16_t port() const { return port_; }
   // Connections made so far and samples received on the current one.
   int connections() const { return connections_; }
+  // Connections that were lost (the peer closed, went silent, sent bad bytes, or
+  // Drop) after being established: 0 for a session the link never failed in.
+  int losses() const { return losses_; }
   std::int64_t samples() const { return samples_; }
   // A zero value of the send type, to fill and pass to Send.
   labcomm::Value& outgoing() { return outgoing_; }
@@ -105,6 +108,7 @@ class LabcommPeer {
   char reason_[200] = "";
   std::uint16_t port_ = 0;
   int connections_ = 0;
+  int losses_ = 0;
   std::int64_t samples_ = 0;
   std::chrono::steady_clock::time_point last_sample_{};
   std::chrono::steady_clock::time_point lost_at_{};

@@ -74,6 +74,10 @@ class LinkBackend final : public RobotBackend {
 
   LinkState state() const { return peer_.state(); }
   const char* reason() const { return peer_.reason(); }
+  // True when an established connection was lost during the session (even if a
+  // new one came back): what `run` can turn into its verdict; links_lost() counts.
+  bool link_was_lost() const { return peer_.losses() > 0; }
+  int links_lost() const { return peer_.losses(); }
   std::uint16_t port() const { return peer_.port(); }
   LabcommPeer& peer() { return peer_; }
   const LinkOptions& options() const { return options_; }
