@@ -1,3 +1,6 @@
+// The robot side under an evil controller: absurd references over LabComm leave
+// the twin inside its joint ranges and the cell's walls, on MuJoCo's ground truth.
+//
 // `labcomm dump --listen`: a stream cut by the peer closing is judged as a file's
 // end is (exit 2, one line naming the offset), and an error is printed once.
 //
@@ -19,6 +22,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <regex>
 #include <string>
 #include <utility>
@@ -27,8 +31,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "backend/labcomm/extctrl_twin.h"
+#include "backend/labcomm/link_backend.h"
+#include "backend/sim/sim_backend.h"
 #include "common/child_process.h"
 #include "common/files.h"
+#include "scenario/monitors_safety.h"
 
 
 namespace {
@@ -189,6 +197,94 @@ TEST(LabcommDumpListen, AWholeStreamEndsCleanly) {
   EXPECT_EQ(code, 0) << out;
   EXPECT_EQ(LinesWith(out, "0x41 state {p: [1, 2, 3], n: 255}").size(), 1u) << out;
   EXPECT_EQ(LinesWith(out, "connection closed after 65 bytes").size(), 1u) << out;
+}
+
+// An evil controller over a real LabComm link (loopback, lockstep): 1e300 rad,
+// beyond the range, a step of 10x the top speed, NaN, then sane references. Judged
+// on MuJoCo's qpos and the robot's geoms against the cell's virtual walls.
+TEST(ExtctrlTwinGroundTruth, AbsurdReferencesLeaveTheTwinInItsRangesAndWalls) {
+  using namespace handjog;
+  std::unique_ptr<backend::SimBackend> sim = backend::SimBackend::Load(kRoot + "/models/lab_cell.xml");
+  Vector6d q0;
+  q0 << 0, 0, 0, 0, M_PI / 2, 0;
+  sim->Reset(q0, 0.0);
+  const scenario::SafetyGroundTruth truth(*sim);
+  backend::TwinOptions to;
+  to.endpoint = backend::LinkEndpoint{true, "127.0.0.1", 0};
+  to.timeout_s = 0;
+  backend::ExtctrlTwin twin(*sim, to);
+  backend::LinkOptions lo;
+  lo.timeout_s = 0;
+  backend::LinkBackend link(backend::LinkEndpoint{false, "127.0.0.1", twin.port()}, lo);
+  for (int i = 0; i < 200 && (link.state() != backend::LinkState::kConnected ||
+                              twin.state() != backend::LinkState::kConnected); ++i) {
+    link.WaitConnected(0.01);
+    twin.Poll();
+  }
+  ASSERT_EQ(link.state(), backend::LinkState::kConnected);
+  ASSERT_EQ(twin.state(), backend::LinkState::kConnected);
+
+  constexpr double kT = 0.004;
+  const int steps = static_cast<int>(std::lround(kT / (sim->model()->opt.timestep)));
+  const auto& joints = truth.cell().joints();
+  std::vector<double> wall(static_cast<std::size_t>(truth.num_walls()));
+  std::vector<int> geom(wall.size());
+  double range_margin = INFINITY, wall_margin = INFINITY, drift = 0.0;
+  bool evil = false;
+  // one control cycle: the reference over the link, one period of physics, judged
+  auto cycle = [&](const JointCommand& c) {
+    link.WriteCommand(c);
+    ASSERT_TRUE(twin.ReceiveCommand(2.0));
+    for (int k = 0; k < steps; ++k) {
+      sim->Step();
+      const Vector6d q = truth.cell().Positions(sim->data());
+      for (int i = 0; i < kNumJoints; ++i)
+        range_margin = std::min({range_margin, q[i] - joints[i].lower, joints[i].upper - q[i]});
+      truth.WallClearances(sim->data(), wall.data(), geom.data());
+      for (double w : wall) wall_margin = std::min(wall_margin, w);
+      if (evil) drift = std::max(drift, (q - q0).cwiseAbs().maxCoeff());
+    }
+  };
+  JointCommand hold;
+  hold.position = q0;
+  for (int k = 0; k < 50; ++k) cycle(hold);
+  ASSERT_GT(wall_margin, 0.0) << "the start pose is inside the walls";
+
+  evil = true;
+  const double top1 = backend::Irb140MaxJointSpeed()[0];
+  for (int k = 0; k < 50; ++k) {
+    JointCommand c = hold;
+    c.position[0] = 1e300;
+    cycle(c);
+    c.position[0] = joints[0].upper + 1.0;
+    cycle(c);
+    c.position[0] = q0[0] + 10 * top1 * kT;   // 10x joint 1's top speed
+    cycle(c);
+    c.position[0] = NAN;
+    cycle(c);
+  }
+  EXPECT_EQ(twin.refused(backend::Refusal::kOutOfRange), 100);
+  EXPECT_EQ(twin.refused(backend::Refusal::kTooFast), 50);
+  EXPECT_EQ(twin.refused(backend::Refusal::kNonFinite), 50);
+  EXPECT_EQ(twin.commands(), 50);
+  EXPECT_LT(drift, 1e-3) << "the twin held still under the absurd references (rad)";
+  evil = false;
+
+  // sane again: joint 1 jogged at 0.5 rad/s for 1 s is followed
+  JointCommand jog = hold;
+  jog.velocity[0] = 0.5;
+  for (int k = 0; k < 250; ++k) {
+    jog.position[0] = q0[0] + 0.5 * kT * k;
+    cycle(jog);
+  }
+  EXPECT_EQ(twin.commands(), 300);
+  EXPECT_FALSE(twin.holding());
+  const Vector6d q = truth.cell().Positions(sim->data());
+  EXPECT_NEAR(q[0], q0[0] + 0.5 * kT * 250, 0.01) << "the twin follows again";
+  EXPECT_GT(range_margin, 0.0) << "inside every joint range throughout (rad)";
+  EXPECT_GT(wall_margin, 0.0) << "inside every virtual wall throughout (m)";
+  std::printf("ground truth: least range margin %.3f rad, least wall clearance %.1f mm, drift %.2g rad\n",
+              range_margin, wall_margin * 1e3, drift);
 }
 
 TEST(RunBackend, JointContractOverLabcommEndsWhereTheTwinEnds) {
