@@ -9,6 +9,7 @@
 // control cycle. Never throws on any input.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -56,6 +57,11 @@ struct LeapFrame {
   std::array<double, 2> time_visible_s{-1.0, -1.0};
   std::array<bool, 2> palm_velocity_given{};  // false: computed by differences
 };
+
+// The largest Leap message accepted, on the wire and as a recording's line. Leap
+// frames are a few kB (two hands with every bone about 10 kB); a longer message is
+// not a frame, and the cap keeps a hostile length header from allocating.
+inline constexpr std::size_t kMaxLeapMessageBytes = std::size_t{1} << 20;  // 1 MiB
 
 // Largest distance of a palm or fingertip from the device origin (mm) that is not absurd.
 inline constexpr double kLeapMaxDistanceMm = 2000.0;

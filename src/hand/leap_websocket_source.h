@@ -54,6 +54,37 @@ struct LeapSourceOptions {
   std::function<void(std::string_view message)> on_message;
 };
 
+// Why the last connection attempt or session ended. Two kinds are the peer's bytes
+// (bad input), the rest are the environment (nothing listens, it went quiet, it
+// closed).
+enum class LeapFailure : std::uint8_t {
+  kNone = 0,     // nothing went wrong yet
+  kUnreachable,  // no TCP connection: the name does not resolve, refused, timed out
+  kHandshake,    // connected, but the answer is not a WebSocket upgrade: an HTTP
+                 // status other than 101, not HTTP, a wrong Sec-WebSocket-Accept
+  kProtocol,     // a frame that breaks RFC 6455 or the Leap JSON service: masked,
+                 // RSV bits, a reserved opcode, over kMaxLeapMessageBytes, binary,
+                 // text that is not UTF-8
+  kSilent,       // no answer to the upgrade, or no message, within the timeout
+  kClosed,       // the service sent a close frame or the connection ended
+};
+
+// "none", "unreachable", "handshake", "protocol", "silent", "closed" (stable).
+const char* LeapFailureName(LeapFailure failure);
+
+// Whether a failure is the peer's bytes (exit 2) rather than the environment (3).
+inline bool IsBadInput(LeapFailure failure) {
+  return failure == LeapFailure::kHandshake || failure == LeapFailure::kProtocol;
+}
+
+// The reason the last attempt or session stopped, in one line naming the peer
+// ("cannot connect to 127.0.0.1:1: connection refused", "the service at
+// 127.0.0.1:6437 sent a masked frame ..."). Empty text with kNone.
+struct LeapError {
+  LeapFailure failure = LeapFailure::kNone;
+  std::string text;
+};
+
 // Counters, read from any thread.
 struct LeapSourceStats {
   long frames = 0;            // accepted frames
@@ -61,6 +92,8 @@ struct LeapSourceStats {
   long connects = 0;          // successful connections (the first one included)
   long failed_attempts = 0;   // connection attempts that failed
   bool connected = false;
+  bool reached = false;       // a TCP connection was ever made (see ever_reached())
+  LeapFailure failure = LeapFailure::kNone;  // the last one (see last_error())
   int version = 0;            // the service's protocol version (0: not seen)
   std::array<long, kNumLeapDrops> drops{};  // by reason
 };
@@ -88,6 +121,18 @@ class LeapWebSocketSource final : public HandSource {
   TimeNs last_frame_at() const noexcept { return last_frame_ns_.load(std::memory_order_acquire); }
 
   LeapSourceStats stats() const;
+
+  // Why the last connection attempt or session stopped (kNone while the first
+  // attempt runs and as long as none failed). Set on the reader thread; a copy,
+  // taken under a lock: not real-time.
+  LeapError last_error() const;
+  // Whether a TCP connection to the service was ever made. False after attempts
+  // have failed means the Leap was never reachable (nothing listens there, the
+  // name does not resolve): the environment, not the input. Real-time safe.
+  bool ever_reached() const noexcept;
+  // How many attempts have ended (failed or a session that stopped): a caller
+  // waits for the first to read last_error() of a completed attempt. Real-time safe.
+  long attempts_ended() const noexcept;
   const LeapSourceOptions& options() const { return options_; }
 
  private:
