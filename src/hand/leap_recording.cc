@@ -1,6 +1,9 @@
 #include "hand/leap_recording.h"
 
 #include <algorithm>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
 
 #include "config/yaml_reader.h"
 #include "core/errors.h"
@@ -12,12 +15,33 @@ bool IsRecordingPath(const std::string& path) {
   return path.size() >= kExt.size() && path.compare(path.size() - kExt.size(), kExt.size(), kExt) == 0;
 }
 
+namespace {
+
+// a byte no line of a recording may hold: a control byte other than a tab
+bool IsBinaryByte(unsigned char c) { return (c < 0x20 && c != '\t') || c == 0x7f; }
+
+}  // namespace
+
+bool RecordingLine(std::string_view message, std::string* line) {
+  const bool text = std::none_of(message.begin(), message.end(),
+                                 [](char c) { return IsBinaryByte(static_cast<unsigned char>(c)); });
+  if (text) {
+    line->assign(message);
+    return true;
+  }
+  const nlohmann::json j = nlohmann::json::parse(message, nullptr, false);
+  if (j.is_discarded()) return false;
+  *line = j.dump();
+  return true;
+}
+
 Recording ParseRecording(const std::string& text, const std::string& origin) {
   Recording rec;
   rec.trace.source = origin;
   LeapFrameParser parser;
   LeapFrame frame;
   int line_no = 0;
+  int first_line = 0;  // of the first accepted frame
   std::size_t pos = 0;
   while (pos < text.size()) {
     // one line, without its '\n' (and a '\r' before it)
@@ -29,6 +53,22 @@ Recording ParseRecording(const std::string& text, const std::string& origin) {
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line.find_first_not_of(" \t") == std::string_view::npos) continue;
     ++rec.lines;
+    // what no Leap service sends: a line longer than any message, bytes that are
+    // not text (a binary message written raw, a file that is not a recording)
+    if (line.size() > kMaxLeapMessageBytes)
+      throw InputError(origin, line_no,
+                       "a line of " + std::to_string(line.size()) + " bytes: longer than any Leap message (at most " +
+                           std::to_string(kMaxLeapMessageBytes) + ")");
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const auto c = static_cast<unsigned char>(line[i]);
+      if (IsBinaryByte(c)) {
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "0x%02x", c);
+        throw InputError(origin, line_no,
+                         std::string("binary byte ") + hex + " at byte " + std::to_string(i + 1) +
+                             ": a recording holds one text message per line");
+      }
+    }
 
     const LeapParseResult r = parser.Parse(line, &frame);
     switch (r.kind) {
@@ -39,6 +79,19 @@ Recording ParseRecording(const std::string& text, const std::string& origin) {
         rec.dropped.push_back({line_no, r.drop, r.detail});
         break;
       case LeapMessageKind::kFrame:
+        // the span is checked before anything is sized by it (a run's series, a
+        // scenario's duration): frames only go forward, so against the first
+        if (rec.trace.frames.empty()) {
+          first_line = line_no;
+        } else if (NsToSeconds(frame.frame.timestamp - rec.trace.frames.front().timestamp) >
+                   kMaxTraceDurationS) {
+          throw InputError(
+              origin, line_no,
+              "timestamp " + std::to_string(frame.frame.timestamp / 1000) + " us is " +
+                  config::FormatNumber(NsToSeconds(frame.frame.timestamp - rec.trace.frames.front().timestamp)) +
+                  " s after the first frame's (line " + std::to_string(first_line) +
+                  "): a recording spans at most " + config::FormatNumber(kMaxTraceDurationS) + " s");
+        }
         rec.trace.frames.push_back(frame.frame);
         rec.time_visible_s.push_back(frame.time_visible_s);
         rec.frame_rate_hz.push_back(frame.frame_rate_hz);
@@ -49,7 +102,8 @@ Recording ParseRecording(const std::string& text, const std::string& origin) {
     std::string why = "no frame in the recording";
     if (!rec.dropped.empty()) {
       const DroppedLine& d = rec.dropped.front();
-      why += " (" + std::to_string(rec.dropped.size()) + " lines dropped; line " +
+      why += " (" + std::to_string(rec.dropped.size()) +
+             (rec.dropped.size() == 1 ? " line" : " lines") + " dropped; line " +
              std::to_string(d.line) + ": " + LeapDropName(d.reason) + ": " + d.detail + ")";
     }
     throw InputError(origin, 0, why);

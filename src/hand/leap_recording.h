@@ -7,6 +7,7 @@
 
 #include <array>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hand/leap_frame_parser.h"
@@ -65,6 +66,12 @@ struct RecordingSummary {
 // Time-weighted: a frame counts for the interval to the next one (the last one for
 // the median interval). Pure.
 RecordingSummary SummarizeRecording(const Recording& recording);
+
+// The line a live message is recorded as (without its '\n'): the message itself
+// when it is one line of text; a JSON message with line breaks or other control
+// bytes between its tokens, re-written compactly (the same value); false for any
+// other (not JSON, and no single line could hold it as sent): it is not written.
+bool RecordingLine(std::string_view message, std::string* line);
 
 // Whether `path` names a recording (ends in .jsonl) rather than a scripted trace.
 bool IsRecordingPath(const std::string& path);

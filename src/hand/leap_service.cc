@@ -50,6 +50,9 @@ std::vector<ServedMessage> LoadServedMessages(const std::string& path) {
   std::string text;
   if (IsRecordingPath(path)) {
     text = config::ReadFile(path, "recording");
+    // served only if it loads as a trace: the same refusals (binary bytes, a line
+    // over the message cap, a span over the cap, no frame) as everywhere else
+    (void)ParseRecording(text, path);
   } else {
     const Trace trace = LoadTraceFile(path);
     std::ostringstream out;

@@ -28,7 +28,9 @@ struct ServedMessage {
 // wire-only artefacts included). A message falls due at its timestamp minus the
 // first one's; a line without a usable timestamp (a cut-off line) or one whose
 // timestamp goes back falls due with the line before it. Throws InputError for an
-// unreadable or invalid file or one with no message.
+// unreadable or invalid file or one with no message; a recording must load as a
+// trace (ParseRecording: no binary bytes, no line over the message cap, a span of at
+// most kMaxTraceDurationS, a frame).
 std::vector<ServedMessage> LoadServedMessages(const std::string& path);
 
 struct LeapServiceOptions {

@@ -14,6 +14,11 @@
 
 namespace handjog::hand {
 
+// The longest trace, scripted (duration_s) or recorded (first to last accepted
+// frame), in seconds: an hour, the longest scenario. Checked before anything is
+// sized by a trace's length.
+inline constexpr double kMaxTraceDurationS = 3600.0;
+
 // A message that exists only on the wire: a frame a HandFrame cannot hold (three
 // hands, a cut-off line). It is sent before frames[before] (frames.size(): at the end).
 struct WireLine {

@@ -12,6 +12,7 @@
 
 #include "config/yaml_reader.h"
 #include "core/errors.h"
+#include "hand/trace.h"
 
 namespace handjog::hand {
 
@@ -365,6 +366,9 @@ TraceScript ParseTraceScript(const std::string& yaml, const std::string& origin)
   if (v != 1.0) p.Fail(version, "version must be 1, not " + version.Scalar());
   const YAML::Node& duration = top.Require("duration_s");
   script.duration_s = p.Positive(duration, "duration_s");
+  if (script.duration_s > kMaxTraceDurationS)
+    p.Fail(duration, "duration_s " + Num(script.duration_s) + " is longer than the " +
+                         Num(kMaxTraceDurationS) + " s a trace may last");
   script.duration_line = LineOf(duration);
   if (const YAML::Node* n = top.Find("rate_hz")) script.rate_hz = p.Positive(*n, "rate_hz");
   if (const YAML::Node* n = top.Find("seed")) {

@@ -76,8 +76,14 @@ TEST(TraceErrorsTest, Header) {
             "traces/x.yaml:3: noise must be a mapping, not '0.3'");
   EXPECT_EQ(ErrorOf("version: 1\nduration_s:\n"),
             "traces/x.yaml:2: 'duration_s' in the trace has no value");
+  // an hour at most (kMaxTraceDurationS, the same cap as a recording's span) ...
   EXPECT_EQ(ErrorOf("version: 1\nduration_s: 1000000\n"),
-            "traces/x.yaml:2: duration_s 1000000.0 at 200.0 Hz gives more than 2000000 frames");
+            "traces/x.yaml:2: duration_s 1000000.0 is longer than the 3600.0 s a trace may last");
+  EXPECT_EQ(ErrorOf("version: 1\nduration_s: 3600.5\n"),
+            "traces/x.yaml:2: duration_s 3600.5 is longer than the 3600.0 s a trace may last");
+  // ... and never more frames than an hour at a sane rate
+  EXPECT_EQ(ErrorOf("version: 1\nduration_s: 3000\nrate_hz: 1000\n"),
+            "traces/x.yaml:2: duration_s 3000.0 at 1000.0 Hz gives more than 2000000 frames");
 }
 
 TEST(TraceErrorsTest, UnknownAndDuplicateKeys) {
