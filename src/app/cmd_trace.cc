@@ -2,6 +2,7 @@
 // handjog trace record --leap ws://HOST:PORT/v6.json -o OUT.jsonl [--duration S]
 // handjog trace show FILE
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -16,6 +17,7 @@
 #include "app/commands.h"
 #include "app/flags.h"
 #include "app/stop_signal.h"
+#include "config/yaml_reader.h"
 #include "core/errors.h"
 #include "hand/leap_json.h"
 #include "hand/leap_recording.h"
@@ -56,6 +58,9 @@ struct RecordArgs {
 
 // Writes every message of a live session as received, one per line, from the first
 // message to `duration` after the first frame. Runs on the source's reader thread.
+// Binary messages never get here (the source refuses them); a text message that is
+// not one line is re-written compactly when it is JSON and left out otherwise
+// (hand::RecordingLine), so every line is one message.
 class SessionWriter {
  public:
   SessionWriter(std::ofstream* out, double duration_s) : out_(out), duration_s_(duration_s) {}
@@ -70,7 +75,11 @@ class SessionWriter {
       done_.store(true);
       return;
     }
-    *out_ << message << '\n';
+    if (!hand::RecordingLine(message, &line_)) {
+      left_out_.fetch_add(1);
+      return;
+    }
+    *out_ << line_ << '\n';
     lines_.fetch_add(1);
     if (r.kind == hand::LeapMessageKind::kFrame) frames_.fetch_add(1);
   }
@@ -78,6 +87,7 @@ class SessionWriter {
   bool done() const { return done_.load(); }
   long lines() const { return lines_.load(); }
   long frames() const { return frames_.load(); }
+  long left_out() const { return left_out_.load(); }
   const hand::LeapFrameParser& parser() const { return parser_; }  // after the source stopped
 
  private:
@@ -88,10 +98,23 @@ class SessionWriter {
   std::ofstream* out_;
   double duration_s_;
   hand::LeapFrameParser parser_;
+  std::string line_;
   double first_frame_s_ = -1.0;
   std::atomic<bool> done_{false};
   std::atomic<long> lines_{0};
   std::atomic<long> frames_{0};
+  std::atomic<long> left_out_{0};
+};
+
+// Removes the half-made output unless it was kept.
+struct TmpFile {
+  std::string path;
+  bool keep = false;
+  ~TmpFile() {
+    if (keep) return;
+    std::error_code ec;
+    std::filesystem::remove(path, ec);
+  }
 };
 
 int Record(const RecordArgs& a) {
@@ -99,16 +122,18 @@ int Record(const RecordArgs& a) {
     throw InputError("", 0, "--duration must be a positive number of seconds");
   hand::LeapSourceOptions options;
   options.endpoint = hand::ParseLeapEndpoint(a.leap);
-  const std::string tmp = a.out + ".tmp";
-  std::ofstream o(tmp, std::ios::binary);
-  if (!o) throw InputError(a.out, 0, "cannot write the output file");
+  options.connect_timeout_s = std::min(options.connect_timeout_s, a.connect_wait_s);
+  TmpFile tmp{a.out + ".tmp"};
+  std::ofstream o(tmp.path, std::ios::binary);
+  if (!o) throw EnvironmentError(a.out + ": cannot write the output file");
   SessionWriter recorder(&o, a.duration_s);
   options.on_message = [&recorder](std::string_view m) { recorder.OnMessage(m); };
 
   InstallStopSignal();
-  bool unreachable = false;
   bool ended = false;
   hand::LeapSourceStats stats;
+  hand::LeapError error;
+  bool reached = false;
   {
     hand::LeapWebSocketSource source(options);
     const auto start = std::chrono::steady_clock::now();
@@ -116,10 +141,16 @@ int Record(const RecordArgs& a) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
       stats = source.stats();
       if (recorder.done() || StopRequested()) break;
+      // bad bytes from the peer end the recording at once: what came is not kept
+      if (hand::IsBadInput(stats.failure)) {
+        error = source.last_error();
+        if (hand::IsBadInput(error.failure)) break;
+      }
       const double waited =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (stats.frames == 0 && waited > a.connect_wait_s) {
-        unreachable = stats.connects == 0;
+        error = source.last_error();
+        reached = source.ever_reached();
         break;
       }
       // the service stopped sending (a trace that ended): keep what came
@@ -133,18 +164,27 @@ int Record(const RecordArgs& a) {
     }
   }  // the reader thread has stopped: the recorder is ours alone
   o.close();
-  if (unreachable || recorder.frames() == 0) {
-    std::filesystem::remove(tmp);
-    std::fprintf(stderr, "handjog: no frame from %s (%s)\n", a.leap.c_str(),
-                 unreachable ? "cannot connect" : "connected, but no frame came");
-    return kExitInternal;
+  if (hand::IsBadInput(error.failure)) throw InputError("", 0, error.text + "; nothing recorded");
+  if (recorder.frames() == 0) {
+    // what really happened: nothing listens, it is not a Leap, or it sent no frame
+    const std::string wait = config::FormatNumber(a.connect_wait_s);
+    if (StopRequested())
+      throw EnvironmentError("stopped before a frame came from " + a.leap + "; nothing recorded");
+    if (!reached || stats.connects == 0)
+      throw EnvironmentError((error.text.empty() ? "no answer from " + a.leap : error.text) +
+                             " (tried for " + wait + " s); nothing recorded");
+    throw EnvironmentError("connected to " + a.leap + ", but no frame came within " + wait +
+                           " s; nothing recorded");
   }
-  if (!o) throw InputError(a.out, 0, "cannot write the output file");
-  std::filesystem::rename(tmp, a.out);
+  if (!o) throw EnvironmentError(a.out + ": cannot write the output file");
+  std::filesystem::rename(tmp.path, a.out);
+  tmp.keep = true;
   const long dropped = recorder.parser().dropped();
   std::printf("recorded %ld messages (%ld frames, %ld the parser drops) from %s -> %s%s\n",
               recorder.lines(), recorder.frames(), dropped, a.leap.c_str(), a.out.c_str(),
               StopRequested() ? " (stopped)" : ended ? " (the service stopped sending)" : "");
+  if (recorder.left_out() > 0)
+    std::printf("left out %ld messages that are neither one line nor JSON\n", recorder.left_out());
   return kExitOk;
 }
 

@@ -19,9 +19,11 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "common/child_process.h"
 #include "common/files.h"
+#include "../hand/fake_leap_service.h"
 #include "hand/leap_frame_parser.h"
 #include "hand/leap_recording.h"
 #include "hand/leap_websocket_source.h"
@@ -340,6 +342,106 @@ TEST(LeapWire, BadLinesOnTheWireAreDroppedAndCountedByReason) {
     EXPECT_NE(line.find(name), std::string::npos) << line;
   std::printf("[ figures ] wire drops: %s\n", line.c_str());
   fs::remove_all(d);
+}
+
+// `trace record` against hostile peers (a fake service in this process): bad bytes
+// are exit 2 in one line saying what the peer did, a peer that says nothing is exit
+// 3; in no case is a recording (or its .tmp) left behind.
+// a text file's lines, without their '\n'
+std::vector<std::string> ReadLines(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+struct RecordRun {
+  int exit_code = -1;
+  std::string stderr_text;
+  bool out_exists = true;
+  bool tmp_exists = true;
+};
+
+RecordRun RecordFrom(std::uint16_t port, const std::string& connect_wait = "3") {
+  const fs::path d = TempDir("record_hostile");
+  const fs::path out = d / "r.jsonl";
+  const std::string url = "ws://127.0.0.1:" + std::to_string(port) + "/v6.json";
+  const testing::CommandResult r = testing::RunCommand(
+      kBinary + " trace record --leap " + url + " -o " + out.string() + " --connect-wait " +
+      connect_wait + " 2>&1 >/dev/null");
+  RecordRun run;
+  run.exit_code = r.exit_code;
+  run.stderr_text = r.output;
+  run.out_exists = fs::exists(out);
+  run.tmp_exists = fs::exists(out.string() + ".tmp");
+  return run;
+}
+
+std::string Peer(std::uint16_t port) { return "127.0.0.1:" + std::to_string(port); }
+
+TEST(LeapWire, RecordAgainstAnHttp200ServerIsBadInputInOneLine) {
+  testing::FakeService s("HTTP/1.1 200 OK\r\nContent-Length: 3\r\n\r\nok\n",
+                         testing::Answer::kInsteadOfUpgrade);
+  const RecordRun r = RecordFrom(s.port());
+  EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+  EXPECT_EQ(r.stderr_text, "handjog: the server at " + Peer(s.port()) +
+                               " answered HTTP 200, not a WebSocket upgrade (101); nothing recorded\n");
+  EXPECT_FALSE(r.out_exists);
+  EXPECT_FALSE(r.tmp_exists);
+}
+
+TEST(LeapWire, RecordRefusesABinaryFrameAndKeepsNothing) {
+  // the version message and a frame as text, then a binary message with line breaks
+  const std::string frame = ReadLines(kRoot + "/traces/record_demo.jsonl").at(1);
+  const std::string bytes = testing::ServerFrame(0x81, R"({"serviceVersion":"x","version":6})") +
+                            testing::ServerFrame(0x81, frame) +
+                            testing::ServerFrame(0x82, std::string("\x00\n\x01\n{}\n", 7));
+  testing::FakeService s(bytes, testing::Answer::kAfterUpgrade, 1);
+  const RecordRun r = RecordFrom(s.port());
+  EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+  EXPECT_EQ(r.stderr_text, "handjog: the service at " + Peer(s.port()) +
+                               " sent a binary message of 7 bytes (the Leap JSON service sends "
+                               "text messages only); nothing recorded\n");
+  EXPECT_FALSE(r.out_exists);
+  EXPECT_FALSE(r.tmp_exists);
+}
+
+TEST(LeapWire, RecordFromASilentServiceSaysNoFrameCame) {
+  // a real upgrade, then nothing: connected, but no frame (the environment, exit 3)
+  testing::FakeService s("", testing::Answer::kAfterUpgrade);
+  const RecordRun r = RecordFrom(s.port(), "1");
+  EXPECT_EQ(r.exit_code, 3) << r.stderr_text;
+  EXPECT_EQ(r.stderr_text, "handjog: connected to ws://" + Peer(s.port()) +
+                               "/v6.json, but no frame came within 1.0 s; nothing recorded\n");
+  EXPECT_FALSE(r.out_exists);
+  EXPECT_FALSE(r.tmp_exists);
+}
+
+TEST(LeapWire, RecordWritesEveryMessageAsOneLine) {
+  // a frame sent pretty-printed (line breaks between its tokens) is one line of the
+  // recording, the same JSON value; the file has one line per message
+  const std::vector<std::string> demo = ReadLines(kRoot + "/traces/record_demo.jsonl");
+  const nlohmann::json pretty = nlohmann::json::parse(demo.at(2));
+  const std::string bytes = testing::ServerFrame(0x81, demo.at(0)) +
+                            testing::ServerFrame(0x81, demo.at(1)) +
+                            testing::ServerFrame(0x81, pretty.dump(2)) +
+                            testing::ServerFrame(0x81, demo.at(3));
+  ASSERT_NE(pretty.dump(2).find('\n'), std::string::npos);
+  testing::FakeService s(bytes, testing::Answer::kAfterUpgrade, 1);
+  const fs::path d = TempDir("record_lines");
+  const fs::path out = d / "r.jsonl";
+  const testing::CommandResult r = testing::RunCommand(
+      kBinary + " trace record --leap ws://" + Peer(s.port()) + "/v6.json -o " + out.string() +
+      " --connect-wait 3 2>&1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("recorded 4 messages (3 frames, 0 the parser drops)"), std::string::npos)
+      << r.output;
+  const std::vector<std::string> lines = ReadLines(out.string());
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[0], demo.at(0));
+  EXPECT_EQ(lines[1], demo.at(1));
+  EXPECT_EQ(nlohmann::json::parse(lines[2]), pretty);
+  EXPECT_EQ(lines[3], demo.at(3));
 }
 
 }  // namespace
