@@ -50,8 +50,10 @@ int Serve(const ServeArgs& a) {
   done.store(true);
   watch.join();
   const bool interrupted = StopRequested();
-  std::printf("served %ld frames to %ld clients%s\n", service.messages_sent(), service.clients(),
-              interrupted ? " (stopped)" : "");
+  const long frames = service.messages_sent();
+  const long clients = service.clients();
+  std::printf("served %ld %s to %ld %s%s\n", frames, frames == 1 ? "frame" : "frames", clients,
+              clients == 1 ? "client" : "clients", interrupted ? " (stopped)" : "");
   return kExitOk;
 }
 
