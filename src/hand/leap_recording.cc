@@ -83,14 +83,14 @@ Recording ParseRecording(const std::string& text, const std::string& origin) {
         // scenario's duration): frames only go forward, so against the first
         if (rec.trace.frames.empty()) {
           first_line = line_no;
-        } else if (NsToSeconds(frame.frame.timestamp - rec.trace.frames.front().timestamp) >
-                   kMaxTraceDurationS) {
-          throw InputError(
-              origin, line_no,
-              "timestamp " + std::to_string(frame.frame.timestamp / 1000) + " us is " +
-                  config::FormatNumber(NsToSeconds(frame.frame.timestamp - rec.trace.frames.front().timestamp)) +
-                  " s after the first frame's (line " + std::to_string(first_line) +
-                  "): a recording spans at most " + config::FormatNumber(kMaxTraceDurationS) + " s");
+        } else if (const double span_s =
+                       static_cast<double>(frame.frame.timestamp - rec.trace.frames.front().timestamp) / 1e9;
+                   span_s > kMaxTraceDurationS) {
+          throw InputError(origin, line_no,
+                           "timestamp " + std::to_string(frame.frame.timestamp / 1000) + " us is " +
+                               config::FormatNumber(span_s) + " s after the first frame's (line " +
+                               std::to_string(first_line) + "): a recording spans at most " +
+                               config::FormatNumber(kMaxTraceDurationS) + " s");
         }
         rec.trace.frames.push_back(frame.frame);
         rec.time_visible_s.push_back(frame.time_visible_s);

@@ -140,8 +140,7 @@ LeapError ReadError(const boost::system::error_code& ec, const std::string& peer
   if (ec == beast::error::timeout)
     return {LeapFailure::kSilent, "no message from " + peer + " for " + FormatSeconds(idle_s) + " s"};
   if (IsEndOfConnection(ec))
-    return {LeapFailure::kClosed, at + " ended the connection without a WebSocket close" +
-                                      std::string(ec == asio::error::eof ? "" : " (" + Lowered(ec) + ")")};
+    return {LeapFailure::kClosed, at + " ended the connection without a WebSocket close"};
   const auto protocol = [&at](const std::string& what) { return LeapError{LeapFailure::kProtocol, at + " " + what}; };
   if (ec == websocket::error::bad_masked_frame)
     return protocol("sent a masked frame (a server must not mask its frames, RFC 6455 5.1)");

@@ -85,14 +85,47 @@ class FakeService {
       ws.next_layer().shutdown(tcp::socket::shutdown_both, ec);
       return;
     }
-    // until the client closes (or 3 s): whatever it sends is read and ignored
+    // then like any WebSocket server: the client's frames are read and ignored until
+    // its close frame (its answer to a violation, or to our close), on which the TCP
+    // connection is closed (RFC 6455 7.1.1: the server closes first); at most 3 s
     ws.next_layer().non_blocking(true);
     const auto end = Clock::now() + std::chrono::seconds(3);
+    std::string in;
     char sink[4096];
     while (!stop_.load() && Clock::now() < end) {
-      ws.next_layer().read_some(asio::buffer(sink), ec);
+      const std::size_t n = ws.next_layer().read_some(asio::buffer(sink), ec);
       if (ec && ec != asio::error::would_block) break;
-      if (ec) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      if (ec) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        continue;
+      }
+      in.append(sink, n);
+      if (ClientSentClose(&in)) break;
+    }
+    ws.next_layer().shutdown(tcp::socket::shutdown_both, ec);
+  }
+
+  // whether the complete client frames at the front of `in` hold a close frame
+  // (consumed as they are read)
+  static bool ClientSentClose(std::string* in) {
+    for (;;) {
+      if (in->size() < 2) return false;
+      const auto b0 = static_cast<unsigned char>((*in)[0]);
+      const auto b1 = static_cast<unsigned char>((*in)[1]);
+      std::size_t header = 2;
+      std::uint64_t len = b1 & 0x7f;
+      if (len == 126) header += 2;
+      if (len == 127) header += 8;
+      if (b1 & 0x80) header += 4;
+      if (in->size() < header) return false;
+      if (len >= 126) {
+        len = 0;
+        for (std::size_t i = 2; i < (((b1 & 0x7f) == 126) ? 4u : 10u); ++i)
+          len = (len << 8) | static_cast<unsigned char>((*in)[i]);
+      }
+      if (in->size() < header + len) return false;
+      if ((b0 & 0x0f) == 0x08) return true;
+      in->erase(0, header + len);
     }
   }
 

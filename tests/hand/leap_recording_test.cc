@@ -45,7 +45,7 @@ TEST(LeapRecordingTest, ASpanOverAnHourIsRefusedAtItsLine) {
 
 TEST(LeapRecordingTest, BinaryBytesAreRefusedAtTheirLine) {
   const std::string good = Frame(1, 0) + "\n";
-  EXPECT_EQ(ErrorOf(good + std::string("\x82\x05\x00\x01", 4) + "\n"),
+  EXPECT_EQ(ErrorOf(good + std::string("\x82\x7e\x00\x01", 4) + "\n"),
             "r.jsonl:2: binary byte 0x00 at byte 3: a recording holds one text message per line");
   EXPECT_EQ(ErrorOf(good + Frame(2, 10).insert(5, "\x7f") + "\n"),
             "r.jsonl:2: binary byte 0x7f at byte 6: a recording holds one text message per line");

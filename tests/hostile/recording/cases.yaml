@@ -77,7 +77,7 @@
 - name: nan_token
   args: [run, --input, "trace:{here}/nan_token.jsonl", --duration, "1"]
   exit: 2
-  error: "nan_token.jsonl: no frame in the recording (1 line dropped; line 2: malformed_json"
+  error: "nan_token.jsonl: no frame in the recording (1 line dropped; line 2: non_finite: a NaN or Infinity token)"
 - name: missing_hands
   args: [trace, show, "{here}/missing_hands.jsonl"]
   exit: 2
