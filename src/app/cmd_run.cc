@@ -352,6 +352,19 @@ int Run(const RunArgs& a) {
     std::filesystem::rename(path + ".tmp", path);
     std::printf("report: %s\n", path.c_str());
   }
+  // the session's verdict on its peers, after the report is written: a robot link
+  // lost on the way, or a Leap never reached, is not a good run
+  if (link && link->link_was_lost()) {
+    std::fprintf(stderr, "handjog: run: the link to the robot side was lost %d time(s)%s%s\n",
+                 link->links_lost(), *link->reason() ? ": " : "", link->reason());
+    return kExitInternal;
+  }
+  if (leap != nullptr && leap->stats().connects == 0) {
+    const hand::LeapError e = leap->last_error();
+    std::fprintf(stderr, "handjog: run: no Leap session: %s\n",
+                 e.text.empty() ? "the service was never reached" : e.text.c_str());
+    return hand::IsBadInput(e.failure) ? kExitBadInput : kExitInternal;
+  }
   return kExitOk;
 }
 

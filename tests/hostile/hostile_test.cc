@@ -10,6 +10,9 @@
 //     error: "--rate"                      # text the one stderr line holds
 //     copy: {"{here}/lib": "{tmp}/lib"}    # optional: set up before the run
 //     stdin: "{here}/bytes.bin"            # optional: fed to the program's stdin
+//     write: [{path: "{tmp}/big.jsonl", head: "[", body: "0,", repeat: 1000, tail: "0]\n"}]
+//                                          # optional: a large input made for the run
+//                                          # (head + body x repeat + tail), not stored
 //     absent: ["{tmp}/x.jsonl"]            # optional: must not exist afterwards
 //     unchanged: ["{tmp}/lib"]             # optional: byte-identical afterwards
 //     stdout: "text"                       # optional: text stdout holds
@@ -21,6 +24,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
@@ -36,6 +40,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
+struct GeneratedFile {
+  std::string path, head, body, tail;
+  long repeat = 0;
+};
+
 struct HostileCase {
   std::string format;  // the folder
   std::string name;
@@ -43,6 +52,7 @@ struct HostileCase {
   int exit = 2;
   std::string error;
   std::map<std::string, std::string> copy;
+  std::vector<GeneratedFile> write;
   std::string stdin_file;
   std::vector<std::string> absent;
   std::vector<std::string> unchanged;
@@ -91,6 +101,17 @@ std::vector<HostileCase> LoadCases() {
       c.error = n["error"] ? n["error"].as<std::string>() : "";
       if (n["copy"])
         for (const auto& kv : n["copy"]) c.copy[kv.first.as<std::string>()] = kv.second.as<std::string>();
+      if (n["write"]) {
+        for (const auto& w : n["write"]) {
+          GeneratedFile g;
+          g.path = w["path"].as<std::string>();
+          g.head = w["head"] ? w["head"].as<std::string>() : "";
+          g.body = w["body"] ? w["body"].as<std::string>() : "";
+          g.tail = w["tail"] ? w["tail"].as<std::string>() : "";
+          g.repeat = w["repeat"] ? w["repeat"].as<long>() : 0;
+          c.write.push_back(g);
+        }
+      }
       c.stdin_file = n["stdin"] ? n["stdin"].as<std::string>() : "";
       c.absent = Strings(n["absent"]);
       c.unchanged = Strings(n["unchanged"]);
@@ -139,6 +160,13 @@ TEST_P(Case, Refused) {
   const fs::path tmp = TempDir(c.format + "_" + c.name);
   for (const auto& [from, to] : c.copy)
     fs::copy(Expand(from, c, tmp), Expand(to, c, tmp), fs::copy_options::recursive);
+  for (const GeneratedFile& g : c.write) {
+    std::ofstream o(Expand(g.path, c, tmp), std::ios::binary);
+    o << g.head;
+    for (long i = 0; i < g.repeat; ++i) o << g.body;
+    o << g.tail;
+    ASSERT_TRUE(o.good()) << "cannot write " << g.path;
+  }
   std::map<std::string, std::string> before;
   for (const auto& u : c.unchanged) before[u] = Snapshot(Expand(u, c, tmp));
 

@@ -86,6 +86,27 @@ const std::array<double, 3>& InProcessEnd() {
   return end;
 }
 
+// A robot side that goes away during the session: the run holds (halt_link_lost),
+// writes its report, and its exit code says the environment failed (3), in one line.
+TEST(RunBackend, ALinkLostDuringTheSessionExitsThree) {
+  const fs::path dir = TempDir("lost");
+  ChildProcess run = Handjog({"run", "--input", kTrace, "--backend", "labcomm:listen:127.0.0.1:0",
+                              "--duration", "3", "--out", dir.string()});
+  const std::string line = run.WaitForLine("listening on 127.0.0.1:", In(10.0));
+  ASSERT_FALSE(line.empty()) << run.output();
+  const std::string port = line.substr(line.find("127.0.0.1:") + 10, 5);
+  ChildProcess robot = Handjog({"extctrl-sim", "--connect", "127.0.0.1:" + std::to_string(std::stoi(port)),
+                                "--cell", kRoot + "/models/lab_cell.xml"});
+  ASSERT_FALSE(run.WaitForLine("robot side connected", In(20.0)).empty()) << run.output();
+  robot.Kill(SIGKILL);
+  EXPECT_EQ(ExitCode(run, 40.0), 3) << run.output();
+  const std::string out = run.output();
+  EXPECT_NE(out.find("handjog: run: the link to the robot side was lost 1 time(s)"), std::string::npos)
+      << out;
+  const nlohmann::json j = ReadJson(dir / "run.json");
+  EXPECT_GT(j["status_cycles"]["halt_link_lost"].get<long>(), 0);
+}
+
 void ExpectSameEndOverTheLink(const std::string& wire, const std::string& version) {
   const std::array<double, 3>& reference = InProcessEnd();
   const fs::path dir = TempDir(wire + version);

@@ -45,3 +45,8 @@
   args: [leap-serve, "{root}/tests/hostile/recording/not_json.jsonl", --port, "0"]
   exit: 2
   error: "not_json.jsonl: no frame in the recording"
+- name: run_leap_never_reached
+  args: [run, --input, "leap:127.0.0.1:1", --duration, "1", --out, "{tmp}/run"]
+  exit: 3
+  error: "run: no Leap session: cannot connect to 127.0.0.1:1: connection refused"
+  stdout: "report:"

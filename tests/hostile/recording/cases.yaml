@@ -57,13 +57,25 @@
   exit: 2
   error: "nul_in_frame.jsonl:4: binary byte 0x00 at byte 41"
 - name: line_10mb
-  args: [trace, show, "{here}/line_10mb.jsonl"]
+  args: [trace, show, "{tmp}/line_10mb.jsonl"]
+  write:
+    - path: "{tmp}/line_10mb.jsonl"
+      head: "{\"serviceVersion\":\"handjog-leap-serve\",\"version\":6}\n{\"id\":1,\"timestamp\":0,\"hands\":[],\"pointables\":["
+      body: "0,"
+      repeat: 5242880
+      tail: "0]}\n"
   exit: 2
-  error: "line_10mb.jsonl:2: a line of 10485808 bytes: longer than any Leap message (at most 1048576)"
+  error: "line_10mb.jsonl:2: a line of 10485811 bytes: longer than any Leap message (at most 1048576)"
 - name: line_10mb_run
-  args: [run, --input, "trace:{here}/line_10mb.jsonl", --duration, "1"]
+  args: [run, --input, "trace:{tmp}/line_10mb.jsonl", --duration, "1"]
+  write:
+    - path: "{tmp}/line_10mb.jsonl"
+      head: "{\"serviceVersion\":\"handjog-leap-serve\",\"version\":6}\n{\"id\":1,\"timestamp\":0,\"hands\":[],\"pointables\":["
+      body: "0,"
+      repeat: 5242880
+      tail: "0]}\n"
   exit: 2
-  error: "line_10mb.jsonl:2: a line of 10485808 bytes"
+  error: "line_10mb.jsonl:2: a line of 10485811 bytes"
 
 # no frame survives the parser
 - name: truncated_only_frame
