@@ -22,7 +22,7 @@ teach::LibraryHostConfig HostConfig(const stack::StackConfig& c, std::string cel
 TeachHook::TeachHook(stack::ControlStack* stack, const std::string& dir, std::string cell,
                      std::int64_t epoch_unix_s, std::FILE* echo)
     : stack_(stack),
-      library_(dir),
+      library_(dir, teach::LibraryOpen::kCreate),   // recordings may start a library
       host_(&stack->teach(), &library_, HostConfig(stack->config(), std::move(cell), epoch_unix_s)),
       echo_(echo) {
   stack_->SetActionCatalog(&host_.catalog());

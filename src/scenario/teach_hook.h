@@ -19,7 +19,7 @@ namespace handjog::scenario {
 
 class TeachHook final : public BetweenCycles {
  public:
-  // Opens (creating it if needed) the library in `dir` and plugs its names into
+  // Opens (creating it if needed: it records into it) the library in `dir` and plugs its names into
   // the stack's menu; the stack must be configured and outlive the hook. `cell`:
   // the cell's name, saved with each action; `epoch_unix_s`: the wall-clock time
   // (UTC, s) of loop time 0, for the actions' names. `echo` (may be null) gets one

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <istream>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -76,6 +78,9 @@ std::string ActionToJson(const Action& a) {
   field("robot_hash", HashToHex(a.robot_hash));
   field("cell", a.cell);
   field("period_s", a.period_s);
+  // the header a listing reads instead of the samples
+  field("sample_count", a.samples.size());
+  field("duration_s", a.duration_s());
   s += "  \"samples\": [";
   char buf[64];
   for (std::size_t i = 0; i < a.samples.size(); ++i) {
@@ -100,6 +105,17 @@ std::string ActionToJson(const Action& a) {
 
 namespace {
 
+// every key of the file, in the order ActionToJson writes them
+constexpr const char* kKeys[] = {"format",   "version",      "name",       "created",
+                                 "source",   "robot_hash",   "cell",       "period_s",
+                                 "sample_count", "duration_s", "samples"};
+
+std::string ValidKeys() {
+  std::string s;
+  for (const char* k : kKeys) s += (s.empty() ? "" : ", ") + std::string(k);
+  return s;
+}
+
 const json& Field(const json& j, const char* key, json::value_t type, const std::string& origin) {
   auto it = j.find(key);
   if (it == j.end()) throw InputError(origin, 0, std::string("missing \"") + key + "\"");
@@ -108,22 +124,21 @@ const json& Field(const json& j, const char* key, json::value_t type, const std:
   return *it;
 }
 
-}  // namespace
-
-Action ActionFromJson(const std::string& text, const std::string& origin) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(origin, 0, std::string("not valid JSON (") + e.what() + ")");
-  }
-  if (!j.is_object()) throw InputError(origin, 0, "not a JSON object");
+// The header fields of `j` (a JSON object); "samples" is not looked at.
+ActionHeader CheckHeader(const json& j, const std::string& origin) {
   if (Field(j, "format", json::value_t::string, origin).get<std::string>() != kActionFormat)
     throw InputError(origin, 0, "\"format\" is not \"handjog-action\"");
   const json& ver = Field(j, "version", json::value_t::number_float, origin);
   if (!ver.is_number_integer() || ver.get<long>() != kActionVersion)
     throw InputError(origin, 0, "unsupported version " + ver.dump() + " (this build reads 1)");
-  Action a;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    bool known = false;
+    for (const char* k : kKeys) known = known || it.key() == k;
+    if (!known)
+      throw InputError(origin, 0, "unknown key '" + it.key() + "' (valid: " + ValidKeys() + ")");
+  }
+  ActionHeader h;
+  Action& a = h.meta;
   a.name = Field(j, "name", json::value_t::string, origin).get<std::string>();
   const std::string why = NameProblem(a.name);
   if (!why.empty()) throw InputError(origin, 0, "\"name\" " + why);
@@ -137,8 +152,132 @@ Action ActionFromJson(const std::string& text, const std::string& origin) {
   a.period_s = Field(j, "period_s", json::value_t::number_float, origin).get<double>();
   if (!(a.period_s > 0.0) || !std::isfinite(a.period_s))
     throw InputError(origin, 0, "\"period_s\" must be positive");
+  const bool has_count = j.contains("sample_count"), has_duration = j.contains("duration_s");
+  if (has_count != has_duration)
+    throw InputError(origin, 0, "\"sample_count\" and \"duration_s\" go together, one is missing");
+  if (has_count) {
+    const json& n = Field(j, "sample_count", json::value_t::number_float, origin);
+    if (!n.is_number_integer() || n.get<long long>() < 1)
+      throw InputError(origin, 0, "\"sample_count\" is not a whole number >= 1");
+    const json& d = Field(j, "duration_s", json::value_t::number_float, origin);
+    h.sample_count = n.get<std::size_t>();
+    h.duration_s = d.get<double>();
+    if (!std::isfinite(h.duration_s) || h.duration_s < 0.0)
+      throw InputError(origin, 0, "\"duration_s\" is not a finite number >= 0");
+    const std::string over = CapProblem(h.sample_count, h.duration_s);
+    if (!over.empty()) throw InputError(origin, 0, "the action is " + over);
+    const double expect = static_cast<double>(h.sample_count - 1) * a.period_s;
+    if (std::abs(h.duration_s - expect) > 2e-6 + 1e-9 * static_cast<double>(h.sample_count))
+      throw InputError(origin, 0, "\"duration_s\" is not (sample_count - 1) * period_s");
+    h.counted = true;
+  }
+  return h;
+}
+
+// The SAX side of ReadActionHeader: the top object's values up to the "samples"
+// key (containers kept as empty placeholders, so that a mistyped field is still
+// named), then stop.
+class HeaderSax {
+ public:
+  json top = json::object();
+  bool reached_samples = false;
+  bool not_object = false;
+  std::string error;
+
+  bool null() { return Value(nullptr); }
+  bool boolean(bool v) { return Value(v); }
+  bool number_integer(json::number_integer_t v) { return Value(v); }
+  bool number_unsigned(json::number_unsigned_t v) { return Value(v); }
+  bool number_float(json::number_float_t v, const json::string_t&) { return Value(v); }
+  bool string(json::string_t& v) { return Value(v); }
+  bool binary(json::binary_t&) { return Value(nullptr); }
+  bool start_object(std::size_t) { return Open(json::object()); }
+  bool start_array(std::size_t) {
+    if (depth_ == 0) return Top();
+    return Open(json::array());
+  }
+  bool end_object() { return --depth_, true; }
+  bool end_array() { return --depth_, true; }
+  bool key(json::string_t& k) {
+    if (depth_ != 1) return true;
+    key_ = k;
+    if (k == "samples") {
+      reached_samples = true;
+      return false;   // stop: the header ends here
+    }
+    return true;
+  }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) {
+    error = e.what();
+    return false;
+  }
+
+ private:
+  bool Top() {
+    not_object = true;
+    return false;
+  }
+  template <typename T>
+  bool Value(T&& v) {
+    if (depth_ == 0) return Top();
+    if (depth_ == 1) top[key_] = std::forward<T>(v);
+    return true;
+  }
+  bool Open(json placeholder) {
+    if (depth_ == 1) top[key_] = std::move(placeholder);
+    ++depth_;
+    return true;
+  }
+  int depth_ = 0;
+  std::string key_;
+};
+
+}  // namespace
+
+std::string ActionCapText() {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.0f s and %zu samples", kMaxActionSeconds, kMaxActionSamples);
+  return buf;
+}
+
+std::string CapProblem(std::size_t samples, double duration_s) {
+  if (samples <= kMaxActionSamples && duration_s <= kMaxActionSeconds + 1e-6) return "";
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%.1f s and %zu samples, over the cap of one action (%s)",
+                duration_s, samples, ActionCapText().c_str());
+  return buf;
+}
+
+ActionHeader ReadActionHeader(std::istream& in, const std::string& origin) {
+  HeaderSax sax;
+  json::sax_parse(in, &sax);
+  if (!sax.error.empty()) throw InputError(origin, 0, "not valid JSON (" + sax.error + ")");
+  if (sax.not_object) throw InputError(origin, 0, "not a JSON object");
+  ActionHeader h = CheckHeader(sax.top, origin);
+  if (!sax.reached_samples) throw InputError(origin, 0, "missing \"samples\"");
+  return h;
+}
+
+Action ActionFromJson(const std::string& text, const std::string& origin) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(origin, 0, std::string("not valid JSON (") + e.what() + ")");
+  }
+  if (!j.is_object()) throw InputError(origin, 0, "not a JSON object");
+  ActionHeader h = CheckHeader(j, origin);
+  Action a = std::move(h.meta);
   const json& samples = Field(j, "samples", json::value_t::array, origin);
   if (samples.empty()) throw InputError(origin, 0, "\"samples\" is empty");
+  // the cap before the samples are converted (their times are checked below)
+  const std::string over =
+      CapProblem(samples.size(), static_cast<double>(samples.size() - 1) * a.period_s);
+  if (!over.empty()) throw InputError(origin, 0, "the action is " + over);
+  if (h.counted && h.sample_count != samples.size())
+    throw InputError(origin, 0, "\"sample_count\" is " + std::to_string(h.sample_count) +
+                                    " but the file has " + std::to_string(samples.size()) +
+                                    " samples");
   a.samples.reserve(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const json& row = samples[i];

@@ -30,14 +30,31 @@ bool ReadAll(const std::string& path, std::string* out) {
   return true;
 }
 
+// Refuses a file above the cap before a byte of it is read.
+void CheckFileSize(const std::string& path) {
+  std::error_code ec;
+  const std::uintmax_t bytes = fs::file_size(path, ec);
+  if (!ec && bytes > kMaxActionFileBytes)
+    throw InputError(path, 0, "the file is " + std::to_string(bytes >> 20) +
+                                  " MiB, over the cap of one action (" +
+                                  std::to_string(kMaxActionFileBytes >> 20) + " MiB, " +
+                                  ActionCapText() + ")");
+}
+
 }  // namespace
 
-ActionLibrary::ActionLibrary(std::string dir) : dir_(std::move(dir)) {
+ActionLibrary::ActionLibrary(std::string dir, LibraryOpen open) : dir_(std::move(dir)) {
   if (dir_.empty()) throw InputError("the action library directory is empty");
   std::error_code ec;
-  fs::create_directories(dir_, ec);
+  if (open == LibraryOpen::kCreate && !fs::exists(dir_, ec)) {
+    fs::create_directories(dir_, ec);
+    if (ec)
+      throw EnvironmentError(dir_ + ": cannot create the action library directory: " +
+                             ec.message());
+  }
+  if (!fs::exists(dir_, ec)) throw InputError(dir_, 0, "no such action library (folder)");
   if (!fs::is_directory(dir_, ec))
-    throw InputError(dir_, 0, "cannot create the action library directory");
+    throw InputError(dir_, 0, "is not a folder, so not an action library");
   Refresh();
 }
 
@@ -56,17 +73,27 @@ std::vector<LibraryEntry> ActionLibrary::List() const {
     le.name = p.stem().string();
     le.path = p.string();
     const std::string why = NameProblem(le.name);
-    std::string text;
+    std::ifstream in;
     if (!why.empty()) {
       le.problem = "the file name " + why;
-    } else if (!ReadAll(le.path, &text)) {
+    } else if (in.open(le.path, std::ios::binary), !in) {
       le.problem = "cannot be read";
     } else {
       try {
-        const Action a = ActionFromJson(text, le.path);
+        CheckFileSize(le.path);
+        // the header only; an older file without the counts in it is read whole
+        const ActionHeader h = ReadActionHeader(in, le.path);
+        if (h.counted) {
+          le.samples = h.sample_count;
+          le.duration_s = h.duration_s;
+        } else {
+          std::string text;
+          if (!ReadAll(le.path, &text)) throw InputError(le.path, 0, "cannot be read");
+          const Action a = ActionFromJson(text, le.path);
+          le.samples = a.samples.size();
+          le.duration_s = a.duration_s();
+        }
         le.ok = true;
-        le.duration_s = a.duration_s();
-        le.samples = a.samples.size();
       } catch (const InputError& err) {
         le.problem = err.what();
         const std::string prefix = le.path + ": ";
@@ -88,8 +115,12 @@ bool ActionLibrary::Exists(const std::string& name) const {
 Action ActionLibrary::Load(const std::string& name) const {
   CheckName(name);
   const std::string path = PathOf(name);
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    throw InputError("no action named \"" + name + "\" in " + dir_);
+  CheckFileSize(path);
   std::string text;
-  if (!ReadAll(path, &text)) throw InputError("no action named \"" + name + "\" in " + dir_);
+  if (!ReadAll(path, &text)) throw InputError(path, 0, "cannot be read");
   Action a = ActionFromJson(text, path);
   a.name = name;   // the file's stem is authoritative (see Rename)
   return a;
@@ -97,7 +128,7 @@ Action ActionLibrary::Load(const std::string& name) const {
 
 void ActionLibrary::SyncDir() const {
   const int fd = ::open(dir_.c_str(), O_RDONLY | O_DIRECTORY);
-  if (fd < 0) throw InputError(dir_, 0, "cannot open the library directory: " + Errno());
+  if (fd < 0) throw EnvironmentError(dir_ + ": cannot open the library directory: " + Errno());
   ::fsync(fd);
   ::close(fd);
 }
@@ -110,7 +141,7 @@ void ActionLibrary::WriteAtomic(const std::string& path, const std::string& text
                            ("." + final_path.filename().string() + ".tmp-" +
                             std::to_string(::getpid()))).string();
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw InputError(path, 0, "cannot write: " + Errno());
+  if (fd < 0) throw EnvironmentError(path + ": cannot write: " + Errno());
   const char* p = text.data();
   std::size_t left = text.size();
   while (left > 0) {
@@ -120,14 +151,14 @@ void ActionLibrary::WriteAtomic(const std::string& path, const std::string& text
       const std::string why = Errno();
       ::close(fd);
       ::unlink(tmp.c_str());
-      throw InputError(path, 0, "cannot write: " + why);
+      throw EnvironmentError(path + ": cannot write: " + why);
     }
     p += n;
     left -= static_cast<std::size_t>(n);
   }
   if (::fsync(fd) != 0 || ::close(fd) != 0) {
     ::unlink(tmp.c_str());
-    throw InputError(path, 0, "cannot write: " + Errno());
+    throw EnvironmentError(path + ": cannot write: " + Errno());
   }
   if (no_replace) {
     // link(2) fails when the target exists: an atomic "create if absent"
@@ -136,13 +167,13 @@ void ActionLibrary::WriteAtomic(const std::string& path, const std::string& text
       ::unlink(tmp.c_str());
       if (err == EEXIST) throw InputError("an action named \"" + final_path.stem().string() +
                                           "\" already exists in " + dir_);
-      throw InputError(path, 0, std::string("cannot write: ") + std::strerror(err));
+      throw EnvironmentError(path + ": cannot write: " + std::strerror(err));
     }
     ::unlink(tmp.c_str());
   } else if (::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string why = Errno();
     ::unlink(tmp.c_str());
-    throw InputError(path, 0, "cannot write: " + why);
+    throw EnvironmentError(path + ": cannot write: " + why);
   }
   SyncDir();
 }
@@ -150,6 +181,8 @@ void ActionLibrary::WriteAtomic(const std::string& path, const std::string& text
 void ActionLibrary::Save(const Action& action, bool overwrite) const {
   CheckName(action.name);
   if (action.samples.empty()) throw InputError("action \"" + action.name + "\" has no samples");
+  const std::string over = CapProblem(action.samples.size(), action.duration_s());
+  if (!over.empty()) throw InputError("action \"" + action.name + "\" is " + over + ", not saved");
   WriteAtomic(PathOf(action.name), ActionToJson(action), !overwrite);
 }
 
@@ -165,7 +198,7 @@ void ActionLibrary::Rename(const std::string& old_name, const std::string& new_n
   if (Exists(new_name))
     throw InputError("an action named \"" + new_name + "\" already exists in " + dir_);
   if (::rename(from.c_str(), to.c_str()) != 0)
-    throw InputError(from, 0, "cannot rename: " + Errno());
+    throw EnvironmentError(from + ": cannot rename: " + Errno());
   SyncDir();
   // the stored name follows (a crash before this leaves the old name inside, which
   // loading ignores: the file's stem is authoritative)
@@ -178,7 +211,7 @@ void ActionLibrary::Delete(const std::string& name) const {
   const std::string path = PathOf(name);
   if (::unlink(path.c_str()) != 0) {
     if (errno == ENOENT) throw InputError("no action named \"" + name + "\" in " + dir_);
-    throw InputError(path, 0, "cannot delete: " + Errno());
+    throw EnvironmentError(path + ": cannot delete: " + Errno());
   }
   SyncDir();
 }

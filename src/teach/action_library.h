@@ -5,8 +5,11 @@
 // place and the directory fsync'ed, so a reader (or a crash at any instant) sees
 // the old state or the new one, never half a file. Hidden files (".*") are never
 // actions: leftover temp files of a killed writer are invisible and swept by
-// RemoveStaleTemps. A file that does not parse is listed as corrupt with its reason;
-// the others stay usable. No cap on the number of actions.
+// RemoveStaleTemps. A file whose header does not parse is listed as corrupt with its
+// reason; the others stay usable. Listing reads each file's header only
+// (ReadActionHeader): samples that do not parse are found when the action is
+// loaded. No cap on the number of actions; each one is capped (action.h), and a
+// file above the cap is refused on listing and loading, before it is read whole.
 // Not real-time: every call touches the file system, except the name list
 // (size/name), which is real-time safe between Refresh calls.
 
@@ -16,6 +19,10 @@
 #include "teach/action.h"
 
 namespace handjog::teach {
+
+// Whether opening a library may create its folder: only where actions are recorded
+// (the teaching mode); everywhere else a library that does not exist is an error.
+enum class LibraryOpen { kExisting, kCreate };
 
 struct LibraryEntry {
   std::string name;       // the file's stem
@@ -28,9 +35,10 @@ struct LibraryEntry {
 
 class ActionLibrary {
  public:
-  // Opens (creating it and its parents if needed) the directory. Throws InputError
-  // when it cannot be created or is not a directory.
-  explicit ActionLibrary(std::string dir);
+  // Opens the directory. kExisting: throws InputError when it does not exist or is
+  // not a directory. kCreate: creates it and its parents if needed, throws
+  // EnvironmentError when that fails, InputError when it is not a directory.
+  explicit ActionLibrary(std::string dir, LibraryOpen open = LibraryOpen::kExisting);
 
   const std::string& dir() const { return dir_; }
   std::string PathOf(const std::string& name) const;
@@ -41,8 +49,9 @@ class ActionLibrary {
   // Loads one action; throws InputError naming the file and problem (or "no action
   // named X in DIR").
   Action Load(const std::string& name) const;
-  // Saves `action` under action.name; refuses (InputError) an invalid name or an
-  // existing one unless `overwrite`.
+  // Saves `action` under action.name; refuses (InputError) an invalid name, an
+  // action over the cap, or an existing name unless `overwrite`. A write the file
+  // system refuses throws EnvironmentError (nothing is left behind).
   void Save(const Action& action, bool overwrite = false) const;
   // Renames OLD to NEW (NEW must not exist). One rename(2): at every instant exactly
   // one of the two files exists; the stored "name" field is then rewritten atomically.

@@ -29,7 +29,8 @@ MotionLimits PlanningLimits(const kinematics::RobotModel& model,
 // interpolation from q0 to q1, sampled every period_s, holding `gripper`. Its
 // duration is the least multiple of the period for which every joint speed, joint
 // acceleration and the TCP speed (by FK of the samples) stays within `limits`.
-// Includes both end points; a single sample when q0 == q1.
+// Includes both end points; a single sample when q0 == q1. Throws InputError for a
+// pose that is not finite or a blend longer than the cap of one action (action.h).
 std::vector<ActionSample> JointBlend(const kinematics::RobotModel& model, const Vector6d& q0,
                                      const Vector6d& q1, double gripper,
                                      const MotionLimits& limits, double period_s);
@@ -43,7 +44,7 @@ Action TimeScaled(const Action& action, double scale);
 struct BuildItem {
   std::string name;        // empty for a rest
   int repeats = 1;         // 1..1000
-  double rest_s = 0.0;     // a rest's duration (s), 0 < rest_s <= 3600
+  double rest_s = 0.0;     // a rest's duration (s), 0 < rest_s <= kMaxActionSeconds
 };
 // SPEC: comma-separated items, NAME or NAME*N (repeat) or rest:SECONDS, e.g.
 // "pick,wave*3,rest:1.5,place". Throws InputError("build spec \"...\": item K ...").
@@ -53,7 +54,8 @@ std::vector<BuildItem> ParseBuildSpec(const std::string& spec);
 // from the end of one piece to the start of the next (also between repeats), a rest
 // holds the pose (zero velocity). `load` returns the named action (throws when
 // missing). Every action must share `period_s`. The result's name/created/... are
-// left for the caller.
+// left for the caller. Throws InputError as soon as the result grows over the cap of
+// one action (action.h), before the rest of it is composed.
 Action Compose(const std::vector<BuildItem>& items,
                const std::function<Action(const std::string&)>& load,
                const kinematics::RobotModel& model, const MotionLimits& limits,
@@ -66,8 +68,14 @@ Action Compose(const std::vector<BuildItem>& items,
 // (the grip rules applied) and against each other (links at least two apart).
 // Returns one line per kind
 // of violation found (empty: valid), each naming the first sample and time.
+// kMotion checks only the samples' own motion (joint positions, joint and TCP
+// speeds, gripper): what `play` refuses before it starts, since no robot can follow
+// such a file, while the walls, keep-out boxes and self-contact are what the
+// playback's safety filter holds and the twin's ground truth judges.
+enum class Validation { kFull, kMotion };
 std::vector<std::string> ValidateAction(const Action& action, const kinematics::RobotModel& model,
-                                        const safety::SafetyConfig& safety);
+                                        const safety::SafetyConfig& safety,
+                                        Validation scope = Validation::kFull);
 
 struct SegmentParams {
   // rad/s: a pause is when every joint is slower than this, narrowed to where they

@@ -61,6 +61,8 @@ double MaxTcpSpeed(const kinematics::RobotModel& model, const std::vector<Action
 std::vector<ActionSample> JointBlend(const kinematics::RobotModel& model, const Vector6d& q0,
                                      const Vector6d& q1, double gripper,
                                      const MotionLimits& limits, double period_s) {
+  if (!q0.allFinite() || !q1.allFinite())
+    throw InputError("a joint blend to or from a pose that is not finite");
   const Vector6d dq = (q1 - q0).cwiseAbs();
   if (dq.maxCoeff() < 1e-9) {
     ActionSample s;
@@ -74,6 +76,13 @@ std::vector<ActionSample> JointBlend(const kinematics::RobotModel& model, const 
     if (limits.joint_speed[j] > 0.0) t = std::max(t, 1.875 * dq[j] / limits.joint_speed[j]);
     if (limits.joint_accel > 0.0) t = std::max(t, std::sqrt(5.7735 * dq[j] / limits.joint_accel));
   }
+  // a blend over the cap of one action is not planned: it could not be stored, and its sample count would not fit in memory
+  auto check = [&](double seconds) {
+    if (!(seconds <= kMaxActionSeconds))
+      throw InputError("a joint blend of " + std::to_string(seconds) +
+                       " s would be over the cap of one action (" + ActionCapText() + ")");
+  };
+  check(t);
   long steps = std::max(1L, static_cast<long>(std::ceil(t / period_s)));
   std::vector<ActionSample> out = SampleBlend(q0, q1, gripper, steps, period_s);
   // stretch until the TCP speed (by FK of the samples) is within the cap
@@ -81,7 +90,9 @@ std::vector<ActionSample> JointBlend(const kinematics::RobotModel& model, const 
     for (int iter = 0; iter < 20; ++iter) {
       const double v = MaxTcpSpeed(model, out, period_s);
       if (v <= limits.tcp_speed) break;
-      steps = static_cast<long>(std::ceil(static_cast<double>(steps) * v / limits.tcp_speed * 1.02));
+      const double stretched = std::ceil(static_cast<double>(steps) * v / limits.tcp_speed * 1.02);
+      check(stretched * period_s);
+      steps = static_cast<long>(stretched);
       out = SampleBlend(q0, q1, gripper, steps, period_s);
     }
   }

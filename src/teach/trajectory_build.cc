@@ -30,8 +30,9 @@ std::vector<BuildItem> ParseBuildSpec(const std::string& spec) {
       char* end = nullptr;
       b.rest_s = std::strtod(num.c_str(), &end);
       if (num.empty() || end != num.c_str() + num.size() || !std::isfinite(b.rest_s) ||
-          !(b.rest_s > 0.0) || b.rest_s > 3600.0)
-        throw fail(k, "\"" + item + "\": a rest needs seconds in (0, 3600], e.g. rest:1.5");
+          !(b.rest_s > 0.0) || b.rest_s > kMaxActionSeconds)
+        throw fail(k, "\"" + item + "\": a rest needs seconds in (0, " +
+                          std::to_string(static_cast<int>(kMaxActionSeconds)) + "], e.g. rest:1.5");
     } else {
       const std::size_t star = item.find('*');
       b.name = item.substr(0, star);
@@ -66,6 +67,15 @@ void Append(std::vector<ActionSample>* out, const std::vector<ActionSample>& pie
   }
 }
 
+// Refuses a build that has grown over the cap of one action, at item `k`.
+void CheckCap(std::size_t samples, double period_s, std::size_t k) {
+  const std::string over =
+      CapProblem(samples, static_cast<double>(samples > 0 ? samples - 1 : 0) * period_s);
+  if (!over.empty())
+    throw InputError("build refused at item " + std::to_string(k) + ": it would be at least " +
+                     over);
+}
+
 }  // namespace
 
 Action Compose(const std::vector<BuildItem>& items,
@@ -76,13 +86,16 @@ Action Compose(const std::vector<BuildItem>& items,
   out.period_s = period_s;
   std::vector<ActionSample>& s = out.samples;
   bool any_action = false;
+  std::size_t k = 0;
   for (const BuildItem& item : items) {
+    ++k;
     if (item.name.empty()) {
       if (s.empty()) continue;   // a leading rest holds nothing yet; it starts at the first action
       ActionSample hold = s.back();
       hold.qd.setZero();
       s.back().qd.setZero();
       const long n = std::lround(item.rest_s / period_s);
+      CheckCap(s.size() + static_cast<std::size_t>(n), period_s, k);
       std::vector<ActionSample> rest(static_cast<std::size_t>(n) + 1, hold);
       Append(&s, rest, period_s);
       continue;
@@ -100,7 +113,9 @@ Action Compose(const std::vector<BuildItem>& items,
         Append(&s, JointBlend(model, s.back().q, a.samples.front().q, s.back().gripper, limits,
                               period_s), period_s);
         s.back().gripper = a.samples.front().gripper;
+        CheckCap(s.size(), period_s, k);
       }
+      CheckCap(s.size() + a.samples.size() - (s.empty() ? 0 : 1), period_s, k);
       Append(&s, a.samples, period_s);
     }
   }

@@ -16,7 +16,7 @@
 namespace handjog::teach {
 
 std::vector<std::string> ValidateAction(const Action& action, const kinematics::RobotModel& model,
-                                        const safety::SafetyConfig& safety) {
+                                        const safety::SafetyConfig& safety, Validation scope) {
   std::vector<std::string> problems;
   enum { kLimit, kSpeed, kTcpSpeed, kWall, kBox, kSelf, kGripper, kKinds };
   bool seen[kKinds] = {};
@@ -41,11 +41,11 @@ std::vector<std::string> ValidateAction(const Action& action, const kinematics::
     for (int j = 0; j < kNumJoints; ++j) {
       const std::string jn = "joint " + std::to_string(j + 1);
       if (s.q[j] < lo[j] || s.q[j] > hi[j])
-        report(kLimit, k, "%s at %.4f rad is outside its limits", jn, s.q[j]);
+        report(kLimit, k, "%s at %.6g rad is outside its limits", jn, s.q[j]);
       const double fd = k + 1 < action.samples.size()
                             ? std::abs(action.samples[k + 1].q[j] - s.q[j]) / dt : 0.0;
       const double v = std::max(std::abs(s.qd[j]), fd);
-      if (v > vmax[j]) report(kSpeed, k, "%s speed %.3f rad/s is over its limit", jn, v);
+      if (v > vmax[j]) report(kSpeed, k, "%s speed %.6g rad/s is over its limit", jn, v);
     }
     if (s.gripper < 0.0 || s.gripper > 1.0)
       report(kGripper, k, "gripper%s %.3f is outside 0..1", "", s.gripper);
@@ -54,9 +54,10 @@ std::vector<std::string> ValidateAction(const Action& action, const kinematics::
     if (k > 0) {
       const double v = (tcp - prev_tcp).norm() / dt;
       if (v > safety.cartesian_speed * 1.05)
-        report(kTcpSpeed, k, "TCP speed%s %.3f m/s is over the Cartesian cap", "", v);
+        report(kTcpSpeed, k, "TCP speed%s %.6g m/s is over the Cartesian cap", "", v);
     }
     prev_tcp = tcp;
+    if (scope == Validation::kMotion) continue;
     for (const safety::Wall& w : safety.walls) {
       const double d = w.normal.dot(tcp - w.point);
       if (d < 0.0) report(kWall, k, "the TCP is %.1f mm beyond wall %s", w.name, -d * 1e3);

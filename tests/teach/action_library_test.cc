@@ -102,7 +102,11 @@ TEST(ActionFormat, NamesEachKindOfMistake) {
   EXPECT_EQ(Expect(with("handjog-action", "other")), "x.json: \"format\" is not \"handjog-action\"");
   EXPECT_EQ(Expect(with("\"version\": 1", "\"version\": 2")),
             "x.json: unsupported version 2 (this build reads 1)");
-  EXPECT_EQ(Expect(with("\"cell\"", "\"kell\"")), "x.json: missing \"cell\"");
+  // a misspelt key is named as unknown; a missing one as missing
+  EXPECT_EQ(Expect(with("\"cell\"", "\"kell\"")),
+            "x.json: unknown key 'kell' (valid: format, version, name, created, source, "
+            "robot_hash, cell, period_s, sample_count, duration_s, samples)");
+  EXPECT_EQ(Expect(with("\"cell\": \"lab_cell\",", "")), "x.json: missing \"cell\"");
   EXPECT_EQ(Expect(with("\"period_s\": 0.004", "\"period_s\": \"fast\"")),
             "x.json: \"period_s\" has the wrong type");
   EXPECT_EQ(Expect(with("\"robot_hash\": \"0123456789abcdef\"", "\"robot_hash\": \"xyz\"")),

@@ -49,7 +49,7 @@ TEST(BuildSpec, NamesTheBadItem) {
   EXPECT_EQ(SpecError("wave*x"),
             "build spec \"wave*x\": item 1 \"wave*x\": a repeat needs a count 1..1000, e.g. wave*3");
   EXPECT_EQ(SpecError("rest:-1"),
-            "build spec \"rest:-1\": item 1 \"rest:-1\": a rest needs seconds in (0, 3600], e.g. rest:1.5");
+            "build spec \"rest:-1\": item 1 \"rest:-1\": a rest needs seconds in (0, 600], e.g. rest:1.5");
   EXPECT_EQ(SpecError("a/b"),
             "build spec \"a/b\": item 1 \"a/b\": the name has a character outside [A-Za-z0-9_.-]");
 }
