@@ -1,24 +1,30 @@
 // handjog actions [--library DIR] list | show NAME | rename OLD NEW | delete NAME |
 //                 build NEW SPEC | segment NAME | play NAME [--scale S] [--out DIR]
-// The teaching mode's action library from the command line. build and segment
-// validate against the cell (robot limits, safety config) before saving; play runs
+// The teaching mode's action library from the command line. build validates its
+// pieces and its result against the cell (robot limits, safety config) before
+// saving, segment its source's motion (joint limits and speeds); play runs
 // the action on the MuJoCo twin headless, on the scenarios' closed loop through the
 // control stack and the cell's safety filter, reports the TCP path error against
 // the recording and judges the twin's ground truth with the scenarios' monitors
 // (every robot geom against the walls and obstacles, contacts, qpos against the
 // joint ranges, the TCP's speed): exit 0 when the arm stayed inside, 1 when it did
-// not.
+// not. play first refuses (exit 2) an action whose samples no robot can follow
+// (outside the joints' limits, too fast; ValidateAction's kMotion) and a start pose
+// outside the robot model's joint ranges. The library must exist (only the teaching
+// mode of `run` creates one); each action is capped (teach/action.h).
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <limits>
 #include <ctime>
 #include <memory>
 #include <numbers>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <mujoco/mujoco.h>
@@ -87,6 +93,37 @@ std::string Join(const std::vector<std::string>& v) {
   return s;
 }
 
+// Writes `text` to `path` through a temporary beside it and a rename: the file is
+// whole or absent. Throws EnvironmentError.
+void WriteWhole(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp");
+  {
+    std::ofstream o(tmp, std::ios::binary);
+    o << text;
+    o.close();
+    if (!o) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw EnvironmentError(path.string() + ": cannot write");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw EnvironmentError(path.string() + ": cannot write: " + ec.message());
+  }
+}
+
+// The samples of `action` (file `path`) against what the robot can do: refused with
+// one line naming the file, the first bad sample and what is wrong.
+void CheckMotion(const teach::Action& action, const std::string& path, const Cell& cell,
+                 const char* what) {
+  const std::vector<std::string> problems =
+      teach::ValidateAction(action, cell.robot, cell.safety, teach::Validation::kMotion);
+  if (!problems.empty()) throw InputError(path, 0, std::string(what) + ": " + Join(problems));
+}
+
 int List(const ActionsArgs& a) {
   const teach::ActionLibrary lib = Library(a);
   const std::vector<teach::LibraryEntry> l = lib.List();
@@ -146,11 +183,13 @@ int Build(const ActionsArgs& a) {
   if (lib.Exists(a.name))
     throw InputError("an action named \"" + a.name + "\" already exists in " + lib.dir());
   const Cell cell = LoadCell(a);
+  // every piece first: one no robot can follow is named as such, not composed
   double period = 0.0;
   for (const teach::BuildItem& it : items)
     if (!it.name.empty()) {
-      period = lib.Load(it.name).period_s;
-      break;
+      const teach::Action piece = lib.Load(it.name);
+      CheckMotion(piece, lib.PathOf(it.name), cell, "not usable in a build");
+      if (period == 0.0) period = piece.period_s;
     }
   teach::Action built = teach::Compose(
       items, [&lib](const std::string& n) { return lib.Load(n); }, cell.robot,
@@ -173,6 +212,8 @@ int Build(const ActionsArgs& a) {
 int SegmentCmd(const ActionsArgs& a) {
   const teach::ActionLibrary lib = Library(a);
   const teach::Action act = lib.Load(a.name);
+  // pieces of a file no robot can follow would be such files too
+  CheckMotion(act, lib.PathOf(a.name), LoadCell(a), "not segmented");
   teach::SegmentParams p;
   p.pause_speed = a.pause_speed;
   p.min_pause_s = a.min_pause_s;
@@ -241,16 +282,36 @@ scenario::ExpectationSpec Expect(const std::string& kind, const std::string& par
 
 int PlayCmd(const ActionsArgs& a) {
   const teach::ActionLibrary lib = Library(a);
-  const teach::Action recorded = lib.Load(a.name);
   const Cell cell = LoadCell(a);
+  // the start pose inside the robot model's joint ranges, before anything is loaded
+  // (the twin's own ranges are checked again once it is, with the body's clearance)
+  if (a.from_deg.size() != kNumJoints) throw InputError("--from-deg needs 6 angles");
+  Vector6d q0;
+  for (int j = 0; j < kNumJoints; ++j) {
+    q0[j] = a.from_deg[j] * std::numbers::pi / 180.0;
+    const double lo = cell.robot.lower()[j], hi = cell.robot.upper()[j];
+    const double excess = std::max(q0[j] - hi, lo - q0[j]);
+    if (!std::isfinite(q0[j])) throw InputError("--from-deg: joint " + std::to_string(j + 1) +
+                                                " is not a finite angle");
+    if (excess > 1e-9) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf,
+                    "--from-deg: joint %d at %.1f deg is outside its range [%.1f, %.1f] by %.1f deg",
+                    j + 1, a.from_deg[j], lo * 180.0 / std::numbers::pi,
+                    hi * 180.0 / std::numbers::pi, excess * 180.0 / std::numbers::pi);
+      throw InputError(buf);
+    }
+  }
+  const teach::Action recorded = lib.Load(a.name);
+  // the file's samples before a cycle runs: one no robot can follow is bad input
+  CheckMotion(recorded, lib.PathOf(a.name), cell, "not played");
   if (recorded.robot_hash != cell.robot.hash())
     throw InputError("action \"" + a.name + "\" was taught on robot model " +
                      teach::HashToHex(recorded.robot_hash) + ", this one is " +
                      teach::HashToHex(cell.robot.hash()));
-  if (a.from_deg.size() != kNumJoints) throw InputError("--from-deg needs 6 angles");
+  // the output folder, proved writable before the twin runs (exit 3 when it is not)
+  if (!a.out.empty()) PrepareOutputDir(a.out);
   const teach::Action act = teach::TimeScaled(recorded, a.scale);
-  Vector6d q0;
-  for (int j = 0; j < kNumJoints; ++j) q0[j] = a.from_deg[j] * std::numbers::pi / 180.0;
   const std::string cell_file = Model(a.cell);
   std::unique_ptr<backend::SimBackend> twin = backend::SimBackend::Load(cell_file);
   twin->Reset(q0, 0.0);
@@ -357,7 +418,6 @@ int PlayCmd(const ActionsArgs& a) {
   for (const scenario::ExpectationResult& v : verdicts)
     if (!v.passed) std::printf("  %s: %s\n", v.name.c_str(), v.detail.c_str());
   if (!a.out.empty()) {
-    fs::create_directories(a.out);
     nlohmann::json j = {{"action", a.name}, {"scale", a.scale}, {"approach_s", approach_s},
                         {"duration_s", act.duration_s()}, {"tcp_rms_mm", rms * 1e3},
                         {"tcp_max_mm", worst * 1e3}, {"limited_cycles", trace.limited()},
@@ -368,8 +428,8 @@ int PlayCmd(const ActionsArgs& a) {
     for (const scenario::ExpectationResult& v : verdicts)
       j["expectations"].push_back({{"name", v.name}, {"passed", v.passed}, {"measured", v.measured},
                                    {"limit", v.limit}, {"unit", v.unit}, {"detail", v.detail}});
-    std::ofstream(fs::path(a.out) / "play.json") << j.dump(2) << "\n";
-    std::ofstream csv(fs::path(a.out) / "play_tcp.csv");
+    WriteWhole(fs::path(a.out) / "play.json", j.dump(2) + "\n");
+    std::ostringstream csv;
     csv << "t_s,rec_x,rec_y,rec_z,twin_x,twin_y,twin_z,err_mm\n";
     for (std::size_t k = 0; k < n; ++k) {
       const Vector3d p = kinematics::TcpPose(cell.robot, act.samples[k].q).translation();
@@ -377,6 +437,7 @@ int PlayCmd(const ActionsArgs& a) {
           << measured[k].x() << "," << measured[k].y() << "," << measured[k].z() << ","
           << err[k] * 1e3 << "\n";
     }
+    WriteWhole(fs::path(a.out) / "play_tcp.csv", csv.str());
     std::printf("wrote %s/play.json and play_tcp.csv\n", a.out.c_str());
   }
   return inside ? kExitOk : kExitFailed;
@@ -386,10 +447,14 @@ int PlayCmd(const ActionsArgs& a) {
 
 void AddActionsCommand(CLI::App& app, Commands* out) {
   auto a = std::make_shared<ActionsArgs>();
-  CLI::App* actions = app.add_subcommand("actions", "the teaching mode's action library");
+  CLI::App* actions = app.add_subcommand(
+      "actions", "the teaching mode's action library (one action: at most " +
+                     teach::ActionCapText() + ", a file of at most " +
+                     std::to_string(teach::kMaxActionFileBytes >> 20) + " MiB)");
   actions->require_subcommand(1);
   actions->fallthrough();
-  actions->add_option("--library", a->library, "library directory (default: actions/<cell>/)");
+  actions->add_option("--library", a->library,
+                      "library directory, must exist (default: actions/<cell>/)");
   actions->add_option("--robot", a->robot, "robot URDF");
   actions->add_option("--safety", a->safety, "cell safety config");
   actions->add_option("--cell", a->cell, "cell MJCF (names the default library; the twin for play)");
@@ -406,7 +471,9 @@ void AddActionsCommand(CLI::App& app, Commands* out) {
   CLI::App* del = actions->add_subcommand("delete", "delete an action");
   del->add_option("name", a->name)->required();
   out->push_back({del, [a] { return Delete(*a); }});
-  CLI::App* build = actions->add_subcommand("build", "compose actions, e.g. pick,wave*3,rest:1.5,place");
+  CLI::App* build = actions->add_subcommand(
+      "build", "compose actions, e.g. pick,wave*3,rest:1.5,place (at most " +
+                   teach::ActionCapText() + ")");
   build->add_option("new", a->name)->required();
   build->add_option("spec", a->spec)->required();
   out->push_back({build, [a] { return Build(*a); }});

@@ -4,6 +4,7 @@
 // back), and with a safety config that lacks that wall the same action breaches it
 // and play says so (exit 1), so the check can fail.
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -154,6 +155,86 @@ TEST(ActionsPlay, AStartPoseOutsideTheCellIsRefused) {
   std::tie(code, out) = play_from({"90", "15", "-15", "0", "90", "0"});
   EXPECT_EQ(code, 2) << out;
   EXPECT_EQ(out, "handjog: start pose: link_5 touches cabinet (33.2 mm deep)\n");
+  fs::remove_all(d);
+}
+
+// Issue 16, item 1: an action whose samples no robot can follow (joint 2 at 5 rad in
+// one sample, 1250 rad/s, 1e308) is refused before the twin runs: exit 2, one line
+// naming the file, the sample and what is wrong, no report written; `build`
+// refuses the same content.
+TEST(ActionsPlay, AnActionNoRobotCanFollowIsRefusedBeforeItPlays) {
+  const fs::path d = ::handjog::testing::TempDir("");
+  const auto robot = kinematics::RobotModel::FromUrdfFile(kRoot + "/models/irb140.urdf");
+  const auto cell = safety::LoadSafetyConfig(kRoot + "/models/cell_safety.yaml");
+  teach::Action base;
+  base.created = "2026-12-13T08:00:00";
+  base.source = "test: hand-edited";
+  base.robot_hash = robot.hash();
+  base.cell = "lab_cell";
+  base.period_s = 0.004;
+  base.samples = teach::JointBlend(robot, Deg(0, 0, 0, 0, 90, 0), Deg(0, 0, 0, 0, 80, 0), 0.0,
+                                   teach::PlanningLimits(robot, cell), 0.004);
+  ASSERT_GT(base.samples.size(), 20u);
+  const teach::ActionLibrary lib(d.string());
+  struct Bad {
+    const char* name;
+    int field;      // 0: q, 1: qd
+    double value;
+    const char* says;
+  };
+  for (const Bad& b : {Bad{"far", 0, 5.0, "joint 2 at 5 rad is outside its limits"},
+                       Bad{"fast", 1, 1250.0, "joint 2 speed 1250 rad/s is over its limit"},
+                       Bad{"huge", 0, 1e308, "joint 2 at 1e+308 rad is outside its limits"}}) {
+    teach::Action a = base;
+    a.name = b.name;
+    (b.field == 0 ? a.samples[10].q : a.samples[10].qd)[1] = b.value;
+    lib.Save(a);
+    const Played r = Play(d, b.name, d / (std::string(b.name) + "_out"), "");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_EQ(r.output.rfind("handjog: " + lib.PathOf(b.name) + ": not played: sample ", 0), 0u)
+        << r.output;
+    EXPECT_NE(r.output.find(std::string("sample 11 (t=0.04000 s): ") + b.says), std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(d / (std::string(b.name) + "_out"))) << "a report was written";
+    // the same file in a build: refused as well, nothing saved
+    ChildProcess build(kBinary, {"actions", "--library", d.string(), "build", "built", b.name});
+    build.Wait(Clock::now() + std::chrono::seconds(60));
+    EXPECT_EQ(build.exit_code(), 2) << build.output();
+    EXPECT_FALSE(lib.Exists("built"));
+  }
+  fs::remove_all(d);
+}
+
+// Issue 16, item 2: the start pose is checked against the robot model's joint ranges
+// before the twin is loaded: a model whose wrist (joint 5) turns only +-100 deg
+// refuses --from-deg with joint 5 at 105 deg, inside the twin's +-115.
+TEST(ActionsPlay, AStartPoseOutsideTheRobotModelsRangesIsRefused) {
+  const fs::path d = ::handjog::testing::TempDir("");
+  std::string urdf = ::handjog::testing::ReadText(kRoot + "/models/irb140.urdf");
+  const std::string wrist = "lower=\"-2.007128639793479\" upper=\"2.007128639793479\"";
+  ASSERT_NE(urdf.find(wrist), std::string::npos);
+  urdf.replace(urdf.find(wrist), wrist.size(),
+               "lower=\"-1.7453292519943295\" upper=\"1.7453292519943295\"");
+  ::handjog::testing::WriteText(d / "narrow.urdf", urdf);
+  const auto robot = kinematics::RobotModel::FromUrdfFile((d / "narrow.urdf").string());
+  const auto cell = safety::LoadSafetyConfig(kRoot + "/models/cell_safety.yaml");
+  teach::Action nod;
+  nod.name = "nod";
+  nod.created = "2026-12-13T08:00:00";
+  nod.source = "test: a small wrist nod";
+  nod.robot_hash = robot.hash();
+  nod.cell = "lab_cell";
+  nod.period_s = 0.004;
+  nod.samples = teach::JointBlend(robot, Deg(0, 0, 0, 0, 90, 0), Deg(0, 0, 0, 0, 80, 0), 0.0,
+                                  teach::PlanningLimits(robot, cell), 0.004);
+  teach::ActionLibrary(d.string()).Save(nod);
+  ChildProcess p(kBinary, {"actions", "--library", d.string(), "--robot", (d / "narrow.urdf").string(),
+                           "play", "nod", "--from-deg", "0", "0", "0", "0", "105", "0"});
+  p.Wait(Clock::now() + std::chrono::seconds(60));
+  EXPECT_EQ(p.exit_code(), 2) << p.output();
+  EXPECT_EQ(p.output(), "handjog: --from-deg: joint 5 at 105.0 deg is outside its range [-100.0, "
+                        "100.0] by 5.0 deg\n");
   fs::remove_all(d);
 }
 
