@@ -262,7 +262,7 @@ Action ActionFromJson(const std::string& text, const std::string& origin) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {   // a syntax error, or a number past a double
     throw InputError(origin, 0, std::string("not valid JSON (") + e.what() + ")");
   }
   if (!j.is_object()) throw InputError(origin, 0, "not a JSON object");

@@ -259,6 +259,21 @@ TEST(ActionFormat, AnUnknownKeyIsNamedWithTheValidOnes) {
   EXPECT_TRUE(Has(ErrorOf([&] { ActionFromJson(late, "w.json"); }), "unknown key 'bar'"));
 }
 
+TEST(ActionFormat, ANumberPastADoubleIsBadInputNotACrash) {
+  std::string text = ActionToJson(Still("w", 3));
+  text.replace(text.find("[0.004000, 0,"), 13, "[0.004000, 1e400,");
+  std::string why;
+  try {
+    ActionFromJson(text, "w.json");
+  } catch (const InputError& e) {
+    why = e.what();
+  } catch (const std::exception& e) {
+    why = std::string("not an InputError: ") + e.what();
+  }
+  EXPECT_EQ(why, "w.json: not valid JSON ([json.exception.out_of_range.406] number overflow "
+                 "parsing '1e400')");
+}
+
 TEST(ActionLibraryOpen, ALibraryThatDoesNotExistIsAnErrorUnlessRecordedInto) {
   const std::string dir = ScratchDir() + "/no/such/lib";
   EXPECT_EQ(ErrorOf([&] { ActionLibrary lib(dir); }),
