@@ -150,7 +150,8 @@ TEST(ActionsPlay, AStartPoseOutsideTheCellIsRefused) {
                  "by 1.0 deg\n");
   std::tie(code, out) = play_from({"0", "0", "0", "0", "nan", "0"});
   EXPECT_EQ(code, 2) << out;
-  EXPECT_EQ(out, "handjog: --from-deg: joint 5 is not a finite angle\n");
+  // refused at parse now (app/flags.h), before the twin exists
+  EXPECT_EQ(out, "handjog: --from-deg: 'nan' is not a finite number (see handjog --help)\n");
   // the wrist in the cabinet (tests/fixtures/start_in_cabinet.yaml derives the depth)
   std::tie(code, out) = play_from({"90", "15", "-15", "0", "90", "0"});
   EXPECT_EQ(code, 2) << out;
