@@ -304,6 +304,11 @@ TEST(LeapWire, BadLinesOnTheWireAreDroppedAndCountedByReason) {
   record.Wait(Clock::now() + kStartup + std::chrono::seconds(10));
   ASSERT_EQ(record.exit_code(), 0) << record.output();
   EXPECT_NE(record.output().find("14 the parser drops"), std::string::npos) << record.output();
+  // the service's last line counts its one client in the singular
+  serve.Kill(SIGINT);
+  const std::string served = serve.output();
+  EXPECT_NE(served.find(" to 1 client"), std::string::npos) << served;
+  EXPECT_EQ(served.find("1 clients"), std::string::npos) << served;
 
   const hand::Recording rec = hand::LoadRecordingFile((d / "artefacts.jsonl").string());
   auto count = [&rec](hand::LeapDrop r) { return rec.drops[static_cast<int>(r)]; };

@@ -65,7 +65,7 @@
       repeat: 5242880
       tail: "0]}\n"
   exit: 2
-  error: "line_10mb.jsonl:2: a line of 10485811 bytes: longer than any Leap message (at most 1048576)"
+  error: "line_10mb.jsonl:2: a line of 10485810 bytes: longer than any Leap message (at most 1048576)"
 - name: line_10mb_run
   args: [run, --input, "trace:{tmp}/line_10mb.jsonl", --duration, "1"]
   write:
@@ -75,7 +75,7 @@
       repeat: 5242880
       tail: "0]}\n"
   exit: 2
-  error: "line_10mb.jsonl:2: a line of 10485811 bytes"
+  error: "line_10mb.jsonl:2: a line of 10485810 bytes"
 
 # no frame survives the parser
 - name: truncated_only_frame

@@ -4,7 +4,7 @@
 - name: duration_huge
   args: [trace, expand, "{here}/duration_huge.yaml", -o, "{tmp}/out.jsonl"]
   exit: 2
-  error: "gives more than"
+  error: "is longer than the 3600.0 s a trace may last"
   absent: ["{tmp}/out.jsonl", "{tmp}/out.jsonl.tmp"]
 - name: duration_nan
   args: [trace, expand, "{here}/duration_nan.yaml", -o, "{tmp}/out.jsonl"]
