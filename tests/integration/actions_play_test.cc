@@ -43,6 +43,21 @@ Vector6d Deg(double a, double b, double c, double d, double e, double f) {
   return q * (std::numbers::pi / 180.0);
 }
 
+// A joint blend from `from` to `to` as an action of the lab cell, stamped for `robot`.
+teach::Action BlendAction(const kinematics::RobotModel& robot, const safety::SafetyConfig& cell,
+                          const std::string& name, const std::string& source, const Vector6d& from,
+                          const Vector6d& to) {
+  teach::Action a;
+  a.name = name;
+  a.created = "2026-12-13T08:00:00";
+  a.source = source;
+  a.robot_hash = robot.hash();
+  a.cell = "lab_cell";
+  a.period_s = 0.004;
+  a.samples = teach::JointBlend(robot, from, to, 0.0, teach::PlanningLimits(robot, cell), 0.004);
+  return a;
+}
+
 struct Played {
   int exit_code = -1;
   std::string output;
@@ -69,15 +84,8 @@ TEST(ActionsPlay, AnActionThroughTheTableGuardIsHeldAtTheWall) {
   const auto robot = kinematics::RobotModel::FromUrdfFile(kRoot + "/models/irb140.urdf");
   const auto cell = safety::LoadSafetyConfig(kRoot + "/models/cell_safety.yaml");
   // a hand-edited action: from home down through the table guard (z = 0.22 m)
-  teach::Action dive;
-  dive.name = "dive";
-  dive.created = "2026-12-13T08:00:00";
-  dive.source = "test: through the table guard";
-  dive.robot_hash = robot.hash();
-  dive.cell = "lab_cell";
-  dive.period_s = 0.004;
-  dive.samples = teach::JointBlend(robot, Deg(0, 0, 0, 0, 90, 0), Deg(0, 70, 30, 0, 60, 0), 0.0,
-                                   teach::PlanningLimits(robot, cell), 0.004);
+  const teach::Action dive = BlendAction(robot, cell, "dive", "test: through the table guard",
+                                         Deg(0, 0, 0, 0, 90, 0), Deg(0, 70, 30, 0, 60, 0));
   ASSERT_LT(kinematics::TcpPose(robot, dive.samples.back().q).translation().z(), 0.20);
   teach::ActionLibrary(d.string()).Save(dive);
 
@@ -126,15 +134,8 @@ TEST(ActionsPlay, AStartPoseOutsideTheCellIsRefused) {
   const fs::path d = ::handjog::testing::TempDir("");
   const auto robot = kinematics::RobotModel::FromUrdfFile(kRoot + "/models/irb140.urdf");
   const auto cell = safety::LoadSafetyConfig(kRoot + "/models/cell_safety.yaml");
-  teach::Action nod;
-  nod.name = "nod";
-  nod.created = "2026-12-13T08:00:00";
-  nod.source = "test: a small wrist nod";
-  nod.robot_hash = robot.hash();
-  nod.cell = "lab_cell";
-  nod.period_s = 0.004;
-  nod.samples = teach::JointBlend(robot, Deg(0, 0, 0, 0, 90, 0), Deg(0, 0, 0, 0, 80, 0), 0.0,
-                                  teach::PlanningLimits(robot, cell), 0.004);
+  const teach::Action nod = BlendAction(robot, cell, "nod", "test: a small wrist nod",
+                                        Deg(0, 0, 0, 0, 90, 0), Deg(0, 0, 0, 0, 80, 0));
   teach::ActionLibrary(d.string()).Save(nod);
   // bad input: exit 2 and one line, before the twin moves
   auto play_from = [&](std::vector<std::string> from) {
@@ -167,14 +168,8 @@ TEST(ActionsPlay, AnActionNoRobotCanFollowIsRefusedBeforeItPlays) {
   const fs::path d = ::handjog::testing::TempDir("");
   const auto robot = kinematics::RobotModel::FromUrdfFile(kRoot + "/models/irb140.urdf");
   const auto cell = safety::LoadSafetyConfig(kRoot + "/models/cell_safety.yaml");
-  teach::Action base;
-  base.created = "2026-12-13T08:00:00";
-  base.source = "test: hand-edited";
-  base.robot_hash = robot.hash();
-  base.cell = "lab_cell";
-  base.period_s = 0.004;
-  base.samples = teach::JointBlend(robot, Deg(0, 0, 0, 0, 90, 0), Deg(0, 0, 0, 0, 80, 0), 0.0,
-                                   teach::PlanningLimits(robot, cell), 0.004);
+  const teach::Action base = BlendAction(robot, cell, "", "test: hand-edited",
+                                         Deg(0, 0, 0, 0, 90, 0), Deg(0, 0, 0, 0, 80, 0));
   ASSERT_GT(base.samples.size(), 20u);
   const teach::ActionLibrary lib(d.string());
   struct Bad {
@@ -220,15 +215,8 @@ TEST(ActionsPlay, AStartPoseOutsideTheRobotModelsRangesIsRefused) {
   ::handjog::testing::WriteText(d / "narrow.urdf", urdf);
   const auto robot = kinematics::RobotModel::FromUrdfFile((d / "narrow.urdf").string());
   const auto cell = safety::LoadSafetyConfig(kRoot + "/models/cell_safety.yaml");
-  teach::Action nod;
-  nod.name = "nod";
-  nod.created = "2026-12-13T08:00:00";
-  nod.source = "test: a small wrist nod";
-  nod.robot_hash = robot.hash();
-  nod.cell = "lab_cell";
-  nod.period_s = 0.004;
-  nod.samples = teach::JointBlend(robot, Deg(0, 0, 0, 0, 90, 0), Deg(0, 0, 0, 0, 80, 0), 0.0,
-                                  teach::PlanningLimits(robot, cell), 0.004);
+  const teach::Action nod = BlendAction(robot, cell, "nod", "test: a small wrist nod",
+                                        Deg(0, 0, 0, 0, 90, 0), Deg(0, 0, 0, 0, 80, 0));
   teach::ActionLibrary(d.string()).Save(nod);
   ChildProcess p(kBinary, {"actions", "--library", d.string(), "--robot", (d / "narrow.urdf").string(),
                            "play", "nod", "--from-deg", "0", "0", "0", "0", "105", "0"});
