@@ -20,6 +20,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <memory>
 #include <new>
 #include <random>
 #include <string>
@@ -102,52 +103,102 @@ WallStopRun LoadWallStop() {
 
 // ---- control cycle --------------------------------------------------------------
 
+// The cycle's tail is mostly the host's noise (a virtual machine's steal time), so one
+// run's p99 means little: the cycle is measured in kRounds rounds, each reporting
+// its p50 and p99, and the figures are the median round's with the spread of p99
+// across rounds. In the same rounds the twin (MuJoCo, the same cell) follows the
+// commands and each of its physics steps is timed too: the cycle's cost as a
+// multiple of one mj_step holds from one machine to the next where microseconds
+// do not.
+constexpr int kRounds = 5;
+
+struct CycleRound {
+  double p50_us = 0.0, p99_us = 0.0, max_us = 0.0, step_p50_us = 0.0;
+};
+
+double Median(std::vector<double> v) { return Percentile(std::move(v), 0.5); }
+
 void BenchControlCycle(long cycles, Figures* f) {
   const WallStopRun w = LoadWallStop();
   stack::ControlStack stack;
   stack.Configure(w.config);
+  const std::unique_ptr<backend::SimBackend> twin = backend::SimBackend::Load(w.spec.cell);
 
-  // the wall_stop trace over and over (clap, jog into the wall, clap), the robot
-  // following the command ideally; frames keep increasing timestamps
-  std::vector<double> us(static_cast<std::size_t>(cycles));
-  RobotState state;
-  state.position = w.spec.start_q;
-  state.valid = true;
-  stack.Start(state, 0);
+  // the wall_stop trace over and over (clap, jog into the wall, clap), the twin
+  // following the commands; frames keep increasing timestamps
+  const long per_round = std::max(1L, cycles / kRounds);
+  std::vector<double> us(static_cast<std::size_t>(per_round));
+  std::vector<double> step_us;
+  step_us.reserve(static_cast<std::size_t>(per_round) * 8);
   const TimeNs period = SecondsToNs(0.004);
   const TimeNs episode = SecondsToNs(w.trace.duration_s) + period;
-  std::size_t next = 0;
-  TimeNs episode_start = 0;
   HandFrame frame;
-  const long allocations_before = AllocationCount();
-  for (long c = 0; c < cycles; ++c) {
-    const TimeNs now = c * period;
-    if (now - episode_start >= episode) {
-      episode_start = now;
-      next = 0;
-      state.position = w.spec.start_q;
-      state.velocity.setZero();
-      stack.Start(state, now);
+  long allocations = 0;
+  std::vector<CycleRound> rounds;
+  // one continuous run cut into rounds: an episode cut at a round's end goes on in
+  // the next (restarting it there would leave the engage claps out of step)
+  TimeNs now = 0;
+  std::size_t next = w.trace.frames.size();
+  TimeNs episode_start = -episode;  // the first cycle starts an episode
+  for (int round = 0; round < kRounds; ++round) {
+    step_us.clear();
+    for (long c = 0; c < per_round; ++c, now += period) {
+      if (now - episode_start >= episode) {
+        episode_start = now;
+        next = 0;
+        twin->Reset(w.spec.start_q, w.spec.start_gripper);
+        stack.Start(twin->ReadState(), now);
+      }
+      const HandFrame* fresh = nullptr;
+      while (next < w.trace.frames.size() && w.trace.frames[next].timestamp + episode_start <= now) {
+        frame = w.trace.frames[next++];
+        frame.timestamp += episode_start;
+        fresh = &frame;
+      }
+      const RobotState state = twin->ReadState();
+      const long allocations_before = AllocationCount();
+      const auto t0 = Clock::now();
+      const stack::StepResult& r = stack.Step(now, fresh, state);
+      const auto t1 = Clock::now();
+      allocations += AllocationCount() - allocations_before;
+      us[static_cast<std::size_t>(c)] = Seconds(t1 - t0) * 1e6;
+      twin->WriteCommand(r.command);
+      // the physics up to the next cycle, each step timed
+      const TimeNs until = twin->time() + period;
+      while (twin->time() + twin->timestep() <= until) {
+        const auto s0 = Clock::now();
+        twin->Step();
+        step_us.push_back(Seconds(Clock::now() - s0) * 1e6);
+      }
     }
-    const HandFrame* fresh = nullptr;
-    while (next < w.trace.frames.size() && w.trace.frames[next].timestamp + episode_start <= now) {
-      frame = w.trace.frames[next++];
-      frame.timestamp += episode_start;
-      fresh = &frame;
-    }
-    const auto t0 = Clock::now();
-    const stack::StepResult& r = stack.Step(now, fresh, state);
-    const auto t1 = Clock::now();
-    us[static_cast<std::size_t>(c)] = Seconds(t1 - t0) * 1e6;
-    state.position = r.command.position + r.command.velocity * 0.004;
-    state.velocity = r.command.velocity;
+    CycleRound cr;
+    cr.p50_us = Percentile(us, 0.50);
+    cr.p99_us = Percentile(us, 0.99);
+    cr.max_us = *std::max_element(us.begin(), us.end());
+    cr.step_p50_us = Percentile(step_us, 0.50);
+    std::printf("  round %d: %ld cycles, p50 %.2f us, p99 %.2f us, max %.1f us; mj_step p50 %.2f us\n",
+                round + 1, per_round, cr.p50_us, cr.p99_us, cr.max_us, cr.step_p50_us);
+    rounds.push_back(cr);
   }
-  const long allocations = AllocationCount() - allocations_before;
-  f->Set("cycle_p50_us", Percentile(us, 0.50));
-  f->Set("cycle_p99_us", Percentile(us, 0.99));
-  f->Set("cycle_max_us", *std::max_element(us.begin(), us.end()));
-  f->Set("cycle_allocs", static_cast<double>(allocations) / static_cast<double>(cycles));
-  f->Set("cycle_count", static_cast<double>(cycles));
+  std::vector<double> p50, p99, step;
+  double max_us = 0.0;
+  for (const CycleRound& r : rounds) {
+    p50.push_back(r.p50_us);
+    p99.push_back(r.p99_us);
+    step.push_back(r.step_p50_us);
+    max_us = std::max(max_us, r.max_us);
+  }
+  const double step_p50 = Median(step);
+  f->Set("cycle_p50_us", Median(p50));
+  f->Set("cycle_p99_us", Median(p99));
+  f->Set("cycle_p99_min_us", *std::min_element(p99.begin(), p99.end()));
+  f->Set("cycle_p99_max_us", *std::max_element(p99.begin(), p99.end()));
+  f->Set("cycle_max_us", max_us);
+  f->Set("mj_step_p50_us", step_p50);
+  f->Set("cycle_p50_per_mj_step", Median(p50) / step_p50);
+  f->Set("cycle_p99_per_mj_step", Median(p99) / step_p50);
+  f->Set("cycle_allocs", static_cast<double>(allocations) / static_cast<double>(per_round * kRounds));
+  f->Set("cycle_count", static_cast<double>(per_round * kRounds));
   f->Target("cycle_p99_us", "<=", 10.0);
   f->Target("cycle_allocs", "<=", 0.0);
 }
