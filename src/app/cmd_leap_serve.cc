@@ -11,7 +11,6 @@
 #include "app/commands.h"
 #include "app/flags.h"
 #include "app/stop_signal.h"
-#include "core/errors.h"
 #include "hand/leap_service.h"
 
 namespace handjog::app {
@@ -24,8 +23,6 @@ struct ServeArgs {
 };
 
 int Serve(const ServeArgs& a) {
-  if (a.port < 0 || a.port > 65535)
-    throw InputError("", 0, "--port " + std::to_string(a.port) + " is not 0..65535");
   std::vector<hand::ServedMessage> messages = hand::LoadServedMessages(a.file);
   const std::size_t n = messages.size();
   const double span_s = NsToSeconds(messages.back().due);

@@ -156,7 +156,6 @@ int Run(const RunArgs& a) {
   spec.scaling = a.scaling;
   if (a.mode != "linear" && a.mode != "joint" && a.mode != "imitation" && a.mode != "menu")
     throw InputError("", 0, "--mode '" + a.mode + "': expected linear, joint, imitation or menu");
-  if (a.joint < 1 || a.joint > 6) throw InputError("", 0, "--joint: expected 1..6");
   if (a.speed != "slow" && a.speed != "medium" && a.speed != "fast")
     throw InputError("", 0, "--speed '" + a.speed + "': expected slow, medium or fast");
   if (a.scaling != "precise" && a.scaling != "normal" && a.scaling != "big")
