@@ -8,6 +8,7 @@
 // scenario (MakePhysicsMonitor).
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,6 +30,9 @@ struct ExpectationResult {
   std::string detail;     // one line: what was seen
   std::vector<std::pair<std::string, double>> figures;  // more measured numbers
   std::vector<std::pair<std::string, std::string>> labels;  // what the figures refer to
+  // simulated time (s) of the first violation; set for every failed expectation (the
+  // run's end for what is judged only at the end), empty when it passed
+  std::optional<double> failed_at_s;
 };
 
 // What a monitor may look at when it is built.
@@ -43,6 +47,26 @@ class Monitor : public LoopObserver {
  public:
   // Called once at the end (state made consistent with mj_forward).
   virtual ExpectationResult Finish(const backend::SimBackend& sim) = 0;
+
+  // Whether the expectation is violated at the latest instant the monitor judged
+  // (what the frames' HUD shows red). Stays false for what is judged only at the end.
+  bool failing() const { return failing_; }
+  // The first instant (simulated time) the expectation was seen violated, if it was.
+  std::optional<TimeNs> first_failure() const {
+    return first_failure_ >= 0 ? std::optional<TimeNs>(first_failure_) : std::nullopt;
+  }
+
+ protected:
+  // A monitor calls this at every instant it judges: `violated` at `now`.
+  // Allocation-free (it runs inside the loop).
+  void Judge(TimeNs now, bool violated) {
+    failing_ = violated;
+    if (violated && first_failure_ < 0) first_failure_ = now;
+  }
+
+ private:
+  bool failing_ = false;
+  TimeNs first_failure_ = -1;
 };
 
 // How one expectation kind is checked at load time and built against a model: the

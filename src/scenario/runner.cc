@@ -110,6 +110,7 @@ nlohmann::json ExpectationJson(const ExpectationResult& e) {
                       {"limit", e.limit}, {"unit", e.unit},     {"detail", e.detail}};
   for (const auto& [k, v] : e.figures) j["figures"][k] = v;
   for (const auto& [k, v] : e.labels) j["labels"][k] = v;
+  if (e.failed_at_s) j["failed_at_s"] = *e.failed_at_s;
   return j;
 }
 
@@ -235,6 +236,19 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
     if (!options.view_snapshot.empty() && !view->last_frame().rgb.empty())
       render::WritePng(options.view_snapshot, view->last_frame());
   }
+  // the verdicts, each failure with its instant (the end for what only the end judges)
+  result.passed = true;
+  for (auto& m : monitors) {
+    ExpectationResult e = m->Finish(*sim);
+    if (!e.passed) {
+      const std::optional<TimeNs> at = m->first_failure();
+      e.failed_at_s = NsToSeconds(at ? *at : end);
+      if (!result.first_failure_s || *e.failed_at_s < *result.first_failure_s)
+        result.first_failure_s = e.failed_at_s;
+    }
+    result.passed = result.passed && e.passed;
+    result.expectations.push_back(std::move(e));
+  }
   result.recording = recorder.recording();
   if (options.write) WriteRecordingCsv(result.recording, (dir / "series.csv").string());
   if (rendering) {
@@ -243,11 +257,6 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
     result.plots = WriteScenarioPlots(result.recording, joints, dir.string());
   }
 
-  result.passed = true;
-  for (auto& m : monitors) {
-    result.expectations.push_back(m->Finish(*sim));
-    result.passed = result.passed && result.expectations.back().passed;
-  }
 
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -268,6 +277,7 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
     j["wire"] = spec.wire;
     j["labcomm_version"] = spec.labcomm_version;
   }
+  if (result.first_failure_s) j["first_failure_s"] = *result.first_failure_s;
   j["expectations"] = nlohmann::json::array();
   for (const auto& e : result.expectations) j["expectations"].push_back(ExpectationJson(e));
   for (int c = 0; c < kNumSafetyCodes; ++c)

@@ -4,6 +4,7 @@
 // than real time), judges the expectations from ground truth, renders the frames
 // asked for and writes DIR/<name>/report.json.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,7 @@ struct ScenarioResult {
   std::string name;
   bool passed = false;
   std::vector<ExpectationResult> expectations;
+  std::optional<double> first_failure_s;   // s, the earliest failed_at_s; empty if passed
   std::string report_path;       // empty when not written
   std::vector<std::string> frames;
   nlohmann::json report;         // what report.json holds
