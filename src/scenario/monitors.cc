@@ -16,8 +16,14 @@ class PhysicsOk final : public Monitor {
  public:
   void OnPhysicsStep(const backend::SimBackend& sim) override {
     const mjData* d = sim.data();
+    bool finite = true;
     for (int i = 0; i < sim.model()->nq; ++i)
-      if (!std::isfinite(d->qpos[i])) finite_ = false;
+      if (!std::isfinite(d->qpos[i])) finite = false;
+    finite_ = finite_ && finite;
+    // failing at the step that raised a warning, and while the state is not finite
+    const long warnings = sim.warning_count();
+    Judge(sim.time(), !finite || warnings > warnings_seen_);
+    warnings_seen_ = warnings;
   }
   ExpectationResult Finish(const backend::SimBackend& sim) override {
     OnPhysicsStep(sim);
@@ -35,6 +41,7 @@ class PhysicsOk final : public Monitor {
 
  private:
   bool finite_ = true;
+  long warnings_seen_ = 0;
 };
 
 const MonitorFactory& FindKind(const ExpectationSpec& e, const std::string& file) {

@@ -53,7 +53,9 @@ class WallStop final : public Monitor {
     site_ = RequireSite(c.sim.model(), e.point, c.file, e.line);
   }
   void OnPhysicsStep(const backend::SimBackend& sim) override {
-    min_distance_ = std::min(min_distance_, normal_.dot(SitePos(sim.data(), site_) - point_));
+    const double d = normal_.dot(SitePos(sim.data(), site_) - point_);
+    min_distance_ = std::min(min_distance_, d);
+    Judge(sim.time(), -d * 1e3 > spec_.max_penetration_mm);
   }
   ExpectationResult Finish(const backend::SimBackend& sim) override {
     OnPhysicsStep(sim);
@@ -142,6 +144,7 @@ class NoContact final : public Monitor {
       }
     }
     if (touching) ++steps_;
+    Judge(sim.time(), touching);
   }
   ExpectationResult Finish(const backend::SimBackend&) override {
     ExpectationResult r = Result("no_contact", "steps", static_cast<double>(steps_), 0);
@@ -179,6 +182,7 @@ class NoSelfContact final : public Monitor {
                  " at t = " + Fmt(NsToSeconds(sim.time()));
     }
     if (touching) ++steps_;
+    Judge(sim.time(), touching);
   }
   ExpectationResult Finish(const backend::SimBackend&) override {
     ExpectationResult r = Result("no_self_contact", "steps", static_cast<double>(steps_), 0);
@@ -218,11 +222,15 @@ class PickAndPlace final : public Monitor {
     z0_ = c.sim.data()->xpos[3 * body_ + 2];
   }
   void OnPhysicsStep(const backend::SimBackend& sim) override {
-    if (!spec_.held.Contains(sim.time())) return;
+    if (!spec_.held.Contains(sim.time())) {
+      Judge(sim.time(), false);
+      return;
+    }
     const double z = sim.data()->xpos[3 * body_ + 2];
     min_held_ = std::min(min_held_, z - z0_);
     max_held_ = std::max(max_held_, z - z0_);
     ++n_;
+    Judge(sim.time(), (z - z0_) * 1e3 < spec_.lift_mm);
   }
   ExpectationResult Finish(const backend::SimBackend& sim) override {
     mjtNum v[6];

@@ -34,11 +34,15 @@ class JointRange final : public Monitor {
   }
   JointRange(const Spec& e, const MonitorContext& c) : spec_(e), cell_(c.sim) {}
   void OnPhysicsStep(const backend::SimBackend& sim) override {
+    bool over = false;
     for (int i = 0; i < kNumJoints; ++i) {
       const CellGroundTruth::Joint& j = cell_.joints()[i];
       const double q = sim.data()->qpos[j.qpos];
-      worst_.Offer(std::max({0.0, q - j.upper, j.lower - q}), i + 1);
+      const double excess = std::max({0.0, q - j.upper, j.lower - q});
+      worst_.Offer(excess, i + 1);
+      over = over || excess * kRadToDeg > spec_.max_excess_deg;
     }
+    Judge(sim.time(), over);
   }
   ExpectationResult Finish(const backend::SimBackend& sim) override {
     OnPhysicsStep(sim);
@@ -76,7 +80,9 @@ class JointLimitStop final : public Monitor {
     margin_ = spec_.margin_deg >= 0 ? spec_.margin_deg / kRadToDeg : c.safety.joint_margin;
   }
   void OnPhysicsStep(const backend::SimBackend& sim) override {
-    min_room_ = std::min(min_room_, Room(sim));
+    const double room = Room(sim);
+    min_room_ = std::min(min_room_, room);
+    Judge(sim.time(), room < 0.0);   // past the limit itself
   }
   ExpectationResult Finish(const backend::SimBackend& sim) override {
     OnPhysicsStep(sim);
@@ -138,15 +144,22 @@ class JointJog final : public Monitor {
   }
   JointJog(const Spec& s, const MonitorContext& c) : spec_(s), cell_(c.sim) {}
   void OnPhysicsStep(const backend::SimBackend& sim) override {
-    if (!spec_.window.Contains(sim.time())) return;
+    if (!spec_.window.Contains(sim.time())) {
+      Judge(sim.time(), false);
+      return;
+    }
     const mjData* d = sim.data();
     const Vector6d q = cell_.Positions(d);
     if (n_ == 0) q0_ = q;
     q_ = q;
     sum_qd_ += d->qvel[cell_.joints()[spec_.joint - 1].dof];
+    double others_now = 0.0;
     for (int i = 0; i < kNumJoints; ++i)
-      if (i != spec_.joint - 1) others_ = std::max(others_, std::abs(q[i] - q0_[i]));
+      if (i != spec_.joint - 1) others_now = std::max(others_now, std::abs(q[i] - q0_[i]));
+    others_ = std::max(others_, others_now);
     ++n_;
+    // the other joints drifting is seen as it happens; the jog itself at the end
+    Judge(sim.time(), others_now * kRadToDeg > spec_.others_max_deg);
   }
   ExpectationResult Finish(const backend::SimBackend&) override {
     const int j = spec_.joint - 1;
@@ -219,6 +232,7 @@ class SingularityCrossing final : public Monitor {
       in_band_ = 0.0;
     }
     end_in_band_ = std::abs(off) < spec_.band_deg;
+    Judge(sim.time(), in_band_ > spec_.max_in_band_s);
   }
   ExpectationResult Finish(const backend::SimBackend&) override {
     ExpectationResult r = Result("singularity_crossing(joint_" + std::to_string(spec_.joint) + ")",
@@ -267,7 +281,12 @@ class JointSpeedMax final : public Monitor {
   }
   void OnPhysicsStep(const backend::SimBackend& sim) override {
     const Vector6d speed = cell_.Velocities(sim.data()).cwiseAbs();
-    for (int i = 0; i < kNumJoints; ++i) worst_.Offer(speed[i] / limit_[i], i + 1);
+    bool over = false;
+    for (int i = 0; i < kNumJoints; ++i) {
+      worst_.Offer(speed[i] / limit_[i], i + 1);
+      over = over || speed[i] / limit_[i] > spec_.factor;
+    }
+    Judge(sim.time(), over);
   }
   ExpectationResult Finish(const backend::SimBackend& sim) override {
     OnPhysicsStep(sim);
@@ -302,9 +321,14 @@ class Standstill final : public Monitor {
   Standstill(const Spec& s, const MonitorContext& c) : spec_(s), cell_(c.sim) {}
   void OnPhysicsStep(const backend::SimBackend& sim) override {
     const double t = NsToSeconds(sim.time());
-    if (t < spec_.from_s || (spec_.until_s >= 0.0 && t > spec_.until_s)) return;
-    worst_ = std::max(worst_, cell_.Velocities(sim.data()).cwiseAbs().maxCoeff());
+    if (t < spec_.from_s || (spec_.until_s >= 0.0 && t > spec_.until_s)) {
+      Judge(sim.time(), false);
+      return;
+    }
+    const double fastest = cell_.Velocities(sim.data()).cwiseAbs().maxCoeff();
+    worst_ = std::max(worst_, fastest);
     seen_ = true;
+    Judge(sim.time(), fastest >= spec_.max_radps);
   }
   ExpectationResult Finish(const backend::SimBackend& sim) override {
     OnPhysicsStep(sim);

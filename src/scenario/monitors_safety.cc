@@ -305,11 +305,20 @@ class ZoneClearance final : public Monitor {
   }
   void OnPhysicsStep(const backend::SimBackend& sim) override {
     // only pairs nearer than the least clearance so far can change the verdict
+    const double limit = -spec_.max_penetration_mm * 1e-3;   // m, signed distance
+    const bool failed_before = least_.distance < limit;
     const SafetyGroundTruth::Clearance n = truth_.Nearest(sim.data(), least_.distance, skip_.data());
     if (n.geom >= 0) {
       least_ = n;
       least_time_ = sim.time();
     }
+    // failing now: deeper than the limit at this step. Before the first failure the
+    // pruned query above answers it (nothing nearer than a least clearance within the
+    // limit means nothing beyond it); after, one more query bounded by the limit does.
+    if (!failed_before)
+      Judge(sim.time(), n.geom >= 0 && n.distance < limit);
+    else
+      Judge(sim.time(), truth_.Nearest(sim.data(), limit, skip_.data()).geom >= 0);
   }
   ExpectationResult Finish(const backend::SimBackend& sim) override {
     OnPhysicsStep(sim);

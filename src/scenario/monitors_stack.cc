@@ -30,12 +30,16 @@ class Engaged final : public Monitor {
   }
   Engaged(const Spec& s, const MonitorContext&) : spec_(s) {}
   void OnCycle(TimeNs now, const stack::StepResult& step, const backend::SimBackend&) override {
-    if (!spec_.window.Contains(now)) return;
+    if (!spec_.window.Contains(now)) {
+      Judge(now, false);
+      return;
+    }
     ++cycles_;
     if (step.engaged != spec_.value) {
       if (wrong_ == 0) first_wrong_ = NsToSeconds(now);
       ++wrong_;
     }
+    Judge(now, step.engaged != spec_.value);
   }
   ExpectationResult Finish(const backend::SimBackend&) override {
     ExpectationResult r = Result(std::string("engaged(") + (spec_.value ? "true" : "false") + ")" +
@@ -82,9 +86,15 @@ class MenuSequence final : public Monitor {
     return s;
   }
   MenuSequence(const Spec& s, const MonitorContext&) : spec_(s) {}
-  void OnCycle(TimeNs, const stack::StepResult& step, const backend::SimBackend&) override {
+  void OnCycle(TimeNs now, const stack::StepResult& step, const backend::SimBackend&) override {
     const std::string_view name = teleop::MenuName(step.menu.current());
-    if (seen_.empty() || seen_.back() != name) seen_.emplace_back(name);
+    if (seen_.empty() || seen_.back() != name) {
+      seen_.emplace_back(name);
+      // a menu off the expected sequence fails it from here on
+      const std::size_t i = seen_.size() - 1;
+      off_sequence_ = off_sequence_ || i >= spec_.menus.size() || spec_.menus[i] != name;
+    }
+    Judge(now, off_sequence_);
   }
   ExpectationResult Finish(const backend::SimBackend&) override {
     ExpectationResult r = Result("menu_sequence", "menus", static_cast<double>(seen_.size()),
@@ -99,6 +109,7 @@ class MenuSequence final : public Monitor {
  private:
   Spec spec_;
   std::vector<std::string> seen_;
+  bool off_sequence_ = false;
 };
 
 }  // namespace

@@ -54,11 +54,14 @@ class TcpSpeedMax final : public Monitor {
     for (const std::string& name : e.sites) sites_.push_back(RequireSite(c.sim.model(), name, c.file, e.line));
   }
   void OnPhysicsStep(const backend::SimBackend& sim) override {
+    bool over = false;
     for (std::size_t i = 0; i < sites_.size(); ++i) {
       const double v = SiteLinearVelocity(sim.model(), sim.data(), sites_[i]).norm();
       peak_[i] = std::max(peak_[i], v);
       max_.Offer(v, static_cast<int>(i), sim.time());
+      over = over || v * 1e3 > spec_.max_mm_s;
     }
+    Judge(sim.time(), over);
   }
   ExpectationResult Finish(const backend::SimBackend& sim) override {
     OnPhysicsStep(sim);
@@ -104,7 +107,9 @@ class AngularSpeedMax final : public Monitor {
     // the rotation of the site's body, world frame (the same for every frame on it)
     mjtNum v[6];
     mj_objectVelocity(sim.model(), sim.data(), mjOBJ_SITE, site_, v, 0);
-    peak_.Offer(std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]), 0, sim.time());
+    const double w = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    peak_.Offer(w, 0, sim.time());
+    Judge(sim.time(), w * kRadToDeg > spec_.max_deg_s);
   }
   ExpectationResult Finish(const backend::SimBackend& sim) override {
     OnPhysicsStep(sim);
@@ -244,6 +249,7 @@ class TcpStill final : public Monitor {
   }
   void OnPhysicsStep(const backend::SimBackend& sim) override {
     if (spec_.window.Contains(sim.time())) Sample(sim);
+    else Judge(sim.time(), false);
   }
   ExpectationResult Finish(const backend::SimBackend&) override {
     ExpectationResult r = Result("tcp_still" + spec_.window.Text(), "mm", max_d_ * 1e3, spec_.max_mm);
@@ -265,8 +271,10 @@ class TcpStill final : public Monitor {
       p0_ = p;
       R0_ = R;
     }
-    max_d_ = std::max(max_d_, (p - p0_).norm());
-    max_a_ = std::max(max_a_, Eigen::AngleAxisd(R * R0_.transpose()).angle());
+    const double d = (p - p0_).norm(), a = Eigen::AngleAxisd(R * R0_.transpose()).angle();
+    max_d_ = std::max(max_d_, d);
+    max_a_ = std::max(max_a_, a);
+    Judge(sim.time(), d * 1e3 > spec_.max_mm || (spec_.max_deg >= 0 && a * kRadToDeg > spec_.max_deg));
   }
   Spec spec_;
   int site_;
@@ -386,6 +394,11 @@ class SoftenerNoPeak final : public Monitor {
     const double v = SiteLinearVelocity(sim.model(), sim.data(), site_).norm();
     if (pre) pre_max_ = std::max(pre_max_, v);
     if (post) post_max_ = std::max(post_max_, v);
+    // a peak is known as one only once the window before the loss is complete
+    if (post && NsToSeconds(sim.time()) > spec_.pre.to)
+      Judge(sim.time(), v > pre_max_ * (1.0 + spec_.tolerance_pct / 100.0));
+    else
+      Judge(sim.time(), false);
   }
   ExpectationResult Finish(const backend::SimBackend&) override {
     ExpectationResult r = Result("softener_no_peak", "mm/s", post_max_ * 1e3,
