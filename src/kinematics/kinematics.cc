@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
@@ -109,13 +110,52 @@ Eigen::Matrix<double, 3, 6> PointJacobian(const RobotModel& model, const ChainFr
   return jac;
 }
 
+void ComputeScrews(const RobotModel& model, const ChainFrames& f, JointScrews* out) noexcept {
+  for (int i = 0; i < kNumJoints; ++i) {
+    const Vector3d z = f.joint[i].linear() * model.joints()[i].axis;
+    out->axis[i] = z;
+    out->moment[i] = f.joint[i].translation().cross(z);
+  }
+}
+
+Vector6d PointGradient(const JointScrews& s, int link, const Vector3d& p, const Vector3d& n) noexcept {
+  const Vector3d pn = p.cross(n);
+  Vector6d g = Vector6d::Zero();
+  for (int i = 0; i < kNumJoints && i <= link; ++i) g[i] = s.axis[i].dot(pn) + n.dot(s.moment[i]);
+  return g;
+}
+
+namespace {
+
+// (J J^T + lambda^2 I)^-1 b for the columns of b
+template <int N>
+Eigen::Matrix<double, 6, N> SolveDamped(const Matrix6d& jacobian, const Eigen::Matrix<double, 6, N>& b,
+                                        double lambda) noexcept {
+  Matrix6d a = jacobian * jacobian.transpose();
+  a.diagonal().array() += lambda * lambda;
+  const Eigen::LLT<Matrix6d> llt(a);
+  if (llt.info() == Eigen::Success) return llt.solve(b);
+  return a.partialPivLu().solve(b);
+}
+
+}  // namespace
+
 Vector6d DampedLeastSquares(const Matrix6d& jacobian, const Vector6d& twist,
                             double lambda) noexcept {
   // solve (J J^T + lambda^2 I) y = twist, then qd = J^T y
-  Matrix6d a = jacobian * jacobian.transpose();
-  a.diagonal().array() += lambda * lambda;
-  const Vector6d y = a.partialPivLu().solve(twist);
-  return jacobian.transpose() * y;
+  return jacobian.transpose() * SolveDamped<1>(jacobian, twist, lambda);
+}
+
+Eigen::Matrix<double, 6, 3> DampedLeastSquares(const Matrix6d& jacobian,
+                                               const Eigen::Matrix<double, 6, 3>& twists,
+                                               double lambda) noexcept {
+  return jacobian.transpose() * SolveDamped<3>(jacobian, twists, lambda);
+}
+
+bool SingularValuesAbove(const Matrix6d& jacobian, double sigma) noexcept {
+  Matrix6d a = jacobian.transpose() * jacobian;
+  a.diagonal().array() -= sigma * sigma;
+  return Eigen::LLT<Matrix6d>(a).info() == Eigen::Success;
 }
 
 double MinSingularValue(const Matrix6d& jacobian) noexcept {

@@ -35,9 +35,35 @@ Matrix6d JacobianFromFrames(const RobotModel& model, const ChainFrames& f) noexc
 Eigen::Matrix<double, 3, 6> PointJacobian(const RobotModel& model, const ChainFrames& f,
                                           int link, const Vector3d& p) noexcept;
 
-// Damped least squares: qd = J^T (J J^T + lambda^2 I)^-1 twist.
+// The joints' axes in the base frame (z_i) and their moments about the base origin
+// (o_i x z_i, o_i on the axis): Plucker lines, once per configuration, from which
+// the velocity of any point along any direction is two dot products per joint.
+struct JointScrews {
+  std::array<Vector3d, kNumJoints> axis{};
+  std::array<Vector3d, kNumJoints> moment{};
+};
+void ComputeScrews(const RobotModel& model, const ChainFrames& f, JointScrews* out) noexcept;
+
+// PointJacobian(link, p)^T n, the joint-space gradient of n . p for a point p on
+// the link after joint `link` (-1..5; columns after `link` are 0): for joint i,
+// (z_i x (p - o_i)) . n = z_i . (p x n) + n . (o_i x z_i). About a third of the
+// flops of the Jacobian and its product (the safety filter makes one per constraint).
+Vector6d PointGradient(const JointScrews& s, int link, const Vector3d& p, const Vector3d& n) noexcept;
+
+// Damped least squares: qd = J^T (J J^T + lambda^2 I)^-1 twist. J J^T + lambda^2 I
+// is symmetric positive definite unless J is singular and lambda 0: a Cholesky
+// factor, with a pivoted LU where that fails.
 Vector6d DampedLeastSquares(const Matrix6d& jacobian, const Vector6d& twist,
                             double lambda) noexcept;
+// The same for three twists (columns) at once, over one factorisation.
+Eigen::Matrix<double, 6, 3> DampedLeastSquares(const Matrix6d& jacobian,
+                                               const Eigen::Matrix<double, 6, 3>& twists,
+                                               double lambda) noexcept;
+
+// Whether every singular value of J is above sigma (> 0): J^T J - sigma^2 I has a
+// Cholesky factor. About a tenth of MinSingularValueFast's cost, so the cycle needs
+// the smallest singular value itself only near a singularity.
+bool SingularValuesAbove(const Matrix6d& jacobian, double sigma) noexcept;
 
 // Smallest singular value of the Jacobian (0 at a singularity).
 double MinSingularValue(const Matrix6d& jacobian) noexcept;

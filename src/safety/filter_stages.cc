@@ -76,23 +76,19 @@ Eigen::Matrix<double, 6, 3> TranslationColumns(const FilterModel& m, const Filte
   // a column is gone (the rest of the arm may then be singular)
   const bool crossing = free != jac;
   const double damping = crossing ? std::max(lambda, m.config.singularity_lambda) : lambda;
-  Eigen::Matrix<double, 6, 3> cols;
-  for (int a = 0; a < 3; ++a) {
-    Vector6d twist = Vector6d::Zero();
-    twist[a] = 1.0;
-    cols.col(a) = kinematics::DampedLeastSquares(free, twist, damping);
-  }
-  return cols;
+  // the three unit translations over one factorisation
+  Eigen::Matrix<double, 6, 3> unit = Eigen::Matrix<double, 6, 3>::Zero();
+  unit.topRows<3>().setIdentity();
+  return kinematics::DampedLeastSquares(free, unit, damping);
 }
 
 // The zone constraint of shape k at point p (base frame) along the zone normal.
 void AddZoneConstraint(const FilterModel& m, FilterScratch* x, int k, const Vector3d& p,
                        const Vector3d& normal, double distance) noexcept {
   const Shape& s = m.config.shapes[static_cast<std::size_t>(k)];
-  const Eigen::Matrix<double, 3, 6> jp = kinematics::PointJacobian(m.robot, x->frames, s.link, p);
   const double allowed = RampedApproachSpeed(distance, m.config.wall_stop, m.config.wall_margin,
                                              m.config.cartesian_speed, m.period_s);
-  x->constraints.Add(jp.transpose() * normal, allowed, false,
+  x->constraints.Add(kinematics::PointGradient(x->screws, s.link, p, normal), allowed, false,
                      m.shape_tool[static_cast<std::size_t>(k)], normal);
 }
 
@@ -215,6 +211,7 @@ void PrepareCycle(const FilterModel& m, const FilterState& s, FilterScratch* x) 
 
 void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch* x) noexcept {
   x->constraints.n = 0;
+  kinematics::ComputeScrews(m.robot, x->frames, &x->screws);
   x->zone_clearance = kInf;
   x->self_clearance = kInf;
   const int ns = static_cast<int>(m.config.shapes.size());
@@ -296,11 +293,11 @@ void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch*
     const Proximity p = ShapeShape(a, b);
     x->self_clearance = std::min(x->self_clearance, p.distance);
     if (!m.config.self_collision_enabled) continue;
-    const Eigen::Matrix<double, 3, 6> ja = kinematics::PointJacobian(m.robot, x->frames, la, p.on_a);
-    const Eigen::Matrix<double, 3, 6> jb = kinematics::PointJacobian(m.robot, x->frames, lb, p.on_b);
     const double allowed = RampedApproachSpeed(p.distance, m.config.self_stop, m.config.self_margin,
                                                m.config.self_speed, m.period_s);
-    x->constraints.Add((ja - jb).transpose() * p.normal, allowed, true, false, p.normal);
+    x->constraints.Add(kinematics::PointGradient(x->screws, la, p.on_a, p.normal) -
+                           kinematics::PointGradient(x->screws, lb, p.on_b, p.normal),
+                       allowed, true, false, p.normal);
   }
 }
 

@@ -69,6 +69,7 @@ struct Constraints {
 struct FilterScratch {
   kinematics::ChainFrames frames{};      // of the reference q_ref
   Matrix6d jac = Matrix6d::Zero();       // the TCP Jacobian there
+  kinematics::JointScrews screws{};      // the joint axes there, for the constraints
   std::array<PlacedShape, kMaxShapes> placed{};
   Constraints constraints;
   double zone_clearance = 0.0;           // m, least shape-zone clearance seen

@@ -37,7 +37,12 @@ void SafetyFilter::Filter(const MotionRequest& request, double softener, TimeNs 
       const Vector6d twist = CapTwist(model_, scratch_, request.twist * soft, status);
       // damped least squares, damping growing as the smallest singular value falls
       // (the eigenvalue route: within ~1e-8 of the SVD, far below the 0.04 onset)
-      const double lambda = Damping(kinematics::MinSingularValueFast(scratch_.jac));
+      // (the eigenvalues only near a singularity: far from one, a Cholesky proves
+      // every singular value above the onset, where the damping is 0)
+      const double onset = model_.config.singularity_sigma;
+      const double lambda = Damping(kinematics::SingularValuesAbove(scratch_.jac, onset)
+                                        ? onset
+                                        : kinematics::MinSingularValueFast(scratch_.jac));
       scratch_.lambda = lambda;
       if (lambda > 0.0) status->Raise(SafetyCode::kScaledForSingularity);
       qd = kinematics::DampedLeastSquares(scratch_.jac, twist, lambda);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <string>
 #include <vector>
@@ -303,6 +304,71 @@ TEST(MinSingularValueFast, AgreesWithTheSvd) {
   Vector6d wrist;
   wrist << 0.2, 0.3, -0.4, 0.5, 0.0, 0.1;
   EXPECT_LT(MinSingularValueFast(TcpJacobian(m, wrist)), 1e-7);
+}
+
+}  // namespace
+}  // namespace handjog::kinematics
+
+namespace handjog::kinematics {
+namespace {
+
+// The cycle's shortcuts give what the plain forms give, at random poses.
+TEST(KinematicsShortcuts, PointGradientIsThePointJacobianAlongTheNormal) {
+  const RobotModel model = Irb140();
+  std::srand(7);
+  auto uniform = [] { return 2.0 * std::rand() / RAND_MAX - 1.0; };
+  for (int trial = 0; trial < 200; ++trial) {
+    Vector6d q;
+    for (int i = 0; i < kNumJoints; ++i) q[i] = 2.5 * uniform();
+    ChainFrames f;
+    ComputeFrames(model, q, &f);
+    JointScrews s;
+    ComputeScrews(model, f, &s);
+    const Vector3d p(uniform(), uniform(), uniform());
+    const Vector3d n = Vector3d(uniform(), uniform(), uniform()).normalized();
+    for (int link = -1; link < kNumJoints; ++link) {
+      const Vector6d plain = PointJacobian(model, f, link, p).transpose() * n;
+      EXPECT_LT((PointGradient(s, link, p, n) - plain).norm(), 1e-13) << "link " << link;
+    }
+  }
+}
+
+TEST(KinematicsShortcuts, ThreeTwistsAtOnceEqualThreeSolves) {
+  const RobotModel model = Irb140();
+  const Vector6d q = (Vector6d() << 0.3, 0.2, -0.5, 0.4, 0.8, -0.3).finished();
+  const Matrix6d jac = TcpJacobian(model, q);
+  Eigen::Matrix<double, 6, 3> twists = Eigen::Matrix<double, 6, 3>::Random();
+  for (double lambda : {0.0, 0.01, 0.05}) {
+    const Eigen::Matrix<double, 6, 3> all = DampedLeastSquares(jac, twists, lambda);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_LT((all.col(c) - DampedLeastSquares(jac, Vector6d(twists.col(c)), lambda)).norm(), 1e-12);
+  }
+  // a singular Jacobian without damping takes the LU route and stays what it was
+  Matrix6d singular = TcpJacobian(model, Vector6d::Zero());
+  const Vector6d twist = (Vector6d() << 0, 0, 0, 0, 0, 1).finished();
+  EXPECT_TRUE(DampedLeastSquares(singular, twist, 0.05).allFinite());
+}
+
+TEST(KinematicsShortcuts, SingularValuesAboveAgreesWithTheSvd) {
+  const RobotModel model = Irb140();
+  std::srand(11);
+  int near = 0, far = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    Vector6d q;
+    for (int i = 0; i < kNumJoints; ++i) q[i] = 2.5 * (2.0 * std::rand() / RAND_MAX - 1.0);
+    // a third of the poses on the wrist's or the elbow's singular band
+    if (trial % 3 == 1) q[4] = 0.02 * (2.0 * std::rand() / RAND_MAX - 1.0);
+    if (trial % 3 == 2) q[2] = -M_PI / 2 + 0.02 * (2.0 * std::rand() / RAND_MAX - 1.0);
+    const Matrix6d jac = TcpJacobian(model, q);
+    const double sigma = MinSingularValue(jac);
+    for (double onset : {0.01, 0.04, 0.1}) {
+      if (std::abs(sigma - onset) < 1e-9) continue;  // too close to call either way
+      EXPECT_EQ(SingularValuesAbove(jac, onset), sigma > onset) << "sigma " << sigma << " onset " << onset;
+      (sigma > onset ? far : near) += 1;
+    }
+  }
+  EXPECT_GT(near, 100);   // both sides were really tried
+  EXPECT_GT(far, 100);
 }
 
 }  // namespace
