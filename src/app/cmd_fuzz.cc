@@ -1,14 +1,65 @@
 // handjog fuzz --traces N --seed S --out DIR [--jobs N] [--safety FILE] [--duration S]
-//              [--shrink-runs N] [--keep]
+//              [--shrink-runs N] [--keep] [--shard K/N]
+// handjog fuzz merge DIR... --out DIR
 
 #include <cstdio>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "app/commands.h"
 #include "app/flags.h"
 #include "scenario/fuzz.h"
 
 namespace handjog::app {
+namespace {
+
+// --shard K/N, checked at parse time (scenario::ParseFuzzShard)
+const CLI::Validator kShard(
+    [](std::string& text) -> std::string {
+      int k = 0, n = 0;
+      return scenario::ParseFuzzShard(text, &k, &n);
+    },
+    "K/N");
+
+// The summary both fuzz and fuzz merge print: counts, failures, the verdict.
+int Report(const scenario::FuzzResult& r, const std::string& out_dir) {
+  for (std::size_t k = 0; k < scenario::kFuzzViolationKinds.size(); ++k)
+    std::printf("  %-18s %ld\n", scenario::kFuzzViolationKinds[k], r.violations[k]);
+  if (r.errors) std::printf("  %-18s %d\n", "errors", r.errors);
+  // each failure and its shrunk replay, relative to the output directory
+  for (const auto& f : r.json["failures"])
+    std::printf("  run %d %s: %s%s\n", f.value("run", 0), f.value("kind", "").c_str(),
+                f.value("detail", "").c_str(),
+                f.contains("min_scenario") ? (" -> " + f.value("min_scenario", "")).c_str() : "");
+  std::printf("%s (%s/fuzz.json)\n", r.ok() ? "PASS" : "FAIL", out_dir.c_str());
+  return r.ok() ? kExitOk : kExitFailed;
+}
+
+// handjog fuzz merge DIR... --out DIR: the shards of one campaign into one fuzz.json
+void AddFuzzMergeCommand(CLI::App* fuzz, Commands* out) {
+  struct Args {
+    std::vector<std::string> dirs;
+    std::string out_dir;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* merge = fuzz->add_subcommand(
+      "merge", "combine the output folders of a campaign's shards (--shard K/N) into one fuzz.json");
+  merge->add_option("dirs", args->dirs, "the shards' output folders, one per shard")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  merge->add_option("--out", args->out_dir, "output directory: fuzz.json, the failing runs")
+      ->required()
+      ->check(kOutputDir);
+  out->push_back({merge, [args]() {
+                    const scenario::FuzzResult r = scenario::MergeFuzzShards(args->dirs, args->out_dir);
+                    std::printf("fuzz merge: %d runs from %zu shards, seed %s\n", r.runs,
+                                args->dirs.size(), r.json["seed"].dump().c_str());
+                    return Report(r, args->out_dir);
+                  }});
+}
+
+}  // namespace
 
 void AddFuzzCommand(CLI::App& app, Commands* out) {
   auto opts = std::make_shared<scenario::FuzzOptions>();
@@ -28,23 +79,21 @@ void AddFuzzCommand(CLI::App& app, Commands* out) {
                   "re-runs allowed to shrink each failing run, 0 = no shrinking (default 200)")
       ->check(CLI::Range(0, 100000));
   sub->add_flag("--keep", opts->keep_traces, "keep every generated run, not only the failing ones");
-  out->push_back({sub, [opts]() {
+  auto shard = std::make_shared<std::string>();
+  sub->add_option("--shard", *shard,
+                  "run shard K of N of the campaign: the traces i with i mod N = K-1, seeded as "
+                  "in the whole campaign (combine with fuzz merge)")
+      ->check(kShard);
+  // merge first: `fuzz merge` also counts as `fuzz` chosen
+  AddFuzzMergeCommand(sub, out);
+  out->push_back({sub, [opts, shard]() {
+                    if (!shard->empty()) scenario::ParseFuzzShard(*shard, &opts->shard, &opts->shards);
                     const scenario::FuzzResult r = scenario::RunFuzz(*opts);
-                    std::printf("fuzz: %d runs, seed %llu, %.1f s on %d threads\n", r.runs,
+                    std::printf("fuzz: %d runs%s, seed %llu, %.1f s on %d threads\n", r.runs,
+                                shard->empty() ? "" : (" (shard " + *shard + ")").c_str(),
                                 static_cast<unsigned long long>(opts->seed),
                                 r.json.value("wall_time_s", 0.0), r.json.value("jobs", 1));
-                    for (std::size_t k = 0; k < scenario::kFuzzViolationKinds.size(); ++k)
-                      std::printf("  %-18s %ld\n", scenario::kFuzzViolationKinds[k], r.violations[k]);
-                    if (r.errors) std::printf("  %-18s %d\n", "errors", r.errors);
-                    // each failure and its shrunk replay, relative to the output directory
-                    for (const auto& f : r.json["failures"])
-                      std::printf("  run %d %s: %s%s\n", f.value("run", 0),
-                                  f.value("kind", "").c_str(), f.value("detail", "").c_str(),
-                                  f.contains("min_scenario")
-                                      ? (" -> " + f.value("min_scenario", "")).c_str()
-                                      : "");
-                    std::printf("%s (%s/fuzz.json)\n", r.ok() ? "PASS" : "FAIL", opts->out_dir.c_str());
-                    return r.ok() ? kExitOk : kExitFailed;
+                    return Report(r, opts->out_dir);
                   }});
 }
 

@@ -608,6 +608,100 @@ RunOutcome RunOne(const Campaign& cp, FuzzCell& cell, int index) {
   return out;
 }
 
+// ---- shards
+
+// The indices of the runs shard `shard` of `shards` makes (every run when shards
+// is 0): every shards-th from shard - 1, so that each slice gets a share of every
+// part of the campaign.
+std::vector<int> ShardIndices(int traces, int shard, int shards) {
+  std::vector<int> indices;
+  const int step = shards > 0 ? shards : 1;
+  for (int i = shards > 0 ? shard - 1 : 0; i < traces; i += step) indices.push_back(i);
+  return indices;
+}
+
+// FNV-1a (64 bit) over the bytes of each file in turn, as "fnv1a64:<16 hex digits>":
+// shards of one campaign ran over the same cell, URDF and safety files wherever
+// those lay on each machine. Files the named ones include are not in it.
+std::string FilesHash(const std::vector<std::string>& paths) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const std::string& p : paths) {
+    std::ifstream in(p, std::ios::binary);
+    if (!in) throw InputError(p + ": cannot read");
+    char buf[1 << 14];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+      for (std::streamsize i = 0; i < in.gcount(); ++i) {
+        h ^= static_cast<unsigned char>(buf[i]);
+        h *= 0x100000001b3ull;
+      }
+    }
+    // the boundary between files counts: "ab" + "c" is not "a" + "bc"
+    h ^= 0xff;
+    h *= 0x100000001b3ull;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return std::string("fnv1a64:") + hex;
+}
+
+// Writes dir/fuzz.json through a temporary file and a rename.
+void WriteFuzzJson(const fs::path& dir, const nlohmann::json& j) {
+  const fs::path tmp = dir / "fuzz.json.tmp";
+  WriteFile(tmp, j.dump(2) + "\n");
+  fs::rename(tmp, dir / "fuzz.json");
+}
+
+// Removes the run_*.yaml files of an earlier campaign from a runs folder.
+void ClearRuns(const fs::path& runs_dir) {
+  for (const auto& e : fs::directory_iterator(runs_dir)) {
+    const std::string f = e.path().filename().string();
+    if (e.is_regular_file() && f.rfind("run_", 0) == 0 && e.path().extension() == ".yaml")
+      fs::remove(e.path());
+  }
+}
+
+// One shard's fuzz.json, read and checked to be a shard.
+struct ShardFile {
+  std::string dir;
+  nlohmann::json json;
+  int index = 0, count = 0;
+};
+
+ShardFile ReadShard(const std::string& dir) {
+  ShardFile s{dir, {}, 0, 0};
+  const fs::path file = fs::path(dir) / "fuzz.json";
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": no such file (not a fuzz output folder)");
+  try {
+    s.json = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    throw InputError(file.string() + ": not a fuzz.json (it does not parse as JSON)");
+  }
+  const nlohmann::json& j = s.json;
+  if (!j.is_object() || !j.contains("shard") || !j.contains("campaign"))
+    throw InputError(file.string() + ": not a shard's fuzz.json (no shard: run fuzz with --shard K/N)");
+  try {
+    s.index = j["shard"].at("index").get<int>();
+    s.count = j["shard"].at("count").get<int>();
+    j["campaign"].at("traces").get<int>();
+    j.at("runs").get<int>();
+    j.at("failures").get<nlohmann::json::array_t>();
+  } catch (const nlohmann::json::exception&) {
+    throw InputError(file.string() + ": a shard's fuzz.json without its shard, campaign, runs or failures");
+  }
+  if (s.count < 1 || s.index < 1 || s.index > s.count)
+    throw InputError(file.string() + ": shard " + std::to_string(s.index) + "/" + std::to_string(s.count) +
+                     " is not a shard K/N with 1 <= K <= N");
+  return s;
+}
+
+// The sum of two objects of counts, key by key (keys of either).
+void AddCounts(nlohmann::json* into, const nlohmann::json& from) {
+  if (!into->is_object()) *into = nlohmann::json::object();
+  for (const auto& [key, value] : from.items())
+    (*into)[key] = into->value(key, 0L) + value.get<long>();
+}
+
 }  // namespace
 
 FuzzCell::FuzzCell(const kinematics::RobotModel& robot, const safety::SafetyConfig& safety)
@@ -759,6 +853,15 @@ FuzzResult RunFuzz(const FuzzOptions& o) {
                      " s: the hands engage in the first 0.6 s and the events come after");
   if (o.jobs < 0) throw InputError("--jobs must be 0 (every core) or a number of threads");
   if (o.shrink_runs < 0) throw InputError("--shrink-runs must be 0 (no shrinking) or more");
+  const bool sharded = o.shards > 0;
+  if (sharded || o.shard != 0) {
+    if (o.shard < 1 || o.shard > o.shards)
+      throw InputError("--shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards) +
+                       ": K must be in 1..N");
+    if (o.shards > o.traces)
+      throw InputError("--shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards) +
+                       ": more shards than the campaign's " + std::to_string(o.traces) + " traces");
+  }
   const auto wall_start = std::chrono::steady_clock::now();
   const ScenarioResources resources(fs::absolute(ResolvePath(o.cell, "fuzz", 0)).string(),
                                     fs::absolute(ResolvePath(o.robot, "fuzz", 0)).string(),
@@ -771,17 +874,17 @@ FuzzResult RunFuzz(const FuzzOptions& o) {
     cp.expect[k] = FuzzExpectation(kFuzzProperties[k], resources.robot_path(), safety);
   fs::create_directories(cp.runs_dir);
   // a campaign's runs are its own: none of an earlier campaign's stay beside them
-  for (const auto& e : fs::directory_iterator(cp.runs_dir)) {
-    const std::string f = e.path().filename().string();
-    if (e.is_regular_file() && f.rfind("run_", 0) == 0 && e.path().extension() == ".yaml")
-      fs::remove(e.path());
-  }
+  ClearRuns(cp.runs_dir);
+
+  // the campaign's runs this process makes: all of them, or a shard's slice
+  const std::vector<int> indices = ShardIndices(o.traces, o.shard, o.shards);
+  const int count = static_cast<int>(indices.size());
 
   // the runs, on `jobs` threads, each with its own judge of start poses; results
   // land by index, so the report does not depend on the threads
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  const int threads = std::min(jobs, o.traces);
-  std::vector<RunOutcome> outcomes(static_cast<std::size_t>(o.traces));
+  const int threads = std::min(jobs, count);
+  std::vector<RunOutcome> outcomes(indices.size());
   std::atomic<int> next{0};
   std::atomic<bool> stop{false};
   std::mutex error_mutex;
@@ -791,8 +894,8 @@ FuzzResult RunFuzz(const FuzzOptions& o) {
       FuzzCell cell(resources.robot(), safety);
       while (!stop) {
         const int i = next++;
-        if (i >= o.traces) break;
-        outcomes[static_cast<std::size_t>(i)] = RunOne(cp, cell, i);
+        if (i >= count) break;
+        outcomes[static_cast<std::size_t>(i)] = RunOne(cp, cell, indices[static_cast<std::size_t>(i)]);
       }
     } catch (...) {
       const std::lock_guard<std::mutex> lock(error_mutex);
@@ -858,9 +961,140 @@ FuzzResult RunFuzz(const FuzzOptions& o) {
   j["jobs"] = threads;
   j["wall_time_s"] = wall_s;
   j["sim_time_s"] = o.duration_s * res.runs;
-  const fs::path tmp = dir / "fuzz.json.tmp";
-  WriteFile(tmp, j.dump(2) + "\n");
-  fs::rename(tmp, dir / "fuzz.json");
+  if (sharded) {
+    j["shard"] = {{"index", o.shard}, {"count", o.shards}};
+    j["campaign"] = {{"seed", o.seed},
+                     {"traces", o.traces},
+                     {"duration_s", o.duration_s},
+                     {"shrink_runs_max", o.shrink_runs},
+                     {"files", FilesHash({resources.cell_path(), resources.robot_path(),
+                                          resources.safety_path()})}};
+  }
+  WriteFuzzJson(dir, j);
+  return res;
+}
+
+std::string ParseFuzzShard(const std::string& text, int* shard, int* shards) {
+  const std::size_t slash = text.find('/');
+  auto number = [](std::string_view t, int* v) {
+    if (t.empty() || t.size() > 6) return false;
+    for (char ch : t)
+      if (ch < '0' || ch > '9') return false;
+    *v = std::stoi(std::string(t));
+    return true;
+  };
+  int k = 0, n = 0;
+  if (slash == std::string::npos || !number(std::string_view(text).substr(0, slash), &k) ||
+      !number(std::string_view(text).substr(slash + 1), &n))
+    return "'" + text + "' is not K/N (shard K of N, e.g. 2/8)";
+  if (n < 1 || n > 100000) return "'" + text + "': N must be in 1..100000";
+  if (k < 1 || k > n) return "'" + text + "': K must be in 1.." + std::to_string(n);
+  *shard = k;
+  *shards = n;
+  return "";
+}
+
+FuzzResult MergeFuzzShards(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
+  if (shard_dirs.empty()) throw InputError("fuzz merge: no shard folders given");
+  std::vector<ShardFile> shards;
+  for (const std::string& d : shard_dirs) shards.push_back(ReadShard(d));
+  auto file_of = [](const ShardFile& s) { return (fs::path(s.dir) / "fuzz.json").string(); };
+  auto name_of = [](const ShardFile& s) { return std::to_string(s.index) + "/" + std::to_string(s.count); };
+
+  // one campaign, each shard once, every shard there, each one complete
+  const ShardFile& first = shards.front();
+  const nlohmann::json& campaign = first.json["campaign"];
+  const int traces = campaign["traces"].get<int>();
+  std::vector<const ShardFile*> by_index(static_cast<std::size_t>(first.count) + 1, nullptr);
+  for (const ShardFile& s : shards) {
+    std::string differs;
+    if (s.count != first.count)
+      differs = "shard count " + std::to_string(s.count) + " vs " + std::to_string(first.count);
+    for (const auto& [key, value] : campaign.items())
+      if (differs.empty() && s.json["campaign"].value(key, nlohmann::json()) != value)
+        differs = key + " " + s.json["campaign"].value(key, nlohmann::json()).dump() + " vs " + value.dump();
+    if (differs.empty() && s.json["campaign"].size() != campaign.size()) differs = "other campaign fields";
+    if (!differs.empty())
+      throw InputError(file_of(s) + ": a shard of another campaign than " + file_of(first) + " (" +
+                       differs + ")");
+    const ShardFile*& slot = by_index[static_cast<std::size_t>(s.index)];
+    if (slot) throw InputError(file_of(s) + ": shard " + name_of(s) + " again (also " + file_of(*slot) + ")");
+    slot = &s;
+    const std::size_t expected = ShardIndices(traces, s.index, s.count).size();
+    if (s.json["runs"].get<long>() != static_cast<long>(expected))
+      throw InputError(file_of(s) + ": shard " + name_of(s) + " holds " + s.json["runs"].dump() +
+                       " runs, its slice of " + std::to_string(traces) + " traces has " +
+                       std::to_string(expected));
+  }
+  std::string missing;
+  for (int k = 1; k <= first.count; ++k)
+    if (!by_index[static_cast<std::size_t>(k)])
+      missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(first.count);
+  if (!missing.empty())
+    throw InputError("fuzz merge: shards missing: " + missing + " (" + std::to_string(shards.size()) +
+                     " of " + std::to_string(first.count) + " given)");
+  const fs::path out(out_dir);
+  for (const ShardFile& s : shards) {
+    std::error_code ec;
+    if (fs::weakly_canonical(s.dir, ec) == fs::weakly_canonical(out, ec))
+      throw InputError("fuzz merge: --out " + out_dir + " is one of the shard folders");
+  }
+
+  // sums in shard order; the failures back in run order (each shard's are in run
+  // order already, a run's own in property order)
+  nlohmann::json j;
+  long runs = 0, errors = 0, jobs = 0;
+  double wall_s = 0.0;
+  nlohmann::json failures = nlohmann::json::array();
+  const char* counted[] = {"violations", "violation_measure", "mode_runs", "start_runs",
+                           "motion_runs", "target_runs", "status_cycles"};
+  for (const char* key : counted) j[key] = nlohmann::json::object();
+  for (std::size_t k = 1; k < by_index.size(); ++k) {
+    const nlohmann::json& s = by_index[k]->json;
+    runs += s.value("runs", 0L);
+    errors += s.value("errors", 0L);
+    jobs += s.value("jobs", 0L);
+    wall_s = std::max(wall_s, s.value("wall_time_s", 0.0));
+    for (const char* key : counted) AddCounts(&j[key], s.value(key, nlohmann::json::object()));
+    for (const auto& f : s["failures"]) failures.push_back(f);
+  }
+  std::stable_sort(failures.begin(), failures.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    return a.value("run", 0) < b.value("run", 0);
+  });
+  FuzzResult res;
+  res.runs = static_cast<int>(runs);
+  res.errors = static_cast<int>(errors);
+  for (std::size_t k = 0; k < kNumFuzzKinds; ++k) {
+    res.violations[k] = j["violations"].value(kFuzzViolationKinds[k], 0L);
+    res.violation_steps[k] = j["violation_measure"].value(kFuzzViolationKinds[k], 0L);
+  }
+  const double duration_s = campaign["duration_s"].get<double>();
+  j["runs"] = res.runs;
+  j["seed"] = campaign["seed"];
+  j["duration_s"] = duration_s;
+  j["safety"] = first.json.value("safety", "");
+  j["errors"] = res.errors;
+  j["passed"] = res.ok();
+  j["shrink_runs_max"] = campaign["shrink_runs_max"];
+  j["failures"] = failures;
+  j["jobs"] = jobs;
+  j["wall_time_s"] = wall_s;
+  j["sim_time_s"] = duration_s * res.runs;
+  res.json = j;
+
+  // the shards' run files beside the merged report, then the report
+  fs::create_directories(out / "runs");
+  ClearRuns(out / "runs");
+  for (const ShardFile& s : shards) {
+    const fs::path runs_dir = fs::path(s.dir) / "runs";
+    if (!fs::is_directory(runs_dir)) continue;
+    for (const auto& e : fs::directory_iterator(runs_dir)) {
+      const std::string f = e.path().filename().string();
+      if (e.is_regular_file() && f.rfind("run_", 0) == 0 && e.path().extension() == ".yaml")
+        fs::copy_file(e.path(), out / "runs" / f, fs::copy_options::overwrite_existing);
+    }
+  }
+  WriteFuzzJson(out, j);
   return res;
 }
 

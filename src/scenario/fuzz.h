@@ -73,7 +73,16 @@ struct FuzzOptions {
   bool keep_traces = false;   // keep every trace file, not only the failing ones
   int jobs = 1;               // threads running traces; 0: every core
   int shrink_runs = 200;      // re-runs allowed to shrink one failing run; 0: none
+  // one deterministic slice of the campaign: shard K of N (1 <= K <= N <= traces)
+  // runs the traces i with i mod N == K - 1, each with the seed the whole campaign
+  // gives it; 0 of 0: the whole campaign
+  int shard = 0;
+  int shards = 0;
 };
+
+// Parses a shard flag "K/N" (1 <= K <= N <= 100000, decimal) into *shard and *shards.
+// Returns the empty string, or what is wrong with `text` (one line).
+std::string ParseFuzzShard(const std::string& text, int* shard, int* shards);
 
 // Start poses, by what they hunt (FuzzCase::start).
 inline constexpr std::array<const char*, 4> kFuzzStarts = {"uniform", "fold_table", "fold_cabinet",
@@ -196,6 +205,21 @@ struct FuzzResult {
 // hands), events; the first property a run broke also has min_scenario,
 // min_duration_s, min_keyframes, min_events and shrink_runs (re-runs it took).
 // Throws InputError for bad options or model files.
+//
+// A shard (options.shards > 0) writes the same fuzz.json over its own runs only
+// (`runs`, the counts and the failures are its slice's), plus `shard` {index, count}
+// and `campaign` {seed, traces, duration_s, shrink_runs_max, files: a hash of the
+// cell, URDF and safety files' bytes}: what MergeFuzzShards needs to prove that
+// shards belong together.
 FuzzResult RunFuzz(const FuzzOptions& options);
+
+// Combines the output folders of the N shards of one campaign (each DIR/fuzz.json
+// and DIR/runs/run_*.yaml) into out_dir: a fuzz.json equal to the one the unsharded
+// campaign writes (every field but wall_time_s, the longest shard's, and jobs, the
+// shards' threads summed), and every shard's run files copied into out_dir/runs
+// (earlier run_* files there are removed first). Throws InputError naming the
+// folder when a folder holds no shard, shards of different campaigns are mixed, a
+// shard comes twice or is missing, or a shard's run count is not its slice's.
+FuzzResult MergeFuzzShards(const std::vector<std::string>& shard_dirs, const std::string& out_dir);
 
 }  // namespace handjog::scenario

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -16,6 +17,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "common/files.h"
+#include "core/errors.h"
 #include "hand/trace.h"
 #include "safety/safety_config_yaml.h"
 #include "scenario/runner.h"
@@ -265,6 +267,161 @@ TEST(FuzzCampaign, ShrunkReplaysFailTheSamePropertyAndAreSmaller) {
     EXPECT_TRUE(spec.duration_s < duration || keys < keys0 || events < events0);
   }
   EXPECT_GT(shrunk, 0) << r.json.dump(2);
+}
+
+// every file of a folder's runs/, by name, with its text
+std::map<std::string, std::string> RunFiles(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::directory_iterator(dir / "runs")) files[e.path().filename().string()] = ReadText(e.path());
+  return files;
+}
+
+TEST(FuzzShards, ThreeShardsMergedAreTheWholeCampaign) {
+  // zones off, so that there are failures, shrunk replays and their files to merge:
+  // runs 3 and 11 of seed 5 (3 s each) cross the left wall, in shards 1 and 3 of 3
+  const fs::path out = testing::TempDir("");
+  FuzzOptions o;
+  o.traces = 12;
+  o.seed = 5;
+  o.duration_s = 3.0;
+  o.safety = kRoot + "/tests/fixtures/safety_zones_off.yaml";
+  o.shrink_runs = 6;
+  o.jobs = 2;
+  o.out_dir = (out / "whole").string();
+  const FuzzResult whole = RunFuzz(o);
+  std::vector<std::string> dirs;
+  std::set<int> failing_shards;
+  o.shards = 3;
+  for (int k : {2, 3, 1}) {  // in any order
+    o.shard = k;
+    o.jobs = 1;
+    o.out_dir = (out / ("shard" + std::to_string(k))).string();
+    const FuzzResult s = RunFuzz(o);
+    EXPECT_EQ(s.runs, 4);
+    EXPECT_EQ(s.json["shard"], (nlohmann::json{{"index", k}, {"count", 3}}));
+    EXPECT_EQ(s.json["campaign"]["traces"], 12);
+    EXPECT_EQ(s.json["campaign"]["seed"], 5);
+    // a shard's runs are its slice: i mod 3 == k - 1
+    for (const auto& f : s.json["failures"]) {
+      EXPECT_EQ(f["run"].get<int>() % 3, k - 1);
+      failing_shards.insert(k);
+    }
+    dirs.push_back(o.out_dir);
+  }
+  const FuzzResult merged = MergeFuzzShards(dirs, (out / "merged").string());
+
+  ASSERT_FALSE(whole.ok());
+  // failures from more than one shard, so that the merge orders them
+  EXPECT_GT(failing_shards.size(), 1u);
+  const nlohmann::json a = Deterministic(whole.json), b = Deterministic(merged.json);
+  for (const auto& [key, value] : a.items()) EXPECT_EQ(value, b[key]) << key;
+  EXPECT_EQ(a.size(), b.size());
+  EXPECT_EQ(a.dump(2), b.dump(2));
+  EXPECT_EQ(Deterministic(nlohmann::json::parse(ReadText(out / "whole" / "fuzz.json"))).dump(2),
+            Deterministic(nlohmann::json::parse(ReadText(out / "merged" / "fuzz.json"))).dump(2));
+  EXPECT_EQ(merged.json["jobs"], 3);  // the shards' threads
+  EXPECT_EQ(merged.violations, whole.violations);
+  EXPECT_EQ(merged.violation_steps, whole.violation_steps);
+  EXPECT_EQ(merged.runs, 12);
+  EXPECT_FALSE(merged.ok());
+  // the failing runs and their shrunk replays, byte for byte
+  const auto files = RunFiles(out / "whole");
+  EXPECT_GT(files.size(), 2u);
+  EXPECT_EQ(files, RunFiles(out / "merged"));
+}
+
+TEST(FuzzShards, TheFlagIsKOfN) {
+  int k = 0, n = 0;
+  EXPECT_EQ(ParseFuzzShard("2/8", &k, &n), "");
+  EXPECT_EQ(k, 2);
+  EXPECT_EQ(n, 8);
+  EXPECT_EQ(ParseFuzzShard("1/1", &k, &n), "");
+  EXPECT_EQ(ParseFuzzShard("0/3", &k, &n), "'0/3': K must be in 1..3");
+  EXPECT_EQ(ParseFuzzShard("4/3", &k, &n), "'4/3': K must be in 1..3");
+  EXPECT_EQ(ParseFuzzShard("1/0", &k, &n), "'1/0': N must be in 1..100000");
+  EXPECT_EQ(ParseFuzzShard("1/100001", &k, &n), "'1/100001': N must be in 1..100000");
+  for (const char* bad : {"2", "2/", "/3", "-1/3", "1/3/4", "a/b", " 1/3", "1.0/3", "1/3x", ""})
+    EXPECT_EQ(ParseFuzzShard(bad, &k, &n), "'" + std::string(bad) + "' is not K/N (shard K of N, e.g. 2/8)");
+  EXPECT_EQ(k, 1);  // unchanged by the refusals
+  EXPECT_EQ(n, 1);
+}
+
+TEST(FuzzShards, RunFuzzRefusesAShardOutsideTheCampaign) {
+  FuzzOptions o;
+  o.traces = 2;
+  o.out_dir = (testing::TempDir("") / "f").string();
+  o.shard = 1;
+  o.shards = 3;
+  try {
+    RunFuzz(o);
+    ADD_FAILURE() << "no refusal";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--shard 1/3: more shards than the campaign's 2 traces");
+  }
+  o.shard = 0;
+  try {
+    RunFuzz(o);
+    ADD_FAILURE() << "no refusal";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--shard 0/3: K must be in 1..N");
+  }
+  EXPECT_FALSE(fs::exists(o.out_dir));
+}
+
+// The message of MergeFuzzShards' refusal, or "" when it merged.
+std::string MergeRefusal(const std::vector<std::string>& dirs, const fs::path& out) {
+  try {
+    MergeFuzzShards(dirs, out.string());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(FuzzShards, MergeRefusesStrangersDuplicatesAndGaps) {
+  // tiny campaigns: 3 traces of 1.5 s, no failures to shrink
+  const fs::path out = testing::TempDir("");
+  FuzzOptions o;
+  o.traces = 3;
+  o.duration_s = 1.5;
+  o.shrink_runs = 0;
+  auto run = [&](const std::string& name, std::uint64_t seed, int k, int n) {
+    o.seed = seed;
+    o.shard = k;
+    o.shards = n;
+    o.out_dir = (out / name).string();
+    RunFuzz(o);
+    return o.out_dir;
+  };
+  const std::string a1 = run("a1", 5, 1, 2), a2 = run("a2", 5, 2, 2);
+  const std::string b2 = run("b2", 6, 2, 2), c3 = run("c3", 5, 3, 3);
+  const std::string whole = run("whole", 5, 0, 0);
+  const fs::path m = out / "m";
+  auto file = [](const std::string& dir) { return (fs::path(dir) / "fuzz.json").string(); };
+
+  EXPECT_EQ(MergeRefusal({a1, b2}, m),
+            file(b2) + ": a shard of another campaign than " + file(a1) + " (seed 6 vs 5)");
+  EXPECT_EQ(MergeRefusal({a1, c3}, m),
+            file(c3) + ": a shard of another campaign than " + file(a1) + " (shard count 3 vs 2)");
+  EXPECT_EQ(MergeRefusal({a1, a2, a1}, m), file(a1) + ": shard 1/2 again (also " + file(a1) + ")");
+  EXPECT_EQ(MergeRefusal({a2}, m), "fuzz merge: shards missing: 1/2 (1 of 2 given)");
+  EXPECT_EQ(MergeRefusal({a1, whole}, m),
+            file(whole) + ": not a shard's fuzz.json (no shard: run fuzz with --shard K/N)");
+  EXPECT_EQ(MergeRefusal({a1, (out / "nowhere").string()}, m),
+            (out / "nowhere" / "fuzz.json").string() + ": no such file (not a fuzz output folder)");
+  EXPECT_EQ(MergeRefusal({a1, a2}, a2), "fuzz merge: --out " + a2 + " is one of the shard folders");
+  // a shard whose run count is not its slice's (cut short, or edited)
+  nlohmann::json cut = nlohmann::json::parse(ReadText(file(a2)));
+  cut["runs"] = 2;
+  std::ofstream(file(a2)) << cut.dump(2);
+  EXPECT_EQ(MergeRefusal({a1, a2}, m),
+            file(a2) + ": shard 2/2 holds 2 runs, its slice of 3 traces has 1");
+  EXPECT_FALSE(fs::exists(m));  // nothing written by a refusal
+  cut["runs"] = 1;
+  std::ofstream(file(a2)) << cut.dump(2);
+  EXPECT_EQ(MergeRefusal({a1, a2}, m), "");
+  EXPECT_EQ(Deterministic(nlohmann::json::parse(ReadText(m / "fuzz.json"))).dump(2),
+            Deterministic(nlohmann::json::parse(ReadText(fs::path(whole) / "fuzz.json"))).dump(2));
 }
 
 }  // namespace

@@ -155,6 +155,35 @@
   args: [fuzz, --out, ""]
   exit: 2
   error: "--out: the output directory name is empty"
+- name: fuzz_shard_zero
+  args: [fuzz, --shard, "0/3", --out, "{tmp}/f"]
+  exit: 2
+  error: "--shard: '0/3': K must be in 1..3"
+  absent: ["{tmp}/f"]
+- name: fuzz_shard_past_its_count
+  args: [fuzz, --shard, "4/3", --out, "{tmp}/f"]
+  exit: 2
+  error: "--shard: '4/3': K must be in 1..3"
+  absent: ["{tmp}/f"]
+- name: fuzz_shard_not_k_of_n
+  args: [fuzz, --shard, "2", --out, "{tmp}/f"]
+  exit: 2
+  error: "--shard: '2' is not K/N (shard K of N, e.g. 2/8)"
+  absent: ["{tmp}/f"]
+- name: fuzz_shard_more_than_traces
+  args: [fuzz, --traces, "2", --shard, "1/3", --out, "{tmp}/f"]
+  exit: 2
+  error: "--shard 1/3: more shards than the campaign's 2 traces"
+  absent: ["{tmp}/f"]
+- name: fuzz_merge_no_out
+  args: [fuzz, merge, "{here}"]
+  exit: 2
+  error: "--out is required"
+- name: fuzz_merge_not_an_output
+  args: [fuzz, merge, "{here}", --out, "{tmp}/m"]
+  exit: 2
+  error: "fuzz.json: no such file (not a fuzz output folder)"
+  absent: ["{tmp}/m"]
 # labcomm
 - name: labcomm_no_subcommand
   args: [labcomm]
