@@ -217,7 +217,7 @@ if(_bench)
   file(GLOB _bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/bench/*.cc)
   add_executable(handjog-bench ${_bench_srcs})
   target_compile_options(handjog-bench PRIVATE ${HANDJOG_WARNINGS})
-  target_link_libraries(handjog-bench PRIVATE handjog::scenario handjog::safety_yaml
+  target_link_libraries(handjog-bench PRIVATE handjog::scenario handjog::scenario_fuzz handjog::safety_yaml
                         benchmark::benchmark
                         ${KDL_PARSER_LIBRARY} ${KDL_LIBRARY})
   if(TARGET handjog)
@@ -345,4 +345,13 @@ if(HANDJOG_BUILD_TESTS)
            COMMAND handjog fuzz --traces 1000 --seed 2 --jobs 0 --out ${CMAKE_BINARY_DIR}/fuzz-out
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(fuzz.safety PROPERTIES LABELS fuzz PROCESSORS ${_cores} TIMEOUT 900)
+  # a campaign across machines: a one-node Slurm cluster on loopback runs 4 shards
+  # through scripts/fuzz-slurm.sh, the merge must equal a local run. About 25 s on 2
+  # busy cores (two tasks at a time); skipped (77) where Slurm is not installed,
+  # failed in CI, whose install-deps.sh --test installs it
+  add_test(NAME slurm.fuzz_campaign
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/integration/fuzz_slurm_test.sh $<TARGET_FILE:handjog>
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(slurm.fuzz_campaign PROPERTIES LABELS "fuzz;slurm" PROCESSORS 2 TIMEOUT 300
+                       SKIP_RETURN_CODE 77)
 endif()

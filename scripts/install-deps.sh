@@ -15,8 +15,9 @@ packages+=(ffmpeg libglfw3-dev xvfb xauth)
 # the fuzz targets (`make fuzz`): clang with libFuzzer and the sanitizer runtimes
 packages+=(clang libclang-rt-14-dev)
 # --test: what only the tests need: headless Chromium screenshots the suite report
-# (about 15 s to install)
-if [ "${1:-}" = "--test" ]; then packages+=(chromium); fi
+# (about 15 s to install); Slurm (slurmctld, slurmd and the clients) runs the
+# one-node cluster of `make slurm-test`
+if [ "${1:-}" = "--test" ]; then packages+=(chromium slurm-wlm); fi
 
 missing=()
 for p in "${packages[@]}"; do
