@@ -9,6 +9,8 @@
 //                    rendering at 25 fps, and raw MuJoCo stepping of the same model
 //   render           ms per 640x480 frame (the video's fast quality; stills' quality too)
 //   LabComm          encode and decode per sample, loopback round trip p50 / p99
+//   fuzz             the safety fuzz campaign's throughput on one thread and on every
+//                    core, and the scaling efficiency between the two
 // Timings are measured here and never asserted in tests.
 
 #include <algorithm>
@@ -17,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -24,7 +27,11 @@
 #include <new>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
+
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <benchmark/benchmark.h>
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -45,6 +52,7 @@
 #include "safety/safety_config_yaml.h"
 #include "scenario/closed_loop.h"
 #include "scenario/frame_writer.h"
+#include "scenario/fuzz.h"
 #include "scenario/monitors.h"
 #include "scenario/runner.h"
 #include "scenario/scenario_spec.h"
@@ -503,14 +511,71 @@ void BenchLabcomm(int samples, Figures* f) {
   f->Target("labcomm_rtt_p99_us", "<=", 200.0);
 }
 
+// ---- fuzz throughput ---------------------------------------------------------------
+
+// The safety fuzz as `handjog fuzz` runs it over the lab cell (its own safety config:
+// no failures, so no shrinking re-runs), the same campaign once on one thread and
+// once on every core: simulated seconds per wall second per core, and the scaling
+// efficiency throughput_N / (N x throughput_1). The same ratio in simulated seconds
+// per CPU second (user + system) tells a scaling problem of the program (contended
+// cache lines or allocator: more CPU for the same work) from a busy host (threads
+// waiting for a core: less wall throughput at the same CPU cost); a lock would show
+// as wall efficiency lost with the CPU figure near 1 on an idle machine. Heap
+// allocations are not counted meanwhile: the counter is one atomic every thread's
+// operator new would bump, a shared cache line `handjog fuzz` (no counter) lacks.
+double CpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return s(u.ru_utime) + s(u.ru_stime);
+}
+
+void BenchFuzz(bool quick, Figures* f) {
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("handjog-bench-fuzz-" + std::to_string(getpid()));
+  scenario::FuzzOptions o;
+  o.seed = 1;
+  o.traces = quick ? 4 * cores : 24 * cores;  // 4 s each: about 7 s on one thread
+  o.shrink_runs = 0;
+  o.cell = kRoot + "/models/lab_cell.xml";
+  o.robot = kRoot + "/models/irb140.urdf";
+  o.safety = kRoot + "/models/cell_safety.yaml";
+  CountAllocations(false);
+  struct Rate {
+    double per_wall_s_per_core = 0.0, per_cpu_s = 0.0;
+  };
+  auto throughput = [&](int jobs) {
+    o.jobs = jobs;
+    o.out_dir = (dir / ("jobs" + std::to_string(jobs))).string();
+    const double cpu0 = CpuSeconds();
+    const scenario::FuzzResult r = scenario::RunFuzz(o);
+    const double cpu_s = CpuSeconds() - cpu0;
+    const double sim_s = r.json["sim_time_s"].get<double>();
+    return Rate{sim_s / r.json["wall_time_s"].get<double>() / jobs, sim_s / cpu_s};
+  };
+  const Rate one = throughput(1);
+  const Rate all = cores > 1 ? throughput(cores) : one;
+  CountAllocations(true);
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
+  f->Set("fuzz_cores", cores);
+  f->Set("fuzz_sims_per_wall_s_per_core", one.per_wall_s_per_core);
+  f->Set("fuzz_sims_per_core_jobs_n", all.per_wall_s_per_core);
+  f->Set("fuzz_scaling_efficiency", all.per_wall_s_per_core / one.per_wall_s_per_core);
+  f->Set("fuzz_cpu_scaling_efficiency", all.per_cpu_s / one.per_cpu_s);
+  f->Target("fuzz_scaling_efficiency", ">=", 0.85);
+}
+
 }  // namespace
 }  // namespace handjog::bench
 
 int main(int argc, char** argv) {
   using namespace handjog::bench;
   std::string json_path;
-  std::string only;   // one part: cycle | kinematics | throughput | labcomm
+  std::string only;   // one part: cycle | kinematics | throughput | labcomm | fuzz
   long cycles = 1000000;
+  bool quick = false;
   std::vector<char*> bench_args = {argv[0]};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -524,18 +589,21 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--only" && i + 1 < argc) {
       only = argv[++i];
-      if (only != "cycle" && only != "kinematics" && only != "throughput" && only != "labcomm") {
-        std::fprintf(stderr, "handjog bench: --only takes cycle, kinematics, throughput or labcomm, not '%s'\n",
+      if (only != "cycle" && only != "kinematics" && only != "throughput" && only != "labcomm" &&
+          only != "fuzz") {
+        std::fprintf(stderr,
+                     "handjog bench: --only takes cycle, kinematics, throughput, labcomm or fuzz, not '%s'\n",
                      only.c_str());
         return 2;
       }
     } else if (a == "--quick") {
+      quick = true;
       cycles = 20000;
       static char min_time[] = "--benchmark_min_time=0.05";
       bench_args.push_back(min_time);
     } else if (a == "-h" || a == "--help") {
       std::printf("usage: handjog bench [--json FILE] [--cycles N] [--quick] [--only PART]\n"
-                  "  PART: cycle | kinematics | throughput | labcomm (default: all)\n");
+                  "  PART: cycle | kinematics | throughput | labcomm | fuzz (default: all)\n");
       return 0;
     } else {
       std::fprintf(stderr, "handjog bench: unknown argument '%s' (see handjog bench --help)\n", a.c_str());
@@ -563,6 +631,10 @@ int main(int argc, char** argv) {
     if (part("labcomm")) {
       std::printf("LabComm codec and loopback round trip...\n");
       BenchLabcomm(cycles >= 1000000 ? 20000 : 2000, &f);
+    }
+    if (part("fuzz")) {
+      std::printf("fuzz throughput, one thread and every core...\n");
+      BenchFuzz(quick, &f);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "handjog bench: %s\n", e.what());
