@@ -683,7 +683,11 @@ ShardFile ReadShard(const std::string& dir) {
   try {
     s.index = j["shard"].at("index").get<int>();
     s.count = j["shard"].at("count").get<int>();
-    j["campaign"].at("traces").get<int>();
+    const nlohmann::json& c = j["campaign"];
+    c.at("traces").get<int>();
+    c.at("seed").get<std::uint64_t>();
+    c.at("duration_s").get<double>();
+    c.at("shrink_runs_max").get<int>();
     j.at("runs").get<int>();
     j.at("failures").get<nlohmann::json::array_t>();
   } catch (const nlohmann::json::exception&) {
@@ -1004,27 +1008,37 @@ FuzzResult MergeFuzzShards(const std::vector<std::string>& shard_dirs, const std
   // one campaign, each shard once, every shard there, each one complete
   const ShardFile& first = shards.front();
   const nlohmann::json& campaign = first.json["campaign"];
-  const int traces = campaign["traces"].get<int>();
+  const int traces = campaign.at("traces").get<int>();
   std::vector<const ShardFile*> by_index(static_cast<std::size_t>(first.count) + 1, nullptr);
+  // a field of the wrong type in a shard (an edited file) is named with its file
+  const ShardFile* reading = nullptr;
+  auto bad_field = [&](const nlohmann::json::exception& e) {
+    return InputError(file_of(*reading) + ": a field of the wrong type (" + e.what() + ")");
+  };
   for (const ShardFile& s : shards) {
-    std::string differs;
-    if (s.count != first.count)
-      differs = "shard count " + std::to_string(s.count) + " vs " + std::to_string(first.count);
-    for (const auto& [key, value] : campaign.items())
-      if (differs.empty() && s.json["campaign"].value(key, nlohmann::json()) != value)
-        differs = key + " " + s.json["campaign"].value(key, nlohmann::json()).dump() + " vs " + value.dump();
-    if (differs.empty() && s.json["campaign"].size() != campaign.size()) differs = "other campaign fields";
-    if (!differs.empty())
-      throw InputError(file_of(s) + ": a shard of another campaign than " + file_of(first) + " (" +
-                       differs + ")");
-    const ShardFile*& slot = by_index[static_cast<std::size_t>(s.index)];
-    if (slot) throw InputError(file_of(s) + ": shard " + name_of(s) + " again (also " + file_of(*slot) + ")");
-    slot = &s;
-    const std::size_t expected = ShardIndices(traces, s.index, s.count).size();
-    if (s.json["runs"].get<long>() != static_cast<long>(expected))
-      throw InputError(file_of(s) + ": shard " + name_of(s) + " holds " + s.json["runs"].dump() +
-                       " runs, its slice of " + std::to_string(traces) + " traces has " +
-                       std::to_string(expected));
+    try {
+      reading = &s;
+      std::string differs;
+      if (s.count != first.count)
+        differs = "shard count " + std::to_string(s.count) + " vs " + std::to_string(first.count);
+      for (const auto& [key, value] : campaign.items())
+        if (differs.empty() && s.json["campaign"].value(key, nlohmann::json()) != value)
+          differs = key + " " + s.json["campaign"].value(key, nlohmann::json()).dump() + " vs " + value.dump();
+      if (differs.empty() && s.json["campaign"].size() != campaign.size()) differs = "other campaign fields";
+      if (!differs.empty())
+        throw InputError(file_of(s) + ": a shard of another campaign than " + file_of(first) + " (" +
+                         differs + ")");
+      const ShardFile*& slot = by_index[static_cast<std::size_t>(s.index)];
+      if (slot) throw InputError(file_of(s) + ": shard " + name_of(s) + " again (also " + file_of(*slot) + ")");
+      slot = &s;
+      const std::size_t expected = ShardIndices(traces, s.index, s.count).size();
+      if (s.json["runs"].get<long>() != static_cast<long>(expected))
+        throw InputError(file_of(s) + ": shard " + name_of(s) + " holds " + s.json["runs"].dump() +
+                         " runs, its slice of " + std::to_string(traces) + " traces has " +
+                         std::to_string(expected));
+    } catch (const nlohmann::json::exception& e) {
+      throw bad_field(e);
+    }
   }
   std::string missing;
   for (int k = 1; k <= first.count; ++k)
@@ -1050,13 +1064,21 @@ FuzzResult MergeFuzzShards(const std::vector<std::string>& shard_dirs, const std
                            "motion_runs", "target_runs", "status_cycles"};
   for (const char* key : counted) j[key] = nlohmann::json::object();
   for (std::size_t k = 1; k < by_index.size(); ++k) {
-    const nlohmann::json& s = by_index[k]->json;
-    runs += s.value("runs", 0L);
-    errors += s.value("errors", 0L);
-    jobs += s.value("jobs", 0L);
-    wall_s = std::max(wall_s, s.value("wall_time_s", 0.0));
-    for (const char* key : counted) AddCounts(&j[key], s.value(key, nlohmann::json::object()));
-    for (const auto& f : s["failures"]) failures.push_back(f);
+    try {
+      reading = by_index[k];
+      const nlohmann::json& s = by_index[k]->json;
+      runs += s.value("runs", 0L);
+      errors += s.value("errors", 0L);
+      jobs += s.value("jobs", 0L);
+      wall_s = std::max(wall_s, s.value("wall_time_s", 0.0));
+      for (const char* key : counted) AddCounts(&j[key], s.value(key, nlohmann::json::object()));
+      for (const auto& f : s["failures"]) {
+        f.at("run").get<int>();  // the key the failures are ordered by
+        failures.push_back(f);
+      }
+    } catch (const nlohmann::json::exception& e) {
+      throw bad_field(e);
+    }
   }
   std::stable_sort(failures.begin(), failures.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
     return a.value("run", 0) < b.value("run", 0);
@@ -1068,14 +1090,14 @@ FuzzResult MergeFuzzShards(const std::vector<std::string>& shard_dirs, const std
     res.violations[k] = j["violations"].value(kFuzzViolationKinds[k], 0L);
     res.violation_steps[k] = j["violation_measure"].value(kFuzzViolationKinds[k], 0L);
   }
-  const double duration_s = campaign["duration_s"].get<double>();
+  const double duration_s = campaign.at("duration_s").get<double>();
   j["runs"] = res.runs;
-  j["seed"] = campaign["seed"];
+  j["seed"] = campaign.at("seed");
   j["duration_s"] = duration_s;
   j["safety"] = first.json.value("safety", "");
   j["errors"] = res.errors;
   j["passed"] = res.ok();
-  j["shrink_runs_max"] = campaign["shrink_runs_max"];
+  j["shrink_runs_max"] = campaign.at("shrink_runs_max");
   j["failures"] = failures;
   j["jobs"] = jobs;
   j["wall_time_s"] = wall_s;

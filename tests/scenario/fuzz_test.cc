@@ -416,8 +416,14 @@ TEST(FuzzShards, MergeRefusesStrangersDuplicatesAndGaps) {
   std::ofstream(file(a2)) << cut.dump(2);
   EXPECT_EQ(MergeRefusal({a1, a2}, m),
             file(a2) + ": shard 2/2 holds 2 runs, its slice of 3 traces has 1");
-  EXPECT_FALSE(fs::exists(m));  // nothing written by a refusal
+  // a count that is not a number
   cut["runs"] = 1;
+  cut["violations"]["nan"] = "many";
+  std::ofstream(file(a2)) << cut.dump(2);
+  const std::string wrong = MergeRefusal({a1, a2}, m);
+  EXPECT_EQ(wrong.rfind(file(a2) + ": a field of the wrong type (", 0), 0u) << wrong;
+  EXPECT_FALSE(fs::exists(m));  // nothing written by a refusal
+  cut["violations"]["nan"] = 0;
   std::ofstream(file(a2)) << cut.dump(2);
   EXPECT_EQ(MergeRefusal({a1, a2}, m), "");
   EXPECT_EQ(Deterministic(nlohmann::json::parse(ReadText(m / "fuzz.json"))).dump(2),
