@@ -145,7 +145,7 @@ if [ ! -f "$out/slurm/merge.rc" ]; then
     rc="$(cat "$out/slurm/shard-$k.rc" 2>/dev/null || echo "?")"
     [ "$rc" = 0 ] || [ "$rc" = 1 ] || failed+=" $k (exit $rc, $out/slurm/shard-$k.log)"
   done
-  die "the merge did not run (${state:-gone}); shards that failed:${failed:- none recorded}" 3
+  die "the merge did not run (job $merge_id ${state:-left the queue}); shards that failed:${failed:- none recorded}" 3
 fi
 rc="$(cat "$out/slurm/merge.rc")"
 cat "$out/slurm/merge.log"

@@ -2,8 +2,9 @@
 # A one-node Slurm cluster on loopback in a temporary folder (slurmctld + slurmd,
 # AuthType=auth/none, free ports), a 4-shard fuzz campaign submitted through
 # scripts/fuzz-slurm.sh --wait, and the merged fuzz.json and replay files compared
-# with a local unsharded run of the same campaign. The daemons are stopped by their
-# pid files on every exit. Skips (exit 77) only where Slurm is not installed and
+# with a local unsharded run of the same campaign; then a campaign whose shards fail
+# must cancel its merge and name them. The daemons are stopped by their pid files on
+# every exit. Skips (exit 77) only where Slurm is not installed and
 # cannot be (outside CI); in CI (CI=true) a missing Slurm fails.
 #
 #   tests/integration/fuzz_slurm_test.sh HANDJOG_BINARY
@@ -128,5 +129,17 @@ if ! diff -r "$tmp/local/runs" "$tmp/slurm-out/runs"; then
   echo "$me: FAIL: the merged replay files differ from the local ones (above)" >&2
   exit 1
 fi
-echo "$me: PASS: 4 shards through Slurm merged = the local campaign ($(ls "$tmp/local/runs" | wc -l) replay files) in $((SECONDS - start_s)) s"
+echo "$me: 4 shards through Slurm merged = the local campaign ($(ls "$tmp/local/runs" | wc -l) replay files)"
+
+# a shard that fails (bad input, exit 2) cancels the merge, and --wait says which
+set +e
+scripts/fuzz-slurm.sh --handjog "$handjog" --traces 2 --shards 2 --out "$tmp/bad" --wait \
+  -- --safety "$tmp/no_such_safety.yaml" 2> "$tmp/bad.err"
+bad_rc=$?
+set -e
+cat "$tmp/bad.err"
+[ "$bad_rc" -eq 3 ] || { echo "$me: FAIL: a failed shard should give exit 3, gave $bad_rc" >&2; exit 1; }
+grep -q "the merge did not run .*shards that failed: 1 (exit 2, .*shard-1.log) 2 (exit 2, " "$tmp/bad.err" ||
+  { echo "$me: FAIL: fuzz-slurm.sh did not name the failed shards" >&2; exit 1; }
+echo "$me: PASS in $((SECONDS - start_s)) s"
 ok=1
