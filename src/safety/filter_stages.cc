@@ -147,6 +147,21 @@ FilterModel MakeFilterModel(const kinematics::RobotModel& robot, const SafetyCon
     }
     m.shape_tool[k] = rigid;
   }
+  // the self pairs grouped by their pair of links (stable: within a group, the order
+  // of the shapes)
+  auto links_of = [&](const std::array<int, 2>& p) {
+    const int a = config.shapes[static_cast<std::size_t>(p[0])].link;
+    const int b = config.shapes[static_cast<std::size_t>(p[1])].link;
+    return std::make_pair(std::min(a, b), std::max(a, b));
+  };
+  std::stable_sort(m.self_pairs.begin(), m.self_pairs.end(),
+                   [&](const auto& p, const auto& q) { return links_of(p) < links_of(q); });
+  for (std::size_t i = 0; i < m.self_pairs.size(); ++i) {
+    const auto [a, b] = links_of(m.self_pairs[i]);
+    if (m.self_runs.empty() || m.self_runs.back().link_a != a || m.self_runs.back().link_b != b)
+      m.self_runs.push_back({static_cast<int>(i), static_cast<int>(i), a, b});
+    m.self_runs.back().end = static_cast<int>(i) + 1;
+  }
   // each link's bounding sphere (link frame): about the mean of its shapes' centres
   for (int link = -1; link < kNumJoints; ++link) {
     const auto l = static_cast<std::size_t>(link + 1);
@@ -212,8 +227,8 @@ void PrepareCycle(const FilterModel& m, const FilterState& s, FilterScratch* x) 
 void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch* x) noexcept {
   x->constraints.n = 0;
   kinematics::ComputeScrews(m.robot, x->frames, &x->screws);
-  x->zone_clearance = kInf;
-  x->self_clearance = kInf;
+  // the clearances add up in registers and are stored once at the end
+  double zone_clear = kInf, self_clear = kInf;
   const int ns = static_cast<int>(m.config.shapes.size());
   for (int k = 0; k < ns; ++k) {
     const Shape& sh = m.config.shapes[static_cast<std::size_t>(k)];
@@ -228,8 +243,11 @@ void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch*
   // stop. Pairs farther apart (by their bounding spheres) than that are left out:
   // exactly the ones whose constraint could not bind.
   std::array<double, kNumJoints + 1> link_speed{};   // index link + 1 (0: the base)
+  std::array<Vector3d, kNumJoints + 1> centre;        // the bounding spheres, base frame
+  centre[0] = m.link_centre[0];
   for (int k = 0; k < kNumJoints; ++k) {
     const Vector3d c = x->frames.joint[k] * m.link_centre[static_cast<std::size_t>(k + 1)];
+    centre[static_cast<std::size_t>(k + 1)] = c;
     double v = kSpeedBoundSlack;
     for (int i = 0; i <= k; ++i)
       v += (std::abs(s.qd_prev[i]) + m.config.joint_accel * m.period_s) *
@@ -237,6 +255,7 @@ void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch*
     link_speed[static_cast<std::size_t>(k + 1)] = v;
   }
   auto speed_of = [&](int link) { return link_speed[static_cast<std::size_t>(link + 1)]; };
+  auto radius_of = [&](int link) { return m.link_radius[static_cast<std::size_t>(link + 1)]; };
   const double zone_time = std::max(m.config.wall_margin / m.config.cartesian_speed, m.period_s);
   const double self_time = std::max(m.config.self_margin / m.config.self_speed, m.period_s);
   // clearances are measured even with a stage off (tests and overlays see them)
@@ -244,7 +263,7 @@ void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch*
   Vector3d tied[kMaxTiePoints];
   // the constraint at the closest point, and at the points tied with it
   auto constrain = [&](int k, const Proximity& p, double distance) {
-    x->zone_clearance = std::min(x->zone_clearance, distance);
+    zone_clear = std::min(zone_clear, distance);
     if (!m.config.zones_enabled) return;
     AddZoneConstraint(m, x, k, p.on_a, p.normal, distance);
     const PlacedShape& ps = x->placed[static_cast<std::size_t>(k)];
@@ -252,15 +271,38 @@ void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch*
     for (int i = 0; i < n; ++i)
       AddZoneConstraint(m, x, k, tied[i], p.normal, distance + p.normal.dot(tied[i] - p.on_a));
   };
+  // The same test first for a link's bounding sphere (it holds all of its shapes):
+  // a link whose sphere is out of reach of a zone leaves every one of its shapes
+  // out, and the sphere's distance is the clearance they count with. Most pairs end
+  // there, one test per link and zone instead of one per shape.
+  std::array<std::array<double, kMaxZones>, kNumJoints + 1> link_zone;   // m, the sphere's bound
+  const std::size_t nw = m.config.walls.size(), nb = m.config.boxes.size();
+  for (int link = -1; link < kNumJoints; ++link) {
+    const auto l = static_cast<std::size_t>(link + 1);
+    const Vector3d& c = centre[l];
+    for (std::size_t w = 0; w < nw; ++w)
+      link_zone[l][w] = m.config.walls[w].normal.dot(c - m.config.walls[w].point) - radius_of(link);
+    for (std::size_t b = 0; b < nb; ++b) {
+      Vector3d unused;
+      link_zone[l][nw + b] = PointBoxDistance(m.config.boxes[b].min, m.config.boxes[b].max, c, &unused) -
+                             radius_of(link) - m.config.box_clearance;
+    }
+  }
   for (int k = 0; k < ns; ++k) {
     const Shape& sh = m.config.shapes[static_cast<std::size_t>(k)];
     if (!sh.zones) continue;
     const PlacedShape& ps = x->placed[static_cast<std::size_t>(k)];
     const double far = m.config.wall_stop + speed_of(sh.link) * zone_time;
-    for (const Wall& w : m.config.walls) {
+    const std::array<double, kMaxZones>& sphere = link_zone[static_cast<std::size_t>(sh.link + 1)];
+    for (std::size_t wi = 0; wi < nw; ++wi) {
+      if (sphere[wi] > far) {
+        zone_clear = std::min(zone_clear, sphere[wi]);
+        continue;
+      }
+      const Wall& w = m.config.walls[wi];
       const double bound = BoundPlane(ps, w.point, w.normal);
       if (bound > far) {
-        x->zone_clearance = std::min(x->zone_clearance, bound);
+        zone_clear = std::min(zone_clear, bound);
         continue;
       }
       const Proximity p = ShapePlane(ps, w.point, w.normal);
@@ -270,35 +312,55 @@ void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch*
     for (std::size_t bi = 0; bi < m.config.boxes.size(); ++bi) {
       const KeepOutBox& b = m.config.boxes[bi];
       if (ExemptFromBox(sh, b, open, s.holding[bi])) continue;
+      // (the sphere's bound takes the largest clearance a shape keeps, box_clearance)
+      if (sphere[nw + bi] > far) {
+        zone_clear = std::min(zone_clear, sphere[nw + bi]);
+        continue;
+      }
       const double clearance = BoxClearanceOf(sh, b, m.config.box_clearance);
       const double bound = BoundAabb(ps, b.min, b.max) - clearance;
       if (bound > far) {
-        x->zone_clearance = std::min(x->zone_clearance, bound);
+        zone_clear = std::min(zone_clear, bound);
         continue;
       }
       const Proximity p = ShapeAabb(ps, b.min, b.max);
       constrain(k, p, p.distance - clearance);
     }
   }
-  for (const std::array<int, 2>& pair : m.self_pairs) {
-    const PlacedShape& a = x->placed[static_cast<std::size_t>(pair[0])];
-    const PlacedShape& b = x->placed[static_cast<std::size_t>(pair[1])];
-    const int la = m.config.shapes[static_cast<std::size_t>(pair[0])].link;
-    const int lb = m.config.shapes[static_cast<std::size_t>(pair[1])].link;
-    const double bound = BoundShape(a, b);
-    if (bound > m.config.self_stop + (speed_of(la) + speed_of(lb)) * self_time) {
-      x->self_clearance = std::min(x->self_clearance, bound);
+  // per run of one pair of links (two or more apart): their spheres first, as for
+  // the zones, one test for every pair of shapes on them
+  for (const FilterModel::SelfRun& run : m.self_runs) {
+    const int la = run.link_a, lb = run.link_b;
+    const double far = m.config.self_stop + (speed_of(la) + speed_of(lb)) * self_time;
+    const double spheres = (centre[static_cast<std::size_t>(la + 1)] - centre[static_cast<std::size_t>(lb + 1)]).norm() -
+                           radius_of(la) - radius_of(lb);
+    if (spheres > far) {
+      self_clear = std::min(self_clear, spheres);
       continue;
     }
-    const Proximity p = ShapeShape(a, b);
-    x->self_clearance = std::min(x->self_clearance, p.distance);
-    if (!m.config.self_collision_enabled) continue;
-    const double allowed = RampedApproachSpeed(p.distance, m.config.self_stop, m.config.self_margin,
-                                               m.config.self_speed, m.period_s);
-    x->constraints.Add(kinematics::PointGradient(x->screws, la, p.on_a, p.normal) -
-                           kinematics::PointGradient(x->screws, lb, p.on_b, p.normal),
-                       allowed, true, false, p.normal);
+    for (int i = run.first; i < run.end; ++i) {
+      const std::array<int, 2>& pair = m.self_pairs[static_cast<std::size_t>(i)];
+      const PlacedShape& a = x->placed[static_cast<std::size_t>(pair[0])];
+      const PlacedShape& b = x->placed[static_cast<std::size_t>(pair[1])];
+      const int sa = m.config.shapes[static_cast<std::size_t>(pair[0])].link;
+      const int sb = m.config.shapes[static_cast<std::size_t>(pair[1])].link;
+      const double bound = BoundShape(a, b);
+      if (bound > far) {
+        self_clear = std::min(self_clear, bound);
+        continue;
+      }
+      const Proximity p = ShapeShape(a, b);
+      self_clear = std::min(self_clear, p.distance);
+      if (!m.config.self_collision_enabled) continue;
+      const double allowed = RampedApproachSpeed(p.distance, m.config.self_stop, m.config.self_margin,
+                                                 m.config.self_speed, m.period_s);
+      x->constraints.Add(kinematics::PointGradient(x->screws, sa, p.on_a, p.normal) -
+                             kinematics::PointGradient(x->screws, sb, p.on_b, p.normal),
+                         allowed, true, false, p.normal);
+    }
   }
+  x->zone_clearance = zone_clear;
+  x->self_clearance = self_clear;
 }
 
 double Damping(const SafetyConfig& c, double sigma) noexcept {

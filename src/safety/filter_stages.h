@@ -28,6 +28,13 @@ struct FilterModel {
   double angular_cap = 0.0;    // rad/s: the tool's rotation it commands at most
   std::array<bool, kMaxShapes> shape_tool{};      // shape k rigid with the tool
   std::vector<std::array<int, 2>> self_pairs;     // shapes on links >= 2 apart
+  // self_pairs in runs of one pair of links each (the order of the shapes kept
+  // within a run): [first, end) and the two links, so a pair of links out of reach
+  // skips its run at once
+  struct SelfRun {
+    int first = 0, end = 0, link_a = 0, link_b = 0;
+  };
+  std::vector<SelfRun> self_runs;
   // per link (index link + 1, 0: the base) a sphere holding its shapes, link frame
   std::array<Vector3d, kNumJoints + 1> link_centre{};
   std::array<double, kNumJoints + 1> link_radius{};
