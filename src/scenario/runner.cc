@@ -6,9 +6,11 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <system_error>
 
@@ -105,6 +107,53 @@ struct TempDirRemover {
   }
 };
 
+// Holds the render mutex when there is one (RunOptions::render_mutex).
+std::unique_lock<std::mutex> RenderLock(std::mutex* m) {
+  return m ? std::unique_lock<std::mutex>(*m) : std::unique_lock<std::mutex>();
+}
+
+// An observer that renders, run under the render mutex: the physics of runs on
+// other threads goes on while this one draws.
+class RenderSerialized final : public LoopObserver {
+ public:
+  RenderSerialized(LoopObserver* inner, std::mutex* m) : inner_(inner), m_(m) {}
+  void OnCycle(TimeNs now, const stack::StepResult& step, const backend::SimBackend& twin) override {
+    const auto lock = RenderLock(m_);
+    inner_->OnCycle(now, step, twin);
+  }
+  void OnPhysicsStep(const backend::SimBackend& twin) override {
+    const auto lock = RenderLock(m_);
+    inner_->OnPhysicsStep(twin);
+  }
+
+ private:
+  LoopObserver* inner_;
+  std::mutex* m_;
+};
+
+// Ends the frame writer and the video (their GL contexts) under the render mutex,
+// however the run ends.
+struct RenderersRelease {
+  std::mutex* m;
+  std::unique_ptr<FrameWriter>* frames;
+  std::unique_ptr<VideoObserver>* video;
+  ~RenderersRelease() {
+    const auto lock = RenderLock(m);
+    frames->reset();
+    video->reset();
+  }
+};
+
+// Now as UTC ISO 8601, to the second ("2026-12-17T14:08:18Z").
+std::string UtcNow() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char b[32];
+  std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return b;
+}
+
 nlohmann::json ExpectationJson(const ExpectationResult& e) {
   nlohmann::json j = {{"name", e.name},   {"passed", e.passed}, {"measured", e.measured},
                       {"limit", e.limit}, {"unit", e.unit},     {"detail", e.detail}};
@@ -167,9 +216,14 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
 
   // the frame writer checks its camera before the scenario's folder exists
   const fs::path dir = fs::path(options.out_dir) / spec.name;
+  std::mutex* const render_mutex = options.render_mutex;
   std::unique_ptr<FrameWriter> frames;
-  if (options.render && options.write && !spec.render.times_s.empty())
+  std::unique_ptr<VideoObserver> video;
+  const RenderersRelease release{render_mutex, &frames, &video};
+  if (options.render && options.write && !spec.render.times_s.empty()) {
+    const auto lock = RenderLock(render_mutex);
     frames = std::make_unique<FrameWriter>(spec, *sim, dir.string());
+  }
   if (options.write) fs::create_directories(dir);
 
   // one simulated clock drives everything
@@ -201,14 +255,22 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   const bool rendering = options.render && options.write;
   HandView hands(stack);
   if (rendering || options.view) observers.push_back(&hands);
+  std::vector<std::unique_ptr<RenderSerialized>> serialized;
+  const auto add_renderer = [&](LoopObserver* o) {
+    if (!render_mutex) return observers.push_back(o);
+    serialized.push_back(std::make_unique<RenderSerialized>(o, render_mutex));
+    observers.push_back(serialized.back().get());
+  };
   if (frames) {
     frames->set_hand_view(&hands);
-    observers.push_back(frames.get());
+    add_renderer(frames.get());
   }
-  std::unique_ptr<VideoObserver> video;
   if (rendering && options.video) {
-    video = std::make_unique<VideoObserver>(spec, *sim, (dir / "video.mp4").string(), end, &hands);
-    observers.push_back(video.get());
+    {
+      const auto lock = RenderLock(render_mutex);
+      video = std::make_unique<VideoObserver>(spec, *sim, (dir / "video.mp4").string(), end, &hands);
+    }
+    add_renderer(video.get());
   }
   // backend labcomm: the same stack, over a loopback LabComm link to the twin
   std::unique_ptr<LabcommLoop> wire;
@@ -230,7 +292,10 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   ScenarioResult result;
   result.name = spec.name;
   if (frames) result.frames = frames->frames();
-  if (video) result.video = video->Finish();
+  if (video) {
+    const auto lock = RenderLock(render_mutex);
+    result.video = video->Finish();
+  }
   if (view) {
     result.view_frames = view->frames_shown();
     if (!options.view_snapshot.empty() && !view->last_frame().rgb.empty())
@@ -254,6 +319,7 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   if (rendering) {
     std::vector<int> joints;
     for (int j : spec.plot_joints) joints.push_back(j - 1);
+    const auto lock = RenderLock(render_mutex);
     result.plots = WriteScenarioPlots(result.recording, joints, dir.string());
   }
 
@@ -268,6 +334,8 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   j["sim_time_s"] = NsToSeconds(end);
   j["teach"] = teach.host().log();
   j["wall_time_s"] = wall_s;
+  if (!options.run_id.empty()) j["run_id"] = options.run_id;
+  j["finished_at"] = UtcNow();
   j["control_cycles"] = stats.cycles;
   j["engaged_cycles"] = stats.engaged_cycles;
   j["physics_dt_s"] = NsToSeconds(sim->timestep());

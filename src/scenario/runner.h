@@ -4,6 +4,7 @@
 // than real time), judges the expectations from ground truth, renders the frames
 // asked for and writes DIR/<name>/report.json.
 
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,6 +31,14 @@ struct RunOptions {
   // the cell model, URDF and safety config loaded once (not owned; must serve the
   // scenario: ScenarioResources::Serves); null: loaded from the scenario's files
   const ScenarioResources* resources = nullptr;
+  // written into report.json as "run_id": the reports of one run (one invocation,
+  // or one CTest run of many processes) carry the same id, so the suite page shows
+  // that run only (suite_report.h); empty: no id written
+  std::string run_id;
+  // not owned; when set, every use of OSMesa (the frames, the video, the plots) holds
+  // it, so runs on several threads render one at a time (render/plot.h allows one
+  // thread at a time) while their physics runs in parallel
+  std::mutex* render_mutex = nullptr;
 };
 
 struct ScenarioResult {

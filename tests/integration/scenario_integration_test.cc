@@ -67,8 +67,11 @@ TEST(ScenarioIntegration, SameScenarioTwiceGivesBitIdenticalReports) {
   ScenarioResult a = RunScenario(LoadScenario(kRoot + "/scenarios/wall_stop.yaml"), o);
   o.out_dir = (out / "b").string();
   ScenarioResult b = RunScenario(LoadScenario(kRoot + "/scenarios/wall_stop.yaml"), o);
-  a.report.erase("wall_time_s");
-  b.report.erase("wall_time_s");
+  // what differs from run to run by design: the wall time and the finishing instant
+  for (const char* k : {"wall_time_s", "finished_at"}) {
+    a.report.erase(k);
+    b.report.erase(k);
+  }
   EXPECT_EQ(a.report.dump(), b.report.dump());
   EXPECT_GT(a.report["control_cycles"].get<long>(), 1000);
 }
