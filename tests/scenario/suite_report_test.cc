@@ -21,6 +21,7 @@
 #include "render/image.h"
 #include "scenario/runner.h"
 #include "scenario/scenario_spec.h"
+#include "scenario/suite_run.h"
 
 namespace handjog::scenario {
 namespace {
@@ -58,9 +59,12 @@ class SuiteTest : public ::testing::Test {
       RunOptions o;
       o.out_dir = *dir_;
       o.video = spec.name == "wall_stop";
+      o.run_id = "suite-test";
       results_->push_back(RunScenario(spec, o));
     }
-    index_ = new std::string(WriteSuiteReport(*results_, *dir_));
+    // under CTest the scenario processes share one run id (CMakeLists.txt)
+    const std::string run_id = results_->empty() ? "" : results_->front().report.value("run_id", "");
+    index_ = new std::string(WriteSuiteReport(*results_, *dir_, run_id));
   }
   static void TearDownTestSuite() {
     if (owns_dir_) fs::remove_all(*dir_);
@@ -93,10 +97,17 @@ TEST_F(SuiteTest, IndexListsEveryScenarioWithVerdictAndLinksThatExist) {
   ss << in.rdbuf();
   const std::string html = ss.str();
   for (const auto& r : *results_) {
-    EXPECT_NE(html.find("<tr id=\"" + r.name + "\">"), std::string::npos) << r.name;
-    EXPECT_NE(html.find(r.name + "/response.png"), std::string::npos) << r.name;
+    EXPECT_NE(html.find("<tr id=\"" + r.name + "\""), std::string::npos) << r.name;
+    ASSERT_TRUE(r.report.contains("plots")) << r.name;
+    for (const auto& [what, file] : r.report["plots"].items())
+      EXPECT_NE(html.find(r.name + "/" + file.get<std::string>()), std::string::npos) << r.name << " " << what;
     EXPECT_NE(html.find(r.name + "/report.json"), std::string::npos) << r.name;
+    EXPECT_NE(html.find("handjog scenario " + r.report["file"].get<std::string>()), std::string::npos)
+        << r.name << ": no replay command";
   }
+  // this run only: every scenario once, nothing listed as an earlier run's
+  EXPECT_NE(html.find(std::to_string(results_->size()) + " scenarios:"), std::string::npos);
+  EXPECT_EQ(html.find("Earlier runs"), std::string::npos);
   // no network: nothing fetched from elsewhere
   EXPECT_EQ(html.find("http://"), std::string::npos);
   EXPECT_EQ(html.find("https://"), std::string::npos);
@@ -113,8 +124,9 @@ TEST_F(SuiteTest, IndexListsEveryScenarioWithVerdictAndLinksThatExist) {
     }
   }
   EXPECT_GT(links, 10);
-  // the wall_stop row links its video
+  // the wall_stop row links its video and plays it inline
   EXPECT_NE(html.find("wall_stop/video.mp4"), std::string::npos);
+  EXPECT_NE(html.find("<video controls preload=\"metadata\" src=\"wall_stop/video.mp4\""), std::string::npos);
 }
 
 TEST_F(SuiteTest, PlotsAreWrittenAndNotBlank) {
@@ -192,56 +204,198 @@ TEST_F(SuiteTest, IndexRendersInHeadlessChromium) {
   fs::remove_all(scratch);
 }
 
+// A suite with one failing scenario (the unguarded wall fixture) and one passing,
+// with --video, run on two threads: the page puts the failure first, links it from
+// the summary line and plays both videos inline; headless Chromium's DOM holds the
+// same, and its screenshot shows the red FAIL badge.
+TEST(FailingSuite, FailureComesFirstLinkedWithVideoInHeadlessChromium) {
+  const char* browser = OnPath("chromium") ? "chromium" : OnPath("chromium-browser") ? "chromium-browser" : nullptr;
+  if (browser == nullptr)
+    GTEST_SKIP() << "chromium not installed here; `make test` installs it (scripts/install-deps.sh --test)";
+  const fs::path dir = handjog::testing::TempDir("failing_suite");
+  const std::vector<ScenarioSpec> specs = {
+      LoadScenario(handjog::testing::kRoot + "/scenarios/wall_stop.yaml"),
+      LoadScenario(handjog::testing::kRoot + "/tests/fixtures/wall_stop_unguarded.yaml")};
+  RunOptions o;
+  o.out_dir = dir.string();
+  o.video = true;
+  o.run_id = "failing-suite";
+  const std::vector<ScenarioResult> results = RunSuite(specs, o, 2);
+  ASSERT_EQ(results.size(), 2u);
+  ASSERT_TRUE(results[0].passed);
+  ASSERT_FALSE(results[1].passed);
+  const std::string index = WriteSuiteReport(results, dir.string(), o.run_id);
+
+  const fs::path profile = dir / "chromium-profile";
+  fs::create_directories(profile);
+  const std::string common = std::string("timeout 120 ") + browser +
+                             " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+                             " --disable-background-networking --disable-component-update"
+                             " --disable-sync --user-data-dir='" + profile.string() + "' ";
+  const std::string url = "'file://" + fs::absolute(index).string() + "'";
+  const CommandResult dom = RunCommand(common + "--dump-dom " + url + " 2>/dev/null");
+  ASSERT_EQ(dom.exit_code, 0) << dom.output;
+  const std::string& html = dom.output;
+  // the summary links the failure, whose row comes first
+  EXPECT_NE(html.find("2 scenarios: 1 passed, 1 failed: <a href=\"#wall_stop_unguarded\">"), std::string::npos)
+      << html.substr(0, 3000);
+  const std::size_t fail_row = html.find("<tr id=\"wall_stop_unguarded\""),
+                    pass_row = html.find("<tr id=\"wall_stop\"");
+  ASSERT_NE(fail_row, std::string::npos);
+  ASSERT_NE(pass_row, std::string::npos);
+  EXPECT_LT(fail_row, pass_row);
+  // its failing expectation says what was measured against what limit
+  EXPECT_NE(html.find("FAIL wall_stop(table): measured ", fail_row), std::string::npos);
+  EXPECT_LT(html.find("limit 0 mm", fail_row), pass_row);
+  // the videos play inline
+  EXPECT_NE(html.find("<video controls=\"\" preload=\"metadata\" src=\"wall_stop_unguarded/video.mp4\""),
+            std::string::npos);
+  EXPECT_NE(html.find("<video controls=\"\" preload=\"metadata\" src=\"wall_stop/video.mp4\""),
+            std::string::npos);
+
+  const fs::path shot = dir / "index-screenshot.png";
+  const CommandResult browse =
+      RunCommand(common + "--screenshot='" + shot.string() + "' --window-size=1200,800 " + url + " 2>&1");
+  ASSERT_EQ(browse.exit_code, 0) << browse.output;
+  const render::Image img = render::ReadPng(shot.string());
+  long fail_badge = 0;
+  for (std::size_t i = 0; i < img.rgb.size(); i += 3)
+    if (std::abs(img.rgb[i] - 0xc6) < 8 && std::abs(img.rgb[i + 1] - 0x28) < 8 && std::abs(img.rgb[i + 2] - 0x28) < 8)
+      ++fail_badge;
+  EXPECT_GT(fail_badge, 50) << "no FAIL badge in the screenshot";
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace handjog::scenario
 
 namespace handjog::scenario {
 namespace {
 
-// One CTest per scenario writes into one folder: each run's index must list every
-// scenario reported there so far, and skip a report.json that is not one.
-TEST(SuiteIndex, SeparateRunsIntoOneFolderAddUpToOneSuite) {
+std::string ReadAll(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void WriteReport(const fs::path& dir, const std::string& name, bool passed, const std::string& run_id,
+                 const std::string& finished_at) {
+  fs::create_directories(dir / name);
+  nlohmann::json j;
+  j["scenario"] = name;
+  j["file"] = "scenarios/" + name + ".yaml";
+  j["passed"] = passed;
+  j["description"] = "desc of " + name;
+  j["run_id"] = run_id;
+  j["finished_at"] = finished_at;
+  j["expectations"] = {{{"name", "wall_stop(table)"}, {"passed", passed}, {"detail", "d"},
+                        {"measured", passed ? -1.0 : 9.5}, {"limit", 0.0}, {"unit", "mm"}}};
+  if (!passed) j["expectations"][0]["failed_at_s"] = 1.25;
+  j["frames"] = nlohmann::json::array({"frame_0001.000s.png"});
+  j["plots"] = {{"response", "response.svg"}, {"walls", "walls.svg"}};
+  std::ofstream(dir / name / "report.json") << j.dump();
+}
+
+// One CTest per scenario writes into one folder: each process's index lists the
+// reports of its run (the same run id) as one suite, failures first, and the
+// reports of other runs apart with their dates; a report.json that is not one is
+// skipped.
+TEST(SuiteIndex, OneRunIsOneSuiteAndEarlierRunsAreListedApart) {
   const fs::path dir = handjog::testing::TempDir("");
-  const auto write_report = [&](const std::string& name, bool passed) {
-    fs::create_directories(dir / name);
-    nlohmann::json j;
-    j["scenario"] = name;
-    j["passed"] = passed;
-    j["description"] = "desc of " + name;
-    j["expectations"] = {{{"name", "moved(tcp)"}, {"passed", passed}, {"detail", "d"}}};
-    j["frames"] = nlohmann::json::array({"frame_0001.000s.png"});
-    j["plots"] = {{"response", "response.png"}, {"walls", "walls.png"}, {"timeline", "timeline.png"}};
-    std::ofstream(dir / name / "report.json") << j.dump();
-  };
-  write_report("alpha", true);
-  write_report("beta", false);
+  WriteReport(dir, "alpha", true, "run-1", "2026-12-16T09:00:00Z");    // an earlier run
+  WriteReport(dir, "delta", false, "run-1", "2026-12-16T09:00:05Z");   // an earlier run
+  WriteReport(dir, "beta", true, "run-2", "2026-12-17T10:00:00Z");     // this run, another process
+  WriteReport(dir, "zeta", false, "run-2", "2026-12-17T10:00:01Z");    // this run, another process
   fs::create_directories(dir / "half");
   std::ofstream(dir / "half" / "report.json") << "{\"scenario\": \"half\", \"pass";  // being written
 
-  // this run: gamma only (its own result wins over a stale report of the same name)
-  write_report("gamma", false);
+  // this process's own result: gamma (it wins over the report of the same name)
+  WriteReport(dir, "gamma", false, "run-2", "2026-12-17T10:00:02Z");
   ScenarioResult gamma = LoadReportedResult((dir / "gamma" / "report.json").string());
   ASSERT_EQ(gamma.name, "gamma");
   ASSERT_EQ(gamma.frames.size(), 1u);
-  EXPECT_EQ(gamma.plots.walls, (dir / "gamma" / "walls.png").string());
+  ASSERT_EQ(gamma.expectations.size(), 1u);
+  EXPECT_EQ(gamma.expectations[0].unit, "mm");
+  EXPECT_EQ(gamma.expectations[0].measured, 9.5);
+  EXPECT_EQ(gamma.expectations[0].failed_at_s, std::optional<double>(1.25));
   gamma.passed = true;
-  const std::string path = WriteSuiteReport({gamma}, dir.string());
+  const std::string html = ReadAll(WriteSuiteReport({gamma}, dir.string(), "run-2"));
 
-  std::ifstream in(path);
-  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(html.find("3 scenarios: 2 passed, 1 failed"), std::string::npos) << html.substr(0, 2000);
-  const std::size_t a = html.find("<tr id=\"alpha\""), b = html.find("<tr id=\"beta\""),
-                    g = html.find("<tr id=\"gamma\"");
-  ASSERT_NE(a, std::string::npos);
+  EXPECT_NE(html.find("3 scenarios: 2 passed, 1 failed: <a href=\"#zeta\">zeta</a>."), std::string::npos)
+      << html.substr(0, 3000);
+  const std::size_t z = html.find("<tr id=\"zeta\""), b = html.find("<tr id=\"beta\""),
+                    g = html.find("<tr id=\"gamma\""), earlier = html.find("Earlier runs in this folder");
+  ASSERT_NE(z, std::string::npos);
   ASSERT_NE(b, std::string::npos);
   ASSERT_NE(g, std::string::npos);
-  EXPECT_LT(a, b);
-  EXPECT_LT(b, g);  // by name
-  EXPECT_EQ(html.find("<tr id=\"half\""), std::string::npos);
-  EXPECT_NE(html.find("beta/walls.png"), std::string::npos);
+  ASSERT_NE(earlier, std::string::npos);
+  EXPECT_LT(z, b);  // the failure first
+  EXPECT_LT(b, g);  // then by name
+  EXPECT_LT(g, earlier);
+  // the failing expectation with measured vs limit, unit and instant
+  EXPECT_NE(html.find("FAIL wall_stop(table): measured 9.5 mm, limit 0 mm, at 1.250 s"), std::string::npos);
+  // plots as the report names them, whatever their extension; a frame as thumbnail
+  EXPECT_NE(html.find("href=\"zeta/walls.svg\""), std::string::npos);
+  EXPECT_NE(html.find("<img class=\"thumb\" src=\"zeta/frame_0001.000s.png\""), std::string::npos);
+  EXPECT_EQ(html.find("<img class=\"thumb\" src=\"zeta/response"), std::string::npos);
+  EXPECT_NE(html.find("handjog scenario scenarios/zeta.yaml --out " + dir.string() + "</code>"),
+            std::string::npos);
+  // the earlier run apart, newest first, with dates; not counted in this run
+  const std::size_t a = html.find("<tr id=\"earlier-alpha\""), d = html.find("<tr id=\"earlier-delta\"");
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(d, std::string::npos);
+  EXPECT_LT(earlier, d);
+  EXPECT_LT(d, a);
+  EXPECT_NE(html.find("2026-12-16T09:00:00Z", a), std::string::npos);
+  EXPECT_EQ(html.find("<tr id=\"alpha\""), std::string::npos);
+  EXPECT_EQ(html.find("half"), std::string::npos);
   EXPECT_TRUE(LoadReportedResult((dir / "half" / "report.json").string()).name.empty());
   EXPECT_TRUE(LoadReportedResult((dir / "missing.json").string()).name.empty());
   fs::remove_all(dir);
+}
+
+// A frame the report names as the failure frame is the thumbnail; without frames
+// there is no thumbnail at all (never a plot).
+TEST(SuiteIndex, ThumbnailIsTheFailureFrameElseTheFirstFrameNeverAPlot) {
+  const fs::path dir = handjog::testing::TempDir("");
+  WriteReport(dir, "failing", false, "r", "2026-12-17T10:00:00Z");
+  ScenarioResult failing = LoadReportedResult((dir / "failing" / "report.json").string());
+  failing.report["failure_frame"] = "frame_failure_1.250s.png";
+  WriteReport(dir, "bare", true, "r", "2026-12-17T10:00:00Z");
+  ScenarioResult bare = LoadReportedResult((dir / "bare" / "report.json").string());
+  bare.report["frames"] = nlohmann::json::array();
+  const std::string html = SuiteReportHtml({failing, bare}, {}, dir.string(), "r");
+  EXPECT_NE(html.find("<img class=\"thumb\" src=\"failing/frame_failure_1.250s.png\""), std::string::npos);
+  const std::size_t row = html.find("<tr id=\"bare\"");
+  ASSERT_NE(row, std::string::npos);
+  EXPECT_EQ(html.find("<img", row), std::string::npos);
+  EXPECT_NE(html.find("no frame rendered", row), std::string::npos);
+  fs::remove_all(dir);
+}
+
+// --clean removes the folders that hold a handjog report.json, and nothing else.
+TEST(SuiteIndex, CleanRemovesOnlyHandjogReportFolders) {
+  const fs::path dir = handjog::testing::TempDir("");
+  WriteReport(dir, "old", true, "run-1", "2026-12-16T09:00:00Z");
+  std::ofstream(dir / "old" / "series.csv") << "t\n";
+  fs::create_directories(dir / "notes");
+  std::ofstream(dir / "notes" / "todo.txt") << "keep me";
+  fs::create_directories(dir / "other");
+  std::ofstream(dir / "other" / "report.json") << "{\"tool\": \"someone else's\"}";
+  std::ofstream(dir / "report.json") << "{\"scenario\": \"x\", \"passed\": true}";  // a file, not a folder
+  EXPECT_EQ(CleanReports(dir.string()), 1);
+  EXPECT_FALSE(fs::exists(dir / "old"));
+  EXPECT_TRUE(fs::exists(dir / "notes" / "todo.txt"));
+  EXPECT_TRUE(fs::exists(dir / "other" / "report.json"));
+  EXPECT_TRUE(fs::exists(dir / "report.json"));
+  EXPECT_EQ(CleanReports(dir.string()), 0);
+  fs::remove_all(dir);
+}
+
+TEST(SuiteIndex, ShellQuoteLeavesPlainPathsAndQuotesTheRest) {
+  EXPECT_EQ(ShellQuote("scenarios/wall_stop.yaml"), "scenarios/wall_stop.yaml");
+  EXPECT_EQ(ShellQuote("my runs/out"), "'my runs/out'");
+  EXPECT_EQ(ShellQuote("it's"), "'it'\\''s'");
+  EXPECT_EQ(ShellQuote(""), "''");
 }
 
 }  // namespace
