@@ -160,7 +160,8 @@ handjog_module(scenario_report   FILES src/scenario/*recorder.* src/scenario/sce
                                        src/scenario/hand_view.* src/scenario/live_view.*
                                  PUBLIC handjog::scenario_monitors handjog::render)
 handjog_module(scenario          FILES src/scenario/runner.* src/scenario/scenario_resources.*
-                                       src/scenario/suite_report.*
+                                       src/scenario/suite_report.* src/scenario/suite_run.*
+                                       src/scenario/junit_report.*
                                  PUBLIC handjog::scenario_report
                                  PRIVATE handjog::safety_yaml nlohmann_json::nlohmann_json)
 handjog_module(scenario_fuzz     FILES src/scenario/fuzz.*
@@ -215,8 +216,10 @@ elseif(NOT HANDJOG_BENCH STREQUAL "OFF")
 endif()
 if(_bench)
   file(GLOB _bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/bench/*.cc)
-  add_executable(handjog-bench ${_bench_srcs})
+  # with the progress line handjog's commands draw (src/app/progress.*)
+  add_executable(handjog-bench ${_bench_srcs} ${CMAKE_SOURCE_DIR}/src/app/progress.cc)
   target_compile_options(handjog-bench PRIVATE ${HANDJOG_WARNINGS})
+  target_include_directories(handjog-bench PRIVATE ${CMAKE_BINARY_DIR}/include/app)
   target_link_libraries(handjog-bench PRIVATE handjog::scenario handjog::safety_yaml
                         benchmark::benchmark
                         ${KDL_PARSER_LIBRARY} ${KDL_LIBRARY})
@@ -323,7 +326,15 @@ if(HANDJOG_BUILD_TESTS)
   # the module graph, checked by the compiler (build_graph.* tests)
   include(tests/build_graph/probes.cmake)
 
-  # every scenario file is a test of its own: the runner's exit code is the verdict
+  # every scenario file is a test of its own: the runner's exit code is the verdict.
+  # One CTest run is one suite run: scenario-out.clean first removes the reports an
+  # earlier ctest left in scenario-out, then every scenario process writes its report
+  # with the same run id (HANDJOG_RUN_ID), so each one's index.html shows this run's
+  # scenarios, all of them once the last has written
+  add_test(NAME scenario-out.clean
+           COMMAND handjog scenario --clean --out ${CMAKE_BINARY_DIR}/scenario-out
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(scenario-out.clean PROPERTIES LABELS scenario FIXTURES_SETUP scenario_clean)
   file(GLOB _scenarios CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
   foreach(_s ${_scenarios})
     get_filename_component(_n ${_s} NAME_WE)
@@ -334,7 +345,8 @@ if(HANDJOG_BUILD_TESTS)
     add_test(NAME scenario.${_n}
              COMMAND handjog scenario ${_s} --out ${CMAKE_BINARY_DIR}/scenario-out ${_video}
              WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-    set_tests_properties(scenario.${_n} PROPERTIES LABELS scenario FIXTURES_SETUP scenario_runs)
+    set_tests_properties(scenario.${_n} PROPERTIES LABELS scenario FIXTURES_SETUP scenario_runs
+                         FIXTURES_REQUIRED scenario_clean ENVIRONMENT HANDJOG_RUN_ID=ctest)
   endforeach()
   # the safety layer's randomized property test: 1000 seeded random traces closed loop
   # on every core (so it takes every ctest slot), each failure shrunk to a replay in

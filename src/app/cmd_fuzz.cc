@@ -6,6 +6,7 @@
 
 #include "app/commands.h"
 #include "app/flags.h"
+#include "app/progress.h"
 #include "scenario/fuzz.h"
 
 namespace handjog::app {
@@ -29,7 +30,15 @@ void AddFuzzCommand(CLI::App& app, Commands* out) {
       ->check(CLI::Range(0, 100000));
   sub->add_flag("--keep", opts->keep_traces, "keep every generated run, not only the failing ones");
   out->push_back({sub, [opts]() {
+                    // progress on a terminal only (app/progress.h)
+                    Progress progress("runs", opts->traces);
+                    if (progress.enabled()) {
+                      opts->progress = [&progress](int done, int) { progress.Update(done); };
+                      progress.Update(0);
+                    }
                     const scenario::FuzzResult r = scenario::RunFuzz(*opts);
+                    opts->progress = nullptr;
+                    progress.Clear();
                     std::printf("fuzz: %d runs, seed %llu, %.1f s on %d threads\n", r.runs,
                                 static_cast<unsigned long long>(opts->seed),
                                 r.json.value("wall_time_s", 0.0), r.json.value("jobs", 1));

@@ -89,6 +89,20 @@ inline const CLI::Validator kInputFile(
     },
     "FILE");
 
+// Why `id` is not a run id (1 to 64 of A-Z a-z 0-9 . _ -: it goes into reports,
+// the suite page and JUnit as is), or "" when it is one.
+inline std::string RunIdProblem(const std::string& id) {
+  if (id.empty()) return "the run id is empty";
+  if (id.size() > 64) return "the run id '" + id.substr(0, 64) + "...' is longer than 64 characters";
+  if (id.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-") !=
+      std::string::npos)
+    return "the run id '" + id + "' holds a character other than A-Z a-z 0-9 . _ -";
+  return std::string();
+}
+
+// A run id (`handjog scenario --run-id`).
+inline const CLI::Validator kRunId([](std::string& id) { return RunIdProblem(id); }, "ID");
+
 // Creates `dir` (and its parents) and proves it writable with a probe file.
 inline void PrepareOutputDir(const std::string& dir) {
   namespace fs = std::filesystem;

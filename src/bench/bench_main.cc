@@ -34,6 +34,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/allocation_counter.h"  // replaces operator new: this binary only
+#include "app/progress.h"
 #include "backend/labcomm/link_bench.h"
 #include "backend/sim/sim_backend.h"
 #include "core/data_paths.h"
@@ -52,6 +53,14 @@
 
 namespace handjog::bench {
 namespace {
+
+// The progress line under the bench's output (a terminal only, app/progress.h):
+// erased while a line is printed, drawn again after each step.
+struct BenchProgress {
+  app::Progress line;
+  long done = 0;
+  void Step() { line.Update(++done); }
+};
 
 using Clock = std::chrono::steady_clock;
 // the data folder (core/data_paths.h); without one, the current directory, so a
@@ -118,7 +127,7 @@ struct CycleRound {
 
 double Median(std::vector<double> v) { return Percentile(std::move(v), 0.5); }
 
-void BenchControlCycle(long cycles, Figures* f) {
+void BenchControlCycle(long cycles, Figures* f, BenchProgress* progress) {
   const WallStopRun w = LoadWallStop();
   stack::ControlStack stack;
   stack.Configure(w.config);
@@ -176,8 +185,11 @@ void BenchControlCycle(long cycles, Figures* f) {
     cr.p99_us = Percentile(us, 0.99);
     cr.max_us = *std::max_element(us.begin(), us.end());
     cr.step_p50_us = Percentile(step_us, 0.50);
+    progress->line.Clear();
     std::printf("  round %d: %ld cycles, p50 %.2f us, p99 %.2f us, max %.1f us; mj_step p50 %.2f us\n",
                 round + 1, per_round, cr.p50_us, cr.p99_us, cr.max_us, cr.step_p50_us);
+    std::fflush(stdout);
+    progress->Step();
     rounds.push_back(cr);
   }
   std::vector<double> p50, p99, step;
@@ -546,28 +558,46 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&bargc, bench_args.data());
 
   Figures f;
+  auto part = [&](const char* name) { return only.empty() || only == name; };
+  // the steps: each round of the cycle, then each other part
+  const long steps = (part("cycle") ? kRounds : 0) + (part("kinematics") ? 1 : 0) +
+                     (part("throughput") ? 1 : 0) + (part("labcomm") ? 1 : 0);
+  BenchProgress progress{handjog::app::Progress("bench steps", steps)};
+  // a part's first line, the progress under it
+  const auto begin = [&](const std::string& what) {
+    progress.line.Clear();
+    std::printf("%s\n", what.c_str());
+    std::fflush(stdout);
+    progress.line.Update(progress.done);
+  };
   try {
-    auto part = [&](const char* name) { return only.empty() || only == name; };
     if (part("cycle")) {
-      std::printf("control cycle: %ld cycles...\n", cycles);
-      BenchControlCycle(cycles, &f);
+      begin("control cycle: " + std::to_string(cycles) + " cycles...");
+      BenchControlCycle(cycles, &f, &progress);
     }
     if (part("kinematics")) {
-      std::printf("kinematics (Google Benchmark, ours vs Orocos KDL)...\n");
+      // Google Benchmark prints its own table: no progress line over it
+      begin("kinematics (Google Benchmark, ours vs Orocos KDL)...");
+      progress.line.Clear();
       BenchKinematics(&f);
+      progress.Step();
     }
     if (part("throughput")) {
-      std::printf("closed-loop throughput and rendering...\n");
+      begin("closed-loop throughput and rendering...");
       BenchThroughput(&f);
+      progress.Step();
     }
     if (part("labcomm")) {
-      std::printf("LabComm codec and loopback round trip...\n");
+      begin("LabComm codec and loopback round trip...");
       BenchLabcomm(cycles >= 1000000 ? 20000 : 2000, &f);
+      progress.Step();
     }
   } catch (const std::exception& e) {
+    progress.line.Clear();
     std::fprintf(stderr, "handjog bench: %s\n", e.what());
     return 2;
   }
+  progress.line.Clear();
 
   std::printf("\n%-26s %14s   %-10s %s\n", "figure", "value", "target", "");
   for (auto it = f.values.begin(); it != f.values.end(); ++it) {

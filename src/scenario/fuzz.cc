@@ -782,7 +782,7 @@ FuzzResult RunFuzz(const FuzzOptions& o) {
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const int threads = std::min(jobs, o.traces);
   std::vector<RunOutcome> outcomes(static_cast<std::size_t>(o.traces));
-  std::atomic<int> next{0};
+  std::atomic<int> next{0}, done{0};
   std::atomic<bool> stop{false};
   std::mutex error_mutex;
   std::exception_ptr error;
@@ -793,6 +793,8 @@ FuzzResult RunFuzz(const FuzzOptions& o) {
         const int i = next++;
         if (i >= o.traces) break;
         outcomes[static_cast<std::size_t>(i)] = RunOne(cp, cell, i);
+        const int finished = ++done;
+        if (o.progress) o.progress(finished, o.traces);
       }
     } catch (...) {
       const std::lock_guard<std::mutex> lock(error_mutex);

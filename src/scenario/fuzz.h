@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -73,6 +74,9 @@ struct FuzzOptions {
   bool keep_traces = false;   // keep every trace file, not only the failing ones
   int jobs = 1;               // threads running traces; 0: every core
   int shrink_runs = 200;      // re-runs allowed to shrink one failing run; 0: none
+  // when set, called after each run ends (shrinking included) with the runs done so
+  // far and the total, from the thread that ran it: must be thread-safe
+  std::function<void(int done, int total)> progress;
 };
 
 // Start poses, by what they hunt (FuzzCase::start).

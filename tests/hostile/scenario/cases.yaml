@@ -145,7 +145,24 @@
 - name: no_files
   args: [scenario]
   exit: 2
-  error: "files is required"
+  error: "no scenario file given"
+- name: filter_matches_nothing
+  args: [scenario, "{root}/scenarios/demo.yaml", --filter, "wall_*", --out, "{tmp}/out"]
+  exit: 2
+  error: "--filter 'wall_*' matches none of the 1 scenarios (demo)"
+  absent: ["{tmp}/out/demo"]
+- name: jobs_negative
+  args: [scenario, "{root}/scenarios/demo.yaml", --jobs, "-1", --out, "{tmp}/out"]
+  exit: 2
+  error: "--jobs"
+- name: run_id_with_slash
+  args: [scenario, "{root}/scenarios/demo.yaml", --run-id, "../x", --out, "{tmp}/out"]
+  exit: 2
+  error: "holds a character other than"
+- name: junit_is_a_directory
+  args: [scenario, "{root}/scenarios/demo.yaml", --junit, "{tmp}", --out, "{tmp}/out"]
+  exit: 2
+  error: "is a directory, not a file"
 - name: one_bad_of_two_runs_none
   args: [scenario, "{root}/scenarios/demo.yaml", "{here}/unknown_key.yaml", --out, "{tmp}/out"]
   exit: 2
