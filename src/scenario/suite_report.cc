@@ -191,7 +191,8 @@ std::string SuiteReportHtml(const std::vector<ScenarioResult>& results,
                   "<title>handjog scenarios</title><style>";
   h += kStyle;
   h += "</style></head><body>\n<h1>handjog scenario suite</h1>\n<p class=\"sum\">" +
-       std::to_string(results.size()) + " scenarios: " + std::to_string(passed) + " passed, " +
+       std::to_string(results.size()) + (results.size() == 1 ? " scenario: " : " scenarios: ") +
+       std::to_string(passed) + " passed, " +
        std::to_string(results.size() - passed) + " failed";
   if (passed < static_cast<int>(results.size())) {
     h += ":";

@@ -111,7 +111,7 @@ TEST(ScenarioCli, SecondRunListsTheFirstApartAndCleanRemovesReports) {
   ASSERT_EQ(Handjog("scenario " + kFixture + " --no-render --run-id first --out " + out.string()).exit_code, 1);
   ASSERT_EQ(Handjog("scenario " + kPassing + " --no-render --run-id second --out " + out.string()).exit_code, 0);
   const std::string html = ReadText(out / "index.html");
-  EXPECT_NE(html.find("1 scenarios: 1 passed, 0 failed."), std::string::npos) << html.substr(0, 3000);
+  EXPECT_NE(html.find("1 scenario: 1 passed, 0 failed."), std::string::npos) << html.substr(0, 3000);
   EXPECT_NE(html.find("<tr id=\"wall_stop\""), std::string::npos);
   const std::size_t earlier = html.find("<tr id=\"earlier-wall_stop_unguarded\"");
   ASSERT_NE(earlier, std::string::npos);
