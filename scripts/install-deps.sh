@@ -15,9 +15,10 @@ packages+=(ffmpeg libglfw3-dev xvfb xauth)
 # the fuzz targets (`make fuzz`): clang with libFuzzer and the sanitizer runtimes
 packages+=(clang libclang-rt-14-dev)
 # --test: what only the tests need: headless Chromium screenshots the suite report
-# (about 15 s to install); Slurm (slurmctld, slurmd and the clients) runs the
-# one-node cluster of `make slurm-test`
-if [ "${1:-}" = "--test" ]; then packages+=(chromium slurm-wlm); fi
+# (about 15 s to install); xmllint (libxml2-utils) validates the JUnit XML; Slurm
+# (slurmctld, slurmd and the clients) runs the one-node cluster of the
+# slurm.fuzz_campaign test
+if [ "${1:-}" = "--test" ]; then packages+=(chromium libxml2-utils slurm-wlm); fi
 
 missing=()
 for p in "${packages[@]}"; do

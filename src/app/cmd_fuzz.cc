@@ -9,6 +9,7 @@
 
 #include "app/commands.h"
 #include "app/flags.h"
+#include "app/progress.h"
 #include "scenario/fuzz.h"
 
 namespace handjog::app {
@@ -88,7 +89,18 @@ void AddFuzzCommand(CLI::App& app, Commands* out) {
   AddFuzzMergeCommand(sub, out);
   out->push_back({sub, [opts, shard]() {
                     if (!shard->empty()) scenario::ParseFuzzShard(*shard, &opts->shard, &opts->shards);
+                    // progress on a terminal only (app/progress.h); a shard runs its slice
+                    const int total = opts->shards > 0
+                                          ? (opts->traces - opts->shard + opts->shards) / opts->shards
+                                          : opts->traces;
+                    Progress progress("runs", total);
+                    if (progress.enabled()) {
+                      opts->progress = [&progress](int done, int) { progress.Update(done); };
+                      progress.Update(0);
+                    }
                     const scenario::FuzzResult r = scenario::RunFuzz(*opts);
+                    opts->progress = nullptr;
+                    progress.Clear();
                     std::printf("fuzz: %d runs%s, seed %llu, %.1f s on %d threads\n", r.runs,
                                 shard->empty() ? "" : (" (shard " + *shard + ")").c_str(),
                                 static_cast<unsigned long long>(opts->seed),

@@ -889,7 +889,7 @@ FuzzResult RunFuzz(const FuzzOptions& o) {
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const int threads = std::min(jobs, count);
   std::vector<RunOutcome> outcomes(indices.size());
-  std::atomic<int> next{0};
+  std::atomic<int> next{0}, done{0};
   std::atomic<bool> stop{false};
   std::mutex error_mutex;
   std::exception_ptr error;
@@ -900,6 +900,8 @@ FuzzResult RunFuzz(const FuzzOptions& o) {
         const int i = next++;
         if (i >= count) break;
         outcomes[static_cast<std::size_t>(i)] = RunOne(cp, cell, indices[static_cast<std::size_t>(i)]);
+        const int finished = ++done;
+        if (o.progress) o.progress(finished, count);
       }
     } catch (...) {
       const std::lock_guard<std::mutex> lock(error_mutex);

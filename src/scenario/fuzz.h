@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -78,6 +79,9 @@ struct FuzzOptions {
   // gives it; 0 of 0: the whole campaign
   int shard = 0;
   int shards = 0;
+  // when set, called after each run ends (shrinking included) with the runs done so
+  // far and the total, from the thread that ran it: must be thread-safe
+  std::function<void(int done, int total)> progress;
 };
 
 // Parses a shard flag "K/N" (1 <= K <= N <= 100000, decimal) into *shard and *shards.
