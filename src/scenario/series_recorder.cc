@@ -18,6 +18,8 @@ SeriesRecorder::SeriesRecorder(const backend::SimBackend& twin, const SeriesLimi
                                 " walls, at most " + std::to_string(kMaxWalls) + " are recorded");
   for (int w = 0; w < truth_.num_walls(); ++w) rec_.walls.push_back(truth_.zones()[w].name);
   for (int g : truth_.judged()) rec_.geoms.push_back(truth_.GeomName(g));
+  for (const SafetyGroundTruth::Zone& z : truth_.zones())
+    rec_.outlines.push_back({z.name, z.wall, z.moves, z.shape});
   rec_.lower = limits.lower;
   rec_.upper = limits.upper;
   rec_.joint_margin = limits.joint_margin;
@@ -47,6 +49,16 @@ void SeriesRecorder::OnCycle(TimeNs now, const stack::StepResult& step,
   truth_.WallClearances(d, s.wall_distance.data(), s.wall_geom.data());
   for (int w = 0; w < truth_.num_walls(); ++w)
     if (s.wall_geom[w] < 0) s.wall_distance[w] = std::numeric_limits<double>::quiet_NaN();
+  // the paths: the TCP, and the robot's point nearest to the nearest wall
+  const int site = twin.tcp_site();
+  s.tcp = Vector3d(d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]);
+  for (int w = 0; w < truth_.num_walls(); ++w)
+    if (s.wall_geom[w] >= 0 && (s.nearest_wall < 0 || s.wall_distance[w] < s.wall_distance[s.nearest_wall]))
+      s.nearest_wall = w;
+  if (s.nearest_wall >= 0) {
+    const GeomShape geom = truth_.ShapeOf(d, truth_.judged()[s.wall_geom[s.nearest_wall]]);
+    s.nearest_point = SupportPoint(geom, -truth_.zones()[s.nearest_wall].shape.rot.col(2));
+  }
   rec_.samples.push_back(s);
 }
 
@@ -61,7 +73,8 @@ void WriteRecordingCsv(const Recording& rec, const std::string& path) {
     for (const auto& [name, unit] : joint_columns)
       for (int i = 1; i <= kNumJoints; ++i) out << "," << name << i << unit;
     out << ",request_vx_mps,request_vy_mps,request_vz_mps,request_wx_radps,request_wy_radps,"
-           "request_wz_radps,request_kind,mode,engaged,tracking,status,raised_mask,speed_scale";
+           "request_wz_radps,request_kind,mode,engaged,tracking,status,raised_mask,speed_scale,"
+           "tcp_x_m,tcp_y_m,tcp_z_m,nearest_x_m,nearest_y_m,nearest_z_m,nearest_wall";
     for (const auto& w : rec.walls) out << "," << w << "_wall_m," << w << "_nearest_geom";
     out << "\n";
     char buf[64];
@@ -78,6 +91,9 @@ void WriteRecordingCsv(const Recording& rec, const std::string& path) {
           << (s.engaged ? 1 : 0) << "," << (s.tracking ? 1 : 0) << "," << SafetyCodeName(s.worst)
           << "," << s.raised;
       num(s.speed_scale);
+      for (const Vector3d* v : {&s.tcp, &s.nearest_point})
+        for (int i = 0; i < 3; ++i) num((*v)[i]);
+      out << "," << (s.nearest_wall >= 0 ? rec.walls[s.nearest_wall] : "");
       for (std::size_t w = 0; w < rec.walls.size(); ++w) {
         num(s.wall_distance[w]);
         out << "," << (s.wall_geom[w] >= 0 ? rec.geoms[s.wall_geom[w]] : "");

@@ -2,8 +2,9 @@
 // SeriesRecorder: a loop observer that keeps one sample per control cycle for plots,
 // reports and tests: the twin's ground truth (joint positions and velocities from
 // qpos/qvel; for each of the cell's vwall_* walls the signed distance of the robot
-// geom nearest to it, the whole body as SafetyGroundTruth judges it) beside what the
-// stack asked for and said.
+// geom nearest to it, the whole body as SafetyGroundTruth judges it; the TCP site and
+// the point of the robot nearest to a wall, for the path views) beside what the stack
+// asked for and said. The cell's walls and obstacles are kept once, as outlines.
 
 #include <array>
 #include <string>
@@ -38,6 +39,21 @@ struct CycleSample {
   // to it (> 0 on the safe side), and that geom's index in Recording::geoms
   std::array<double, kMaxWalls> wall_distance{};
   std::array<int, kMaxWalls> wall_geom{};
+  Vector3d tcp = Vector3d::Zero();   // m, world: the twin's TCP site
+  // m, world: on the robot geom nearest to the nearest wall, its point deepest along
+  // that wall's normal (a face's centre when the face lies flat to it), and that
+  // wall's index in Recording::walls (-1: no wall or no geom, point unset)
+  Vector3d nearest_point = Vector3d::Zero();
+  int nearest_wall = -1;
+};
+
+// A wall or an obstacle of the cell where it was when the recording began (the
+// cube may move later): the zones SafetyGroundTruth judges, for the path views.
+struct CellOutline {
+  std::string name;     // wall: "table" (of vwall_table); obstacle: its geom name
+  bool wall = false;    // a virtual wall: a plane, its normal rot.col(2) into the safe side
+  bool moves = false;   // on a body not welded to the world
+  GeomShape shape;      // world; box or plane
 };
 
 // Everything recorded in one run, and what is needed to read it.
@@ -45,6 +61,7 @@ struct Recording {
   std::vector<CycleSample> samples;
   std::vector<std::string> walls;   // wall names (geom vwall_<name> -> <name>)
   std::vector<std::string> geoms;   // the judged robot geoms' names
+  std::vector<CellOutline> outlines;   // walls first, then obstacles
   Vector6d lower = Vector6d::Zero();   // rad, joint limits (from the URDF)
   Vector6d upper = Vector6d::Zero();
   double joint_margin = 0.0;        // rad, safety config
