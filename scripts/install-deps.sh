@@ -15,8 +15,9 @@ packages+=(ffmpeg libglfw3-dev xvfb xauth)
 # the fuzz targets (`make fuzz`): clang with libFuzzer and the sanitizer runtimes
 packages+=(clang libclang-rt-14-dev)
 # --test: what only the tests need: headless Chromium screenshots the suite report
-# (about 15 s to install)
-if [ "${1:-}" = "--test" ]; then packages+=(chromium); fi
+# (about 15 s to install); xmllint (libxml2-utils) checks the SVG plots are
+# well-formed XML
+if [ "${1:-}" = "--test" ]; then packages+=(chromium libxml2-utils); fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -254,9 +254,14 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   if (rendering) {
     std::vector<int> joints;
     for (int j : spec.plot_joints) joints.push_back(j - 1);
-    result.plots = WriteScenarioPlots(result.recording, joints, dir.string());
+    // the verdicts are in: every time plot marks the first failure
+    PlotMarks marks;
+    marks.failure_s = result.first_failure_s;
+    for (const ExpectationResult& e : result.expectations)
+      if (marks.failure_what.empty() && e.failed_at_s && e.failed_at_s == result.first_failure_s)
+        marks.failure_what = e.name;
+    result.plots = WriteScenarioPlots(result.recording, joints, dir.string(), marks);
   }
-
 
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -286,7 +291,8 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   if (rendering)
     j["plots"] = {{"response", fs::path(result.plots.response).filename().string()},
                   {"walls", fs::path(result.plots.walls).filename().string()},
-                  {"timeline", fs::path(result.plots.timeline).filename().string()}};
+                  {"timeline", fs::path(result.plots.timeline).filename().string()},
+                  {"paths", fs::path(result.plots.paths).filename().string()}};
   if (video) j["video"] = fs::path(result.video).filename().string();
   j["frames"] = nlohmann::json::array();
   for (const auto& f : result.frames) j["frames"].push_back(fs::path(f).filename().string());

@@ -122,7 +122,8 @@ std::string SuiteReportHtml(const std::vector<ScenarioResult>& results,
     if (!r.plots.response.empty())
       h += "plots: " + Link(Rel(r.plots.response, out_dir), "response") +
            Link(Rel(r.plots.walls, out_dir), "walls") +
-           Link(Rel(r.plots.timeline, out_dir), "timeline") + "<br>";
+           Link(Rel(r.plots.timeline, out_dir), "timeline") +
+           (r.plots.paths.empty() ? "" : Link(Rel(r.plots.paths, out_dir), "paths")) + "<br>";
     if (!r.video.empty()) h += Link(Rel(r.video, out_dir), "video.mp4") + "<br>";
     if (j.contains("series")) h += Link(r.name + "/" + j["series"].get<std::string>(), "series.csv") + "<br>";
     if (!r.frames.empty()) {
@@ -167,6 +168,7 @@ ScenarioResult LoadReportedResult(const std::string& report_path) {
     if (p.value("response", "") != "") r.plots.response = (dir / p.value("response", "")).string();
     if (p.value("walls", "") != "") r.plots.walls = (dir / p.value("walls", "")).string();
     if (p.value("timeline", "") != "") r.plots.timeline = (dir / p.value("timeline", "")).string();
+    if (p.value("paths", "") != "") r.plots.paths = (dir / p.value("paths", "")).string();
   }
   if (j.contains("video") && j["video"].is_string()) r.video = (dir / j["video"].get<std::string>()).string();
   return r;

@@ -161,7 +161,7 @@ TEST(SeriesRecorderTest, SeriesCsvHasAWholeBodyColumnPairPerWall) {
 TEST(ScenarioPlotsTest, WallsPlotNamesTheGeomNearestEachWall) {
   const Recording& rec = JointLimitRun().recording;
   const auto panels = WallPanels(rec);
-  ASSERT_EQ(panels.size(), 2u);
+  ASSERT_EQ(panels.size(), 3u);   // nearest, each, the zoomed band
   // per wall: "wall: the geom at its closest approach", the whole-body distance in mm
   const auto& each = panels[1].lines;
   ASSERT_EQ(each.size(), rec.walls.size() + 2);  // + margin and wall lines
@@ -185,8 +185,10 @@ TEST(ScenarioPlotsTest, WallsPlotNamesTheGeomNearestEachWall) {
 TEST(ScenarioPlotsTest, TimelineHasALaneForEveryCodeRaised) {
   const auto panels = TimelinePanels(JointLimitRun().recording);
   ASSERT_EQ(panels.size(), 1u);
+  // one labelled lane per line
+  ASSERT_EQ(panels[0].lanes.size(), panels[0].lines.size());
   std::vector<std::string> names;
-  for (const auto& l : panels[0].lines) names.push_back(l.name);
+  for (const auto& l : panels[0].lanes) names.push_back(l.label);
   for (const char* expected : {"engaged", "hands tracked", "mode joint", "halt_joint_limit"})
     EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
   // a code never raised has no lane

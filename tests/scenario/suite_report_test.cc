@@ -94,7 +94,7 @@ TEST_F(SuiteTest, IndexListsEveryScenarioWithVerdictAndLinksThatExist) {
   const std::string html = ss.str();
   for (const auto& r : *results_) {
     EXPECT_NE(html.find("<tr id=\"" + r.name + "\">"), std::string::npos) << r.name;
-    EXPECT_NE(html.find(r.name + "/response.png"), std::string::npos) << r.name;
+    EXPECT_NE(html.find(r.name + "/response.svg"), std::string::npos) << r.name;
     EXPECT_NE(html.find(r.name + "/report.json"), std::string::npos) << r.name;
   }
   // no network: nothing fetched from elsewhere
@@ -119,16 +119,19 @@ TEST_F(SuiteTest, IndexListsEveryScenarioWithVerdictAndLinksThatExist) {
 
 TEST_F(SuiteTest, PlotsAreWrittenAndNotBlank) {
   for (const auto& r : *results_) {
-    for (const std::string& p : {r.plots.response, r.plots.walls, r.plots.timeline}) {
-      const render::Image img = render::ReadPng(p);
-      ASSERT_EQ(img.width, 1000) << p;
-      // a plot has a pane, a grid, anti-aliased text and coloured lines: a blank or
-      // single-colour image has one or two colours; a run where nothing moves (its
-      // lines flat) still draws about 30
-      std::set<int> colours;
-      for (std::size_t i = 0; i < img.rgb.size(); i += 3)
-        colours.insert(img.rgb[i] << 16 | img.rgb[i + 1] << 8 | img.rgb[i + 2]);
-      EXPECT_GT(colours.size(), 20u) << p;
+    for (const std::string& p : {r.plots.response, r.plots.walls, r.plots.timeline, r.plots.paths}) {
+      const std::string svg = handjog::testing::ReadText(p);
+      // a whole SVG 1000 px wide with its series drawn: a run where nothing moves
+      // still draws every line (flat), each a path of at least two vertices
+      ASSERT_GT(svg.size(), 1000u) << p;
+      EXPECT_EQ(svg.rfind("<?xml", 0), 0u) << p;
+      EXPECT_NE(svg.find("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1000\""), std::string::npos) << p;
+      EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n") << p;
+      int drawn = 0;
+      for (std::size_t at = svg.find("<path clip-path"); at != std::string::npos;
+           at = svg.find("<path clip-path", at + 1))
+        if (svg.find(" L", at) < svg.find("/>", at)) ++drawn;
+      EXPECT_GE(drawn, 2) << p;
     }
   }
 }
