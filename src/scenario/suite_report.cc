@@ -280,6 +280,7 @@ ScenarioResult LoadReportedResult(const std::string& report_path) {
     r.plots.response = plot("response");
     r.plots.walls = plot("walls");
     r.plots.timeline = plot("timeline");
+    r.plots.paths = plot("paths");
   }
   if (j.contains("video") && j["video"].is_string()) r.video = (dir / j["video"].get<std::string>()).string();
   return r;
