@@ -6,12 +6,21 @@
 <mujoco>
   <compiler angle="radian" autolimits="false"/>
 
+  <asset>
+    <!-- near-white paint (ABB's graphite white, lightened) with a little emission and
+         gloss, so the arm reads bright against the lab cell's dark floor -->
+    <material name="irb140_paint" rgba="0.95 0.95 0.91 1" emission="0.25" specular="0.4"
+              shininess="0.4"/>
+  </asset>
+
   <default>
     <default class="irb140">
       <joint type="hinge" limited="true"/>
       <!-- contype/conaffinity 1: links hit each other (MuJoCo skips parent/child
            pairs) and every obstacle of the cell -->
-      <geom contype="1" conaffinity="1" condim="3" group="0" rgba="0.85 0.85 0.82 1"/>
+      <!-- links in irb140_paint; the gripper in steel blue so the tool reads apart
+           from the arm -->
+      <geom contype="1" conaffinity="1" condim="3" group="0" material="irb140_paint"/>
       <site group="4" rgba="1 0.3 0.1 1" size="0.01"/>
       <!-- axes 1-3: armature = reflected rotor inertia of a geared drive -->
       <default class="irb140_axis">
@@ -21,7 +30,7 @@
         <joint armature="0.1" damping="0.2"/>
       </default>
       <default class="gripper">
-        <geom rgba="0.2 0.2 0.22 1"/>
+        <geom rgba="0.28 0.36 0.5 1"/>
         <default class="gripper_finger">
           <joint type="slide" limited="true" range="0 0.04" armature="0.001" damping="200"/>
         </default>

@@ -13,14 +13,27 @@
   <!-- same step, integrator and friction cone as irb140.xml (see the reasoning there) -->
   <option timestep="0.001" integrator="Euler" cone="elliptic" impratio="10"/>
 
+  <!-- stills are 1280x720 (RenderSpec's default), so the offscreen buffer is too.
+       Contacts (drawn by the renderer) as small discs and thin force arrows: widths
+       and heights are relative to the model's mean size, the force arrow is
+       map.force / mean mass metres per newton, so a 100 N push on the table draws
+       about 6 cm and the cube's own weight stays a stub -->
   <visual>
     <global offwidth="1280" offheight="720"/>
+    <scale contactwidth="0.12" contactheight="0.03" forcewidth="0.04"/>
+    <map force="0.02"/>
+    <rgba contactpoint="1 0.15 0.6 1" contactforce="1 0.85 0.1 1"/>
   </visual>
 
   <asset>
     <!-- a plain gradient sky instead of black behind the cell -->
     <texture name="sky" type="skybox" builtin="gradient" rgb1="0.62 0.66 0.72"
              rgb2="0.25 0.27 0.30" width="64" height="64"/>
+    <!-- a dark slate checker floor (0.25 m squares): the near-white arm stands out
+         on it, and the squares give the eye a scale -->
+    <texture name="floor" type="2d" builtin="checker" rgb1="0.17 0.19 0.22"
+             rgb2="0.23 0.25 0.29" width="512" height="512"/>
+    <material name="floor" texture="floor" texrepeat="12 12" reflectance="0.05"/>
   </asset>
 
   <default>
@@ -37,12 +50,20 @@
            diffuse="0.7 0.7 0.7" castshadow="true"/>
     <light name="fill" directional="true" pos="0 0 3" dir="0 0 -1" diffuse="0.3 0.3 0.3"
            castshadow="false"/>
-    <!-- front-right-above, looking at the robot and the table; the cabinet stays
-         behind the arm instead of in front of it -->
-    <camera name="overview" pos="1.55 -1.25 1.25" fovy="50"
-            xyaxes="0.7348 0.6783 0 -0.2881 0.3121 0.9053"/>
+    <!-- overview (the default): front-right, 22 deg above, 2.15 m from (0.3, 0, 0.5),
+         the middle of the safe region; the whole arm at full reach, the table and the
+         walls fit a 16:9 frame with room above for the HUD strip, and the cabinet
+         stays behind the arm instead of in front of it -->
+    <camera name="overview" pos="1.933 -1.143 1.305" fovy="45"
+            xyaxes="0.5736 0.8192 0 -0.3069 0.2149 0.9272"/>
+    <!-- top: straight down from 3.3 m, robot +x up the picture, +y to the left: the
+         walls' footprint, the table and the cabinet as a plan -->
+    <camera name="top" pos="0.25 0.1 3.3" fovy="45" xyaxes="0 -1 0 1 0 0"/>
+    <!-- side: from -y, level with the middle of the safe region: heights against the
+         table guard and the ceiling wall read directly -->
+    <camera name="side" pos="0.25 -3.0 0.65" fovy="40" xyaxes="1 0 0 0 0 1"/>
 
-    <geom name="floor" class="cell" type="plane" size="3 3 0.05" rgba="0.45 0.45 0.45 1"/>
+    <geom name="floor" class="cell" type="plane" size="3 3 0.05" material="floor" rgba="1 1 1 1"/>
 
     <include file="irb140_body.xml"/>
 

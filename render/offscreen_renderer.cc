@@ -92,11 +92,8 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height,
     scene_.flags[mjRND_REFLECTION] = 0;
   }
 
-  // visible groups: 0-2 for geoms (2 = translucent virtual walls) and sites
-  for (int i = 0; i < mjNGROUP; ++i) {
-    option_.geomgroup[i] = i <= 2 ? 1 : 0;
-    option_.sitegroup[i] = i <= 2 ? 1 : 0;
-  }
+  // visible groups, contacts
+  SetViewOptions(&option_);
 
   // scratch for the read-back, so Render does not allocate
   readback_.resize(static_cast<std::size_t>(width) * height * 3);
@@ -116,15 +113,27 @@ void OffscreenRenderer::MakeCurrent() {
   OSMesaMakeCurrent(gl_, osmesa_buffer_.data(), GL_UNSIGNED_BYTE, width_, height_);
 }
 
-void OffscreenRenderer::Render(const mjModel* m, mjData* d, const CameraSpec& cam,
-                               const OverlayText& overlay, Image* out) {
-  static const std::vector<SceneMarker> kNoMarkers;
-  Render(m, d, cam, overlay, kNoMarkers, out);
+HudLayout OffscreenRenderer::Layout(const HudText& hud) const {
+  return LayoutHud(hud, width_, height_, FontOf(context_));
 }
 
 void OffscreenRenderer::Render(const mjModel* m, mjData* d, const CameraSpec& cam,
-                               const OverlayText& overlay,
-                               const std::vector<SceneMarker>& markers, Image* out) {
+                               const HudText& hud, Image* out) {
+  static const std::vector<SceneMarker> kNoMarkers;
+  static const std::vector<GeomTint> kNoTints;
+  Render(m, d, cam, hud, kNoMarkers, kNoTints, out);
+}
+
+void OffscreenRenderer::Render(const mjModel* m, mjData* d, const CameraSpec& cam,
+                               const HudText& hud, const std::vector<SceneMarker>& markers,
+                               Image* out) {
+  static const std::vector<GeomTint> kNoTints;
+  Render(m, d, cam, hud, markers, kNoTints, out);
+}
+
+void OffscreenRenderer::Render(const mjModel* m, mjData* d, const CameraSpec& cam,
+                               const HudText& hud, const std::vector<SceneMarker>& markers,
+                               const std::vector<GeomTint>& tints, Image* out) {
   // check the arguments
   if (m == nullptr || d == nullptr || out == nullptr) {
     throw std::invalid_argument("OffscreenRenderer::Render: null model, data or image");
@@ -151,14 +160,15 @@ void OffscreenRenderer::Render(const mjModel* m, mjData* d, const CameraSpec& ca
     camera_.fixedcamid = id;
   }
 
-  // draw the scene and the overlay into the offscreen framebuffer
+  // draw the scene and the HUD into the offscreen framebuffer
   MakeCurrent();
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   const mjrRect viewport = {0, 0, width_, height_};
   mjv_updateScene(m, d, &option_, &perturb_, &camera_, mjCAT_ALL, &scene_);
+  TintGeoms(tints, &scene_);
   AddMarkers(markers, &scene_);
   mjr_render(viewport, &scene_, &context_);
-  DrawOverlay(overlay, viewport, context_);
+  DrawHud(hud, Layout(hud), viewport, context_);
 
   // read back (bottom row first) and flip into the image (top row first)
   mjr_readPixels(readback_.data(), nullptr, viewport, &context_);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "render/hud.h"
 #include "render/image.h"
 
 // OSMesa's context handle, so this header does not pull in GL.
@@ -29,15 +30,6 @@ struct CameraSpec {
   double elevation_deg = -25.0;
 };
 
-// One corner of the text overlay, drawn with MuJoCo's mjr_overlay: `title` in the
-// left column, `content` in the right column, lines separated by '\n' and paired
-// line by line (e.g. title "mode\nspeed", content "linear\n0.25 m/s"). A corner
-// with both strings empty is not drawn at all (no background box).
-struct OverlayCorner {
-  std::string title;
-  std::string content;
-};
-
 // A decoration added to the 3D scene for one frame (e.g. the user's hands where
 // they map to in the robot's frame): a sphere at `from`, or a capsule from `from`
 // to `to`. World frame, metres; rgba in 0..1 (alpha < 1 is translucent).
@@ -50,18 +42,17 @@ struct SceneMarker {
   float rgba[4] = {1, 1, 1, 1};
 };
 
+// A geom of the model drawn in another colour for one frame (e.g. the robot geom
+// nearest to a wall, tinted by its distance). rgba in 0..1.
+struct GeomTint {
+  int geom = -1;   // MuJoCo geom id
+  float rgba[4] = {1, 1, 1, 1};
+};
+
 // How much the picture costs. kQuality: shadows, reflections and the model's
 // multisampling (about 45 ms a 640x480 frame in software GL, for stills); kFast:
 // no shadows, no reflections, no multisampling (for video and the live window).
 enum class RenderQuality { kQuality, kFast };
-
-// Text drawn over the 3D view, one block per image corner.
-struct OverlayText {
-  OverlayCorner top_left;
-  OverlayCorner top_right;
-  OverlayCorner bottom_left;
-  OverlayCorner bottom_right;
-};
 
 // Renders MuJoCo states to RGB images off-screen.
 //
@@ -71,7 +62,8 @@ struct OverlayText {
 // contexts are per thread: use one renderer per thread.
 //
 // Shows geom groups 0, 1 and 2 (the lab cell's translucent virtual walls are in
-// group 2) and site groups 0, 1 and 2; groups 3 to 5 are hidden.
+// group 2) and site groups 0, 1 and 2; groups 3 to 5 are hidden. Contact points and
+// contact forces are drawn (sized and coloured by the model's <visual>).
 class OffscreenRenderer {
  public:
   // Prepares rendering of `m` at width x height pixels (both > 0). If the model's
@@ -92,7 +84,7 @@ class OffscreenRenderer {
   OffscreenRenderer(OffscreenRenderer&&) = delete;
   OffscreenRenderer& operator=(OffscreenRenderer&&) = delete;
 
-  // Renders the state `d` of `m` seen from `cam`, draws `overlay`, and stores the
+  // Renders the state `d` of `m` seen from `cam`, draws the HUD `hud`, and stores the
   // picture in `out` (width() x height(), top row first). `m` must be the model
   // given to the constructor (or an identical copy). `d` must hold current
   // positions (mj_forward or mj_step has run); it is non-const only because
@@ -101,16 +93,22 @@ class OffscreenRenderer {
   // (the usual case when one Image is reused); Mesa's llvmpipe does allocate while
   // JIT-compiling shaders the first time it meets a new GL state, so the first
   // frames of a new view are slower. Deterministic: the same state, camera and
-  // overlay give the same bytes. Not real-time safe: tens of ms per frame in
+  // HUD give the same bytes. Not real-time safe: tens of ms per frame in
   // software GL, so never call it from the control cycle.
   // Throws std::invalid_argument for null arguments, a model that does not match
   // the constructor's, or an unknown fixed camera name.
-  void Render(const mjModel* m, mjData* d, const CameraSpec& cam,
-              const OverlayText& overlay, Image* out);
+  void Render(const mjModel* m, mjData* d, const CameraSpec& cam, const HudText& hud,
+              Image* out);
   // The same with `markers` added to the scene (as many as fit the scene's free
-  // geom slots; the rest are dropped).
-  void Render(const mjModel* m, mjData* d, const CameraSpec& cam, const OverlayText& overlay,
+  // geom slots; the rest are dropped) and the geoms of `tints` recoloured.
+  void Render(const mjModel* m, mjData* d, const CameraSpec& cam, const HudText& hud,
               const std::vector<SceneMarker>& markers, Image* out);
+  void Render(const mjModel* m, mjData* d, const CameraSpec& cam, const HudText& hud,
+              const std::vector<SceneMarker>& markers, const std::vector<GeomTint>& tints,
+              Image* out);
+
+  // Where `hud` goes in this renderer's frames (its font, its size). No allocation.
+  HudLayout Layout(const HudText& hud) const;
 
   int width() const { return width_; }
   int height() const { return height_; }

@@ -1,17 +1,15 @@
 #include "render/scene_decor.h"
 
 namespace handjog::render {
-namespace {
 
-// Draws one overlay corner, unless it is empty.
-void DrawCorner(const OverlayCorner& corner, int gridpos, mjrRect viewport,
-                const mjrContext& context) {
-  if (corner.title.empty() && corner.content.empty()) return;
-  mjr_overlay(mjFONT_NORMAL, gridpos, viewport, corner.title.c_str(), corner.content.c_str(),
-              &context);
+void SetViewOptions(mjvOption* option) {
+  for (int i = 0; i < mjNGROUP; ++i) {
+    option->geomgroup[i] = i <= 2 ? 1 : 0;
+    option->sitegroup[i] = i <= 2 ? 1 : 0;
+  }
+  option->flags[mjVIS_CONTACTPOINT] = 1;
+  option->flags[mjVIS_CONTACTFORCE] = 1;
 }
-
-}  // namespace
 
 int FontScaleFor(int height) {
   if (height < 400) return mjFONTSCALE_100;
@@ -43,11 +41,18 @@ int AddMarkers(const std::vector<SceneMarker>& markers, mjvScene* scene) {
   return added;
 }
 
-void DrawOverlay(const OverlayText& overlay, mjrRect viewport, const mjrContext& context) {
-  DrawCorner(overlay.top_left, mjGRID_TOPLEFT, viewport, context);
-  DrawCorner(overlay.top_right, mjGRID_TOPRIGHT, viewport, context);
-  DrawCorner(overlay.bottom_left, mjGRID_BOTTOMLEFT, viewport, context);
-  DrawCorner(overlay.bottom_right, mjGRID_BOTTOMRIGHT, viewport, context);
+int TintGeoms(const std::vector<GeomTint>& tints, mjvScene* scene) {
+  int changed = 0;
+  for (int i = 0; i < scene->ngeom; ++i) {
+    mjvGeom& g = scene->geoms[i];
+    if (g.objtype != mjOBJ_GEOM) continue;
+    for (const GeomTint& t : tints) {
+      if (t.geom != g.objid) continue;
+      for (int k = 0; k < 4; ++k) g.rgba[k] = t.rgba[k];
+      ++changed;
+    }
+  }
+  return changed;
 }
 
 }  // namespace handjog::render

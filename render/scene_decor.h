@@ -1,7 +1,8 @@
 #pragma once
-// What every view of the twin draws on top of MuJoCo's scene: markers added to the
-// abstract scene and the four-corner text overlay. Shared by the off-screen
-// renderer and the live window so both show the same picture.
+// What every view of the twin adds to MuJoCo's scene: the visible groups and
+// contacts, markers and tints applied to the abstract scene. Shared by the
+// off-screen renderer and the live window so both show the same picture (the HUD
+// over it is render/hud.h).
 
 #include <mujoco/mujoco.h>
 
@@ -11,12 +12,18 @@
 
 namespace handjog::render {
 
+// The view options every view uses: geom and site groups 0-2 shown (2 = the
+// translucent virtual walls), 3-5 hidden; contact points and contact forces drawn.
+void SetViewOptions(mjvOption* option);
+
 // Appends `markers` to `scene` after mjv_updateScene, as many as fit in its free
 // geom slots; returns how many were added. Allocates nothing.
 int AddMarkers(const std::vector<SceneMarker>& markers, mjvScene* scene);
 
-// Draws the overlay's non-empty corners into `viewport` of the current buffer.
-void DrawOverlay(const OverlayText& overlay, mjrRect viewport, const mjrContext& context);
+// Recolours the scene's geoms that draw model geoms named in `tints` (after
+// mjv_updateScene, before the markers); returns how many scene geoms changed.
+// Allocates nothing.
+int TintGeoms(const std::vector<GeomTint>& tints, mjvScene* scene);
 
 // MuJoCo's font scale for an image of this height.
 int FontScaleFor(int height);

@@ -45,10 +45,7 @@ WindowViewer::WindowViewer(const mjModel* m, const std::string& title, const Cam
     scene_.flags[mjRND_REFLECTION] = 0;
   }
   mjr_makeContext(m, &context_, FontScaleFor(height));
-  for (int i = 0; i < mjNGROUP; ++i) {
-    option_.geomgroup[i] = i <= 2 ? 1 : 0;
-    option_.sitegroup[i] = i <= 2 ? 1 : 0;
-  }
+  SetViewOptions(&option_);
 
   // a free camera the mouse can orbit, starting where `cam` looks from
   camera_.type = mjCAMERA_FREE;
@@ -75,17 +72,20 @@ WindowViewer::~WindowViewer() {
 
 bool WindowViewer::closed() const { return glfwWindowShouldClose(window_) != 0; }
 
-bool WindowViewer::Show(const mjModel* m, mjData* d, const OverlayText& overlay,
-                        const std::vector<SceneMarker>& markers, Image* capture) {
+bool WindowViewer::Show(const mjModel* m, mjData* d, const HudText& hud,
+                        const std::vector<SceneMarker>& markers, Image* capture,
+                        const std::vector<GeomTint>& tints) {
   glfwPollEvents();
   if (closed()) return false;
   glfwMakeContextCurrent(window_);
   mjrRect viewport = {0, 0, 0, 0};
   glfwGetFramebufferSize(window_, &viewport.width, &viewport.height);
   mjv_updateScene(m, d, &option_, &perturb_, &camera_, mjCAT_ALL, &scene_);
+  TintGeoms(tints, &scene_);
   AddMarkers(markers, &scene_);
   mjr_render(viewport, &scene_, &context_);
-  DrawOverlay(overlay, viewport, context_);
+  DrawHud(hud, LayoutHud(hud, viewport.width, viewport.height, FontOf(context_)), viewport,
+          context_);
   if (capture != nullptr) {
     // read the back buffer before the swap, through MuJoCo (it loaded the window's GL)
     std::vector<unsigned char> rows(static_cast<std::size_t>(viewport.width) * viewport.height * 3);

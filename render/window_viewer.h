@@ -1,6 +1,6 @@
 #pragma once
-// A live window (GLFW) showing a MuJoCo state with the same scene, markers and
-// overlay as the off-screen renderer, and MuJoCo's usual mouse camera: left drag
+// A live window (GLFW) showing a MuJoCo state with the same scene, markers, tints
+// and HUD as the off-screen renderer, and MuJoCo's usual mouse camera: left drag
 // orbits, right drag pans (shift: in the horizontal plane), scroll zooms.
 
 #include <mujoco/mujoco.h>
@@ -32,12 +32,13 @@ class WindowViewer {
   WindowViewer(const WindowViewer&) = delete;
   WindowViewer& operator=(const WindowViewer&) = delete;
 
-  // Draws state `d` (current positions), `markers` and `overlay`, shows it and
-  // handles pending mouse and window events. With `capture`, also reads the
-  // picture back into it (top row first). Returns false once the user closed the
-  // window (nothing is drawn then).
-  bool Show(const mjModel* m, mjData* d, const OverlayText& overlay,
-            const std::vector<SceneMarker>& markers, Image* capture = nullptr);
+  // Draws state `d` (current positions), `markers`, `tints` and `hud` (laid out for
+  // the window's current size), shows it and handles pending mouse and window
+  // events. With `capture`, also reads the picture back into it (top row first).
+  // Returns false once the user closed the window (nothing is drawn then).
+  bool Show(const mjModel* m, mjData* d, const HudText& hud,
+            const std::vector<SceneMarker>& markers, Image* capture = nullptr,
+            const std::vector<GeomTint>& tints = {});
   // True once the user closed the window.
   bool closed() const;
   long frames_shown() const { return frames_; }

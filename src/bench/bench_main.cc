@@ -371,7 +371,7 @@ class Render25 final : public scenario::LoopObserver {
     next_ += SecondsToNs(0.04);
     auto& sim = const_cast<backend::SimBackend&>(twin);
     const auto t0 = Clock::now();
-    r_.Render(sim.model(), sim.mutable_data(), cam_, scenario::StatusOverlay("bench", twin.time(), step_), &image_);
+    r_.Render(sim.model(), sim.mutable_data(), cam_, scenario::StatusHud("bench", twin.time(), step_), &image_);
     render_s += Seconds(Clock::now() - t0);
     ++frames;
   }

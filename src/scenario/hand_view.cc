@@ -19,11 +19,14 @@ render::SceneMarker Capsule(const Vector3d& a, const Vector3d& b, double radius,
   return m;
 }
 
-constexpr std::array<float, 4> kLeft = {0.2f, 0.45f, 1.0f, 0.9f};
-constexpr std::array<float, 4> kRight = {1.0f, 0.55f, 0.1f, 0.9f};
-constexpr std::array<float, 4> kSphere = {0.3f, 0.9f, 0.4f, 0.25f};
-constexpr std::array<float, 4> kArrow = {0.1f, 0.8f, 0.2f, 0.9f};
-constexpr std::array<float, 4> kIdle = {0.6f, 0.6f, 0.6f, 0.6f};
+// translucent, and the palms small: at a failing moment the gripper, its tint and
+// the contacts must show through the hands drawn around it
+constexpr std::array<float, 4> kLeft = {0.2f, 0.45f, 1.0f, 0.55f};
+constexpr std::array<float, 4> kRight = {1.0f, 0.55f, 0.1f, 0.55f};
+constexpr std::array<float, 4> kSphere = {0.3f, 0.9f, 0.4f, 0.1f};
+constexpr std::array<float, 4> kArrow = {0.1f, 0.8f, 0.2f, 0.8f};
+constexpr std::array<float, 4> kIdle = {0.6f, 0.6f, 0.6f, 0.4f};
+constexpr double kPalmRadius = 0.018;  // m
 
 }  // namespace
 
@@ -45,11 +48,11 @@ void HandView::OnCycle(TimeNs, const stack::StepResult& step, const backend::Sim
     markers_.push_back(Ball(anchor_, 0.012, kArrow));
     markers_.push_back(Capsule(anchor_, c, 0.005, kArrow));
     markers_.push_back(Ball(c, 0.5 * s.size, kSphere));
-    markers_.push_back(Ball(c - half, 0.03, kLeft));
-    markers_.push_back(Ball(c + half, 0.03, kRight));
+    markers_.push_back(Ball(c - half, kPalmRadius, kLeft));
+    markers_.push_back(Ball(c + half, kPalmRadius, kRight));
   } else {
-    markers_.push_back(Ball(tcp_pos - half, 0.03, kIdle));
-    markers_.push_back(Ball(tcp_pos + half, 0.03, kIdle));
+    markers_.push_back(Ball(tcp_pos - half, kPalmRadius, kIdle));
+    markers_.push_back(Ball(tcp_pos + half, kPalmRadius, kIdle));
     markers_.push_back(Capsule(tcp_pos - half, tcp_pos + half, 0.004, kIdle));
   }
 }

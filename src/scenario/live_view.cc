@@ -25,7 +25,7 @@ void LiveView::OnCycle(TimeNs now, const stack::StepResult& step, const backend:
   }
   static const std::vector<render::SceneMarker> kNone;
   auto& sim = const_cast<backend::SimBackend&>(twin);  // scene update only reads
-  closed_ = !viewer_->Show(sim.model(), sim.mutable_data(), StatusOverlay(options_.title, now, step),
+  closed_ = !viewer_->Show(sim.model(), sim.mutable_data(), StatusHud(options_.title, now, step),
                            hands_ ? hands_->markers() : kNone,
                            options_.capture ? &last_frame_ : nullptr);
 }
@@ -43,7 +43,7 @@ void ViewFeed::OnCycle(TimeNs now, const stack::StepResult& step, const backend:
   next_ = now + period_;
   const mjData* d = twin.data();
   latest_.qpos.assign(d->qpos, d->qpos + twin.model()->nq);
-  latest_.overlay = StatusOverlay(title_, now, step);
+  latest_.hud = StatusHud(title_, now, step);
   if (hands_ != nullptr) latest_.markers = hands_->markers();
   ++latest_.serial;
   lock.unlock();
@@ -81,7 +81,7 @@ bool RunWindow(ViewFeed& feed, const mjModel* model, const LiveViewOptions& opti
     std::copy(snap.qpos.begin(), snap.qpos.end(), data->qpos);
     mj_kinematics(model, data.get());
     mj_camlight(model, data.get());
-    if (!viewer.Show(model, data.get(), snap.overlay, snap.markers)) {
+    if (!viewer.Show(model, data.get(), snap.hud, snap.markers)) {
       user_closed = true;
       break;
     }

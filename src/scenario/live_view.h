@@ -1,6 +1,6 @@
 #pragma once
 // LiveView: a loop observer that shows the twin in a window (render/window_viewer.h)
-// with the status overlay and the hands, about 30 times a second of sim time. It
+// with the status HUD and the hands, about 30 times a second of sim time. It
 // can pace a simulated loop to the wall clock (handjog view); a live loop that
 // keeps its own wall-clock deadlines leaves pacing off.
 
@@ -53,7 +53,7 @@ class LiveView final : public LoopObserver {
 };
 
 // For a real-time loop (handjog run --view) the window must never hold up a
-// control cycle: the loop's thread hands snapshots (joint positions, overlay,
+// control cycle: the loop's thread hands snapshots (joint positions, HUD,
 // hands) to a ViewFeed, skipping one whenever the window is still copying the
 // last, and the window runs on the main thread (GLFW wants it) drawing the newest
 // snapshot into its own mjData. The cycle never waits on the window.
@@ -66,7 +66,7 @@ class ViewFeed final : public LoopObserver {
   struct Snapshot {
     long serial = 0;                     // 0: none yet
     std::vector<double> qpos;
-    render::OverlayText overlay;
+    render::HudText hud;
     std::vector<render::SceneMarker> markers;
   };
   // Copies the newest snapshot if it is newer than `*into`; false otherwise.

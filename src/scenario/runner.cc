@@ -165,15 +165,17 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   for (const auto& e : spec.expect) monitors.push_back(MakeMonitor(e, context));
   monitors.push_back(MakePhysicsMonitor());
 
-  // the frame writer checks its camera before the scenario's folder exists
+  // the frame writer checks its camera before the scenario's folder exists; every
+  // rendered scenario gets at least one frame (the end, when it asks for none)
   const fs::path dir = fs::path(options.out_dir) / spec.name;
+  const TimeNs end = SecondsToNs(duration);
   std::unique_ptr<FrameWriter> frames;
-  if (options.render && options.write && !spec.render.times_s.empty())
-    frames = std::make_unique<FrameWriter>(spec, *sim, dir.string());
+  if (options.render && options.write)
+    frames = std::make_unique<FrameWriter>(spec, *sim, dir.string(), end,
+                                           config.safety.wall_margin);
   if (options.write) fs::create_directories(dir);
 
   // one simulated clock drives everything
-  const TimeNs end = SecondsToNs(duration);
   hand::TraceSource source(trace);
   std::vector<LoopObserver*> observers;
   for (auto& m : monitors) observers.push_back(m.get());
@@ -202,6 +204,14 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   HandView hands(stack);
   if (rendering || options.view) observers.push_back(&hands);
   if (frames) {
+    // the monitors run before the frames: a frame sees who fails at its instant
+    std::vector<const Monitor*> judges;
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < monitors.size(); ++i) {
+      judges.push_back(monitors[i].get());
+      names.push_back(i < spec.expect.size() ? spec.expect[i].kind : "physics_ok");
+    }
+    frames->set_monitors(std::move(judges), std::move(names));
     frames->set_hand_view(&hands);
     observers.push_back(frames.get());
   }
@@ -229,7 +239,6 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
     throw std::runtime_error(spec.name + ": LabComm link: " + wire->error());
   ScenarioResult result;
   result.name = spec.name;
-  if (frames) result.frames = frames->frames();
   if (video) result.video = video->Finish();
   if (view) {
     result.view_frames = view->frames_shown();
@@ -248,6 +257,18 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
     }
     result.passed = result.passed && e.passed;
     result.expectations.push_back(std::move(e));
+  }
+  // a failing run has a frame of its first failure; when no monitor was failing at
+  // any judged instant (what only the end judges), of the final state
+  if (frames) {
+    if (!result.passed) {
+      std::string failed;
+      for (const ExpectationResult& e : result.expectations)
+        if (!e.passed) failed += (failed.empty() ? "" : ", ") + e.name;
+      frames->RenderFinalFailure(end, *sim, failed);
+    }
+    result.frames = frames->frames();
+    result.failure_frame = frames->failure_frame();
   }
   result.recording = recorder.recording();
   if (options.write) WriteRecordingCsv(result.recording, (dir / "series.csv").string());
@@ -290,6 +311,8 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   if (video) j["video"] = fs::path(result.video).filename().string();
   j["frames"] = nlohmann::json::array();
   for (const auto& f : result.frames) j["frames"].push_back(fs::path(f).filename().string());
+  if (!result.failure_frame.empty())
+    j["failure_frame"] = fs::path(result.failure_frame).filename().string();
   if (options.write) {
     const fs::path report = dir / "report.json";
     const fs::path tmp = dir / "report.json.tmp";

@@ -38,7 +38,8 @@ struct ScenarioResult {
   std::vector<ExpectationResult> expectations;
   std::optional<double> first_failure_s;   // s, the earliest failed_at_s; empty if passed
   std::string report_path;       // empty when not written
-  std::vector<std::string> frames;
+  std::vector<std::string> frames;  // the stills (at least one when rendered)
+  std::string failure_frame;     // the frame of the first failure; empty if passed
   nlohmann::json report;         // what report.json holds
   Recording recording;           // one sample per control cycle (series_recorder.h)
   PlotFiles plots;               // empty paths when not rendered

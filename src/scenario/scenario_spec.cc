@@ -141,7 +141,10 @@ ScenarioSpec LoadScenario(const std::string& path) {
       }
       s.render.times_line = config::LineOf(*t);
     }
-    if (const YAML::Node* v = f.Find("camera")) s.render.camera = r.Name(*v, "camera");
+    if (const YAML::Node* v = f.Find("camera")) {
+      s.render.camera = r.Name(*v, "camera");
+      s.render.camera_line = config::LineOf(*v);
+    }
     if (const YAML::Node* v = f.Find("width")) s.render.width = r.Integer(*v, "width", 16, 4096);
     if (const YAML::Node* v = f.Find("height")) s.render.height = r.Integer(*v, "height", 16, 4096);
   }

@@ -28,9 +28,12 @@ struct RenderSpec {
   std::vector<double> times_s;       // frames to render, sim seconds (at most
                                      // kMaxRenderTimes, ascending, >= 1 ms apart)
   int times_line = 0;                // the line of times_s in the file
-  std::string camera = "overview";   // a camera of the cell, or "free"
-  int width = 640;
-  int height = 480;
+  // a camera of the cell (the lab cell: overview, top, side) or "free"
+  std::string camera = "overview";
+  int camera_line = 0;               // the line of camera in the file (0: default)
+  // stills, px; the video is rendered at half of each (video_observer.h)
+  int width = 1280;
+  int height = 720;
 };
 
 struct ScenarioSpec {

@@ -1,7 +1,9 @@
 #pragma once
 // VideoObserver: renders a scenario at a fixed video rate of simulated time (25
-// frames per second by default) with the status overlay and the hands, and pipes
-// the frames into an MP4 (render/video_writer.h).
+// frames per second by default) with the status HUD and the hands, and pipes the
+// frames into an MP4 (render/video_writer.h). The video is half the stills' size
+// (640x360 for the default 1280x720) in the fast quality: a quarter of the pixels
+// keeps a 25 fps video of software GL about as cheap as the 640x480 one was.
 
 #include <memory>
 #include <string>
@@ -13,6 +15,10 @@
 #include "scenario/scenario_spec.h"
 
 namespace handjog::scenario {
+
+// The video's width or height for a still's: half of it, even (H.264's 4:2:0
+// needs even sizes), at least 16.
+int VideoSize(int still);
 
 class VideoObserver final : public LoopObserver {
  public:

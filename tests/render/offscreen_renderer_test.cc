@@ -72,9 +72,9 @@ class RendererTest : public ::testing::Test {
   }
 
   Image RenderWith(OffscreenRenderer& renderer, const CameraSpec& cam,
-                   const OverlayText& overlay = {}) {
+                   const HudText& hud = {}) {
     Image image;
-    renderer.Render(model_.get(), data_.get(), cam, overlay, &image);
+    renderer.Render(model_.get(), data_.get(), cam, hud, &image);
     return image;
   }
 
@@ -181,28 +181,32 @@ TEST_F(RendererTest, FollowsTheState) {
   EXPECT_EQ(Count(after, 310, 230, 330, 250, IsRed), 0);
 }
 
-TEST_F(RendererTest, OverlayTextChangesOnlyItsCorner) {
+TEST_F(RendererTest, HudStripAndMenuChangeOnlyTheirBoxes) {
   OffscreenRenderer renderer(model_.get(), 640, 480);
   const Image plain = RenderWith(renderer, Front());
-  OverlayText overlay;
-  overlay.top_left = {"mode\nspeed", "linear\n0.25 m/s"};
-  const Image with_text = RenderWith(renderer, Front(), overlay);
-  EXPECT_TRUE(RegionDiffers(plain, with_text, 0, 0, 200, 80));
-  EXPECT_FALSE(RegionDiffers(plain, with_text, 320, 240, 640, 480));
-  // each corner lands where it says
-  OverlayText bottom_right;
-  bottom_right.bottom_right = {"t", "1.234 s"};
-  const Image br = RenderWith(renderer, Front(), bottom_right);
-  EXPECT_TRUE(RegionDiffers(plain, br, 440, 400, 640, 480));
-  EXPECT_FALSE(RegionDiffers(plain, br, 0, 0, 320, 240));
+  HudText strip;
+  strip.strip = {{"mode linear", HudTone::kPlain}, {"safety ok", HudTone::kGood}};
+  const HudLayout sl = renderer.Layout(strip);
+  const Image with_strip = RenderWith(renderer, Front(), strip);
+  EXPECT_TRUE(RegionDiffers(plain, with_strip, 0, 0, 640, sl.strip.height));
+  EXPECT_FALSE(RegionDiffers(plain, with_strip, 0, sl.strip.height, 640, 480));
+  HudText menu;
+  menu.menu_title = "Linear commandment";
+  menu.menu = {"R pinky: Back"};
+  const HudLayout ml = renderer.Layout(menu);
+  const Image with_menu = RenderWith(renderer, Front(), menu);
+  EXPECT_TRUE(RegionDiffers(plain, with_menu, ml.menu.x, ml.menu.y, ml.menu.right(), ml.menu.bottom()));
+  EXPECT_FALSE(RegionDiffers(plain, with_menu, 0, 0, 640, ml.menu.y));
+  EXPECT_FALSE(RegionDiffers(plain, with_menu, ml.menu.right(), 0, 640, 480));
 }
 
 TEST_F(RendererTest, SameStateGivesIdenticalBytes) {
   OffscreenRenderer renderer(model_.get(), 640, 480);
-  OverlayText overlay;
-  overlay.top_right = {"frame", "17"};
-  const Image first = RenderWith(renderer, Front(), overlay);
-  const Image second = RenderWith(renderer, Front(), overlay);
+  HudText hud;
+  hud.strip = {{"frame 17", HudTone::kAlarm}};
+  hud.menu_title = "menu";
+  const Image first = RenderWith(renderer, Front(), hud);
+  const Image second = RenderWith(renderer, Front(), hud);
   EXPECT_EQ(first.rgb, second.rgb);
 }
 
@@ -231,8 +235,12 @@ TEST_F(RendererTest, LargerThanTheModelsOffscreenBuffer) {
 
 TEST_F(RendererTest, RenderDoesNotAllocateWhenTheImageIsReused) {
   OffscreenRenderer renderer(model_.get(), 640, 480);
-  OverlayText overlay;
-  overlay.top_left = {"a fairly long title that does not fit SSO", "and its content"};
+  HudText overlay;
+  overlay.strip = {{"a fairly long title that does not fit SSO", HudTone::kPlain},
+                   {"and its content", HudTone::kAlarm}};
+  overlay.menu_title = "a menu title longer than the small string buffer";
+  overlay.menu = {"L index: one item", "R pinky: another item"};
+  overlay.notice = "a notice";
   const CameraSpec front = Front();
   const CameraSpec free_camera;
   // warm up: Mesa's llvmpipe JIT-compiles shader variants (on the C++ heap) the
@@ -300,13 +308,13 @@ TEST(LabCellRender, OverviewCameraToPng) {
   mjData* d = cell.data.get();
   mj_forward(m, d);
 
-  OffscreenRenderer renderer(m, 640, 480);
+  OffscreenRenderer renderer(m, 1280, 720);
   CameraSpec cam;
   cam.fixed_camera = "overview";
-  OverlayText overlay;
-  overlay.top_left = {"cell", "lab_cell.xml"};
+  HudText hud;
+  hud.strip = {{"cell lab_cell.xml", HudTone::kPlain}};
   Image image;
-  renderer.Render(m, d, cam, overlay, &image);
+  renderer.Render(m, d, cam, hud, &image);
   const std::string out = (BuildDir() / "cell.png").string();
   WritePng(out, image);
   EXPECT_TRUE(std::filesystem::exists(out));

@@ -67,8 +67,8 @@ TEST(WindowViewerTest, OpensUnderXvfbAndRendersTheCellMarkersAndOverlay) {
   mj_forward(m, d);
   {
     WindowViewer viewer(m, "handjog test", CameraSpec{}, 640, 480);
-    OverlayText overlay;
-    overlay.top_left = {"mode", "linear"};
+    HudText overlay;
+    overlay.strip = {{"mode linear", HudTone::kPlain}};
     SceneMarker ball;
     ball.from[0] = 0.5;
     ball.from[2] = 0.6;
