@@ -7,7 +7,7 @@ ifeq ($(CI),true)
   CMAKE_FLAGS += -DHANDJOG_WERROR=ON
 endif
 
-.PHONY: all deps test-deps configure build test demo clean fuzz install
+.PHONY: all deps test-deps configure build test demo clean fuzz install picture
 
 all: build
 
@@ -45,6 +45,13 @@ install: build
 
 demo: build
 	@$(BUILD)/bin/handjog scenario scenarios/demo.yaml --out out/demo
+
+# the README's picture: the demo's frame at 6.5 s (engaged, near the table guard)
+picture: configure
+	@cmake --build $(BUILD) -j$(JOBS) --target handjog
+	@$(BUILD)/bin/handjog scenario scenarios/demo.yaml --out $(BUILD)/picture >/dev/null
+	@cp $(BUILD)/picture/demo/frame_0006.500s.png models/lab_cell.png
+	@echo "models/lab_cell.png refreshed from $(BUILD)/picture/demo/frame_0006.500s.png"
 
 clean:
 	rm -rf $(BUILD) out

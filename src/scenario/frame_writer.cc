@@ -156,8 +156,13 @@ FrameWriter::FrameWriter(const ScenarioSpec& spec, const backend::SimBackend& tw
   if (times_.empty()) times_.push_back(end);
   std::sort(times_.begin(), times_.end());
   camera_ = ScenarioCamera(spec, twin.model());
+  // a run that asks for no stills gets its end frame (a thumbnail) in the fast
+  // quality: no shadows, no multisampling, about half the cost of a 1280x720 still
+  const render::RenderQuality quality = spec.render.times_s.empty()
+                                            ? render::RenderQuality::kFast
+                                            : render::RenderQuality::kQuality;
   renderer_ = std::make_unique<render::OffscreenRenderer>(twin.model(), spec.render.width,
-                                                          spec.render.height);
+                                                          spec.render.height, quality);
 }
 
 void FrameWriter::set_monitors(std::vector<const Monitor*> monitors,

@@ -53,7 +53,7 @@ class ClearanceView {
 class FrameWriter final : public LoopObserver {
  public:
   // Renders spec.render.times_s, or, when that list is empty, one frame at `end`
-  // (the run's end), so every rendered scenario has a frame. `wall_margin_m`: see
+  // (the run's end, in the fast quality), so every rendered scenario has a frame. `wall_margin_m`: see
   // ClearanceView. Throws InputError if the camera is not in the model; the GL
   // context is made here.
   FrameWriter(const ScenarioSpec& spec, const backend::SimBackend& twin, std::string dir,

@@ -137,11 +137,12 @@ TEST(FrameWriter, AFailingRunHasAFailureFrameWithTheSafetyFieldRed) {
   ASSERT_EQ(r.frames.size(), 1u);
   std::snprintf(name, sizeof name, "frame_%08.3fs.png", r.report["sim_time_s"].get<double>());
   EXPECT_EQ(r.report["frames"][0], name);
-  // the safety field is a red box in the strip along the top
+  // the safety field is a red box in the strip along the top (at most 3 rows of
+  // about 33 px)
   const render::Image img = render::ReadPng(r.failure_frame);
   EXPECT_EQ(img.width, 1280);
   EXPECT_EQ(img.height, 720);
-  EXPECT_GT(RedPixelsInTopRows(img, 40), 1000);
+  EXPECT_GT(RedPixelsInTopRows(img, 100), 1000);
 }
 
 TEST(FrameWriter, APassingRunHasNoFailureFrameAndNoRedInItsStrip) {
@@ -153,7 +154,7 @@ TEST(FrameWriter, APassingRunHasNoFailureFrameAndNoRedInItsStrip) {
   ASSERT_EQ(r.frames.size(), 1u);
   for (const auto& e : fs::directory_iterator(out / r.name))
     EXPECT_NE(e.path().filename().string().rfind("failure_", 0), 0u) << e.path();
-  EXPECT_EQ(RedPixelsInTopRows(render::ReadPng(r.frames[0]), 40), 0);
+  EXPECT_EQ(RedPixelsInTopRows(render::ReadPng(r.frames[0]), 100), 0);
 }
 
 TEST(ScenarioCamera, UnknownCameraNamesFileLineAndTheCameras) {
