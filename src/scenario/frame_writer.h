@@ -75,14 +75,14 @@ class FrameWriter final : public LoopObserver {
   const std::vector<std::string>& frames() const { return frames_; }
   // Path of the failure frame (failure_<time>s.png); empty when none was rendered.
   const std::string& failure_frame() const { return failure_frame_; }
+  // The name of the first monitor failing() now, or "" (the video's HUD asks too).
+  const std::string& FailingNow() const;
 
  private:
   void RenderDue(TimeNs now, const backend::SimBackend& twin);
   // renders the state now with the HUD naming `failing` (empty: none) into `path`
   void RenderTo(TimeNs now, const backend::SimBackend& twin, const std::string& failing,
                 const std::string& path);
-  // the name of the first monitor failing now, or ""
-  const std::string& FailingNow() const;
 
   const ScenarioSpec& spec_;
   std::string dir_;

@@ -218,6 +218,7 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   std::unique_ptr<VideoObserver> video;
   if (rendering && options.video) {
     video = std::make_unique<VideoObserver>(spec, *sim, (dir / "video.mp4").string(), end, &hands);
+    video->set_failing_source(frames.get());
     observers.push_back(video.get());
   }
   // backend labcomm: the same stack, over a loopback LabComm link to the twin

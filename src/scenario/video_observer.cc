@@ -32,7 +32,9 @@ void VideoObserver::RenderDue(TimeNs now, const backend::SimBackend& twin) {
   while (next_ * frame_period_ <= now && next_ * frame_period_ < end_) {
     // the renderer needs mutable data for its scene update; nothing physical changes
     auto& sim = const_cast<backend::SimBackend&>(twin);
-    renderer_->Render(sim.model(), sim.mutable_data(), camera_, StatusHud(spec_.name, now, last_),
+    static const std::string kNoFailure;
+    renderer_->Render(sim.model(), sim.mutable_data(), camera_,
+                      StatusHud(spec_.name, now, last_, failing_ ? failing_->FailingNow() : kNoFailure),
                       hands_ ? hands_->markers() : kNone, &image_);
     writer_->AddFrame(image_);
     ++next_;

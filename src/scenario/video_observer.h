@@ -16,6 +16,8 @@
 
 namespace handjog::scenario {
 
+class FrameWriter;
+
 // The video's width or height for a still's: half of it, even (H.264's 4:2:0
 // needs even sizes), at least 16.
 int VideoSize(int still);
@@ -32,6 +34,9 @@ class VideoObserver final : public LoopObserver {
   // Finishes the file; returns its path.
   std::string Finish();
   int frames() const { return writer_->frames(); }
+  // Whose FailingNow() turns the HUD's safety field red (an observer that runs
+  // before this one, e.g. the run's FrameWriter); null: the stack's status only.
+  void set_failing_source(const FrameWriter* source) { failing_ = source; }
 
  private:
   void RenderDue(TimeNs now, const backend::SimBackend& twin);
@@ -46,6 +51,7 @@ class VideoObserver final : public LoopObserver {
   render::CameraSpec camera_;
   render::Image image_;
   stack::StepResult last_{};
+  const FrameWriter* failing_ = nullptr;
 };
 
 }  // namespace handjog::scenario
