@@ -214,20 +214,22 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   for (const auto& e : spec.expect) monitors.push_back(MakeMonitor(e, context));
   monitors.push_back(MakePhysicsMonitor());
 
-  // the frame writer checks its camera before the scenario's folder exists
+  // the frame writer checks its camera before the scenario's folder exists; every
+  // rendered scenario gets at least one frame (the end, when it asks for none)
   const fs::path dir = fs::path(options.out_dir) / spec.name;
+  const TimeNs end = SecondsToNs(duration);
   std::mutex* const render_mutex = options.render_mutex;
   std::unique_ptr<FrameWriter> frames;
   std::unique_ptr<VideoObserver> video;
   const RenderersRelease release{render_mutex, &frames, &video};
-  if (options.render && options.write && !spec.render.times_s.empty()) {
+  if (options.render && options.write) {
     const auto lock = RenderLock(render_mutex);
-    frames = std::make_unique<FrameWriter>(spec, *sim, dir.string());
+    frames = std::make_unique<FrameWriter>(spec, *sim, dir.string(), end,
+                                           config.safety.wall_margin);
   }
   if (options.write) fs::create_directories(dir);
 
   // one simulated clock drives everything
-  const TimeNs end = SecondsToNs(duration);
   hand::TraceSource source(trace);
   std::vector<LoopObserver*> observers;
   for (auto& m : monitors) observers.push_back(m.get());
@@ -262,6 +264,14 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
     observers.push_back(serialized.back().get());
   };
   if (frames) {
+    // the monitors run before the frames: a frame sees who fails at its instant
+    std::vector<const Monitor*> judges;
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < monitors.size(); ++i) {
+      judges.push_back(monitors[i].get());
+      names.push_back(i < spec.expect.size() ? spec.expect[i].kind : "physics_ok");
+    }
+    frames->set_monitors(std::move(judges), std::move(names));
     frames->set_hand_view(&hands);
     add_renderer(frames.get());
   }
@@ -270,6 +280,7 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
       const auto lock = RenderLock(render_mutex);
       video = std::make_unique<VideoObserver>(spec, *sim, (dir / "video.mp4").string(), end, &hands);
     }
+    video->set_failing_source(frames.get());
     add_renderer(video.get());
   }
   // backend labcomm: the same stack, over a loopback LabComm link to the twin
@@ -291,7 +302,6 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
     throw std::runtime_error(spec.name + ": LabComm link: " + wire->error());
   ScenarioResult result;
   result.name = spec.name;
-  if (frames) result.frames = frames->frames();
   if (video) {
     const auto lock = RenderLock(render_mutex);
     result.video = video->Finish();
@@ -313,6 +323,19 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
     }
     result.passed = result.passed && e.passed;
     result.expectations.push_back(std::move(e));
+  }
+  // a failing run has a frame of its first failure; when no monitor was failing at
+  // any judged instant (what only the end judges), of the final state
+  if (frames) {
+    if (!result.passed) {
+      std::string failed;
+      for (const ExpectationResult& e : result.expectations)
+        if (!e.passed) failed += (failed.empty() ? "" : ", ") + e.name;
+      const auto lock = RenderLock(render_mutex);
+      frames->RenderFinalFailure(end, *sim, failed);
+    }
+    result.frames = frames->frames();
+    result.failure_frame = frames->failure_frame();
   }
   result.recording = recorder.recording();
   if (options.write) WriteRecordingCsv(result.recording, (dir / "series.csv").string());
@@ -364,6 +387,8 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
   if (video) j["video"] = fs::path(result.video).filename().string();
   j["frames"] = nlohmann::json::array();
   for (const auto& f : result.frames) j["frames"].push_back(fs::path(f).filename().string());
+  if (!result.failure_frame.empty())
+    j["failure_frame"] = fs::path(result.failure_frame).filename().string();
   if (options.write) {
     const fs::path report = dir / "report.json";
     const fs::path tmp = dir / "report.json.tmp";
