@@ -287,8 +287,10 @@ void BM_DlsStep(benchmark::State& s) {
   twist << 0.1, -0.05, 0.02, 0.1, 0.0, -0.1;
   std::size_t i = 0;
   for (auto _ : s) {
+    // the cycle's route (safety_filter.cc): a Cholesky proves the Jacobian regular,
+    // the eigenvalues only near a singularity, then the damped solve
     const Matrix6d j = kinematics::TcpJacobian(k.model, k.poses[i++ & 1023]);
-    const double sigma = kinematics::MinSingularValue(j);
+    const double sigma = kinematics::SingularValuesAbove(j, 0.04) ? 0.04 : kinematics::MinSingularValueFast(j);
     Vector6d qd = kinematics::DampedLeastSquares(j, twist, sigma < 0.04 ? 0.05 : 0.0);
     benchmark::DoNotOptimize(qd);
   }
