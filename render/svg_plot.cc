@@ -8,6 +8,8 @@
 #include <tuple>
 #include <utility>
 
+#include "render/xml_text.h"
+
 namespace handjog::render {
 namespace {
 
@@ -20,25 +22,6 @@ long CountMultiples(double lo, double hi, double step) {
   const double eps = 1e-9;
   return static_cast<long>(std::floor(hi / step + eps) - std::ceil(lo / step - eps)) + 1;
 }
-
-std::string Escape(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default:
-        // control characters are not XML 1.0
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t') out += c;
-    }
-  }
-  return out;
-}
-
 // a legend column holds this many characters of 11.5 px text
 std::string Clip(const std::string& s, std::size_t chars) {
   return s.size() <= chars ? s : s.substr(0, chars - 3) + "...";
@@ -70,7 +53,7 @@ std::string Text(double x, double y, const std::string& s, const char* anchor, i
   std::string t = "<text x=\"" + Px(x) + "\" y=\"" + Px(y) + "\" font-size=\"" +
                   std::to_string(size) + "\" text-anchor=\"" + anchor + "\" fill=\"" + fill + "\"";
   if (halo) t += " stroke=\"#ffffff\" stroke-width=\"3\" stroke-linejoin=\"round\" paint-order=\"stroke\"";
-  return t + extra + ">" + Escape(s) + "</text>\n";
+  return t + extra + ">" + XmlEscape(s) + "</text>\n";
 }
 
 struct Range {

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "render/xml_text.h"
+
 namespace handjog::scenario {
 namespace {
 
@@ -17,29 +19,10 @@ std::string Num(double v, const char* f = "%.4g") {
 }
 
 std::string Attr(const char* name, const std::string& value) {
-  return std::string(" ") + name + "=\"" + XmlEscape(value) + "\"";
+  return std::string(" ") + name + "=\"" + render::XmlEscape(value) + "\"";
 }
 
 }  // namespace
-
-std::string XmlEscape(const std::string& s) {
-  std::string o;
-  o.reserve(s.size());
-  for (char c : s) {
-    const unsigned char u = static_cast<unsigned char>(c);
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      case '\'': o += "&apos;"; break;
-      default:
-        if (u >= 0x20 || c == '\t' || c == '\n' || c == '\r') o += c;
-    }
-  }
-  return o;
-}
-
 std::string MeasuredVsLimit(const ExpectationResult& e) {
   const std::string unit = e.unit.empty() ? "" : " " + e.unit;
   return "measured " + Num(e.measured) + unit + ", limit " + Num(e.limit) + unit;
@@ -76,10 +59,10 @@ std::string JUnitXml(const std::vector<ScenarioResult>& results, const JUnitSuit
       if (e.failed_at_s) body += "first failed at " + Num(*e.failed_at_s, "%.3f") + " s simulated\n";
       if (!r.report_path.empty()) body += "report: " + r.report_path + "\n";
       x += "      <failure" + Attr("message", e.name + ": " + MeasuredVsLimit(e)) +
-           Attr("type", "expectation") + ">" + XmlEscape(body) + "</failure>\n";
+           Attr("type", "expectation") + ">" + render::XmlEscape(body) + "</failure>\n";
     }
     if (!r.report_path.empty())
-      x += "      <system-out>" + XmlEscape("report: " + r.report_path) + "</system-out>\n";
+      x += "      <system-out>" + render::XmlEscape("report: " + r.report_path) + "</system-out>\n";
     x += "    </testcase>\n";
   }
   x += "  </testsuite>\n</testsuites>\n";

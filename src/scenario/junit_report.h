@@ -32,8 +32,6 @@ void WriteJUnit(const std::string& path, const std::vector<ScenarioResult>& resu
 // "measured 9.51 mm, limit 0 mm": an expectation's figure against its limit.
 std::string MeasuredVsLimit(const ExpectationResult& e);
 
-// Escapes & < > " ' for XML text and attributes and drops the control characters
-// XML 1.0 cannot hold (all below 0x20 but tab, newline and return).
-std::string XmlEscape(const std::string& s);
+// (XML text: render::XmlEscape, render/xml_text.h)
 
 }  // namespace handjog::scenario

@@ -9,6 +9,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "render/xml_text.h"
 #include "scenario/junit_report.h"
 
 namespace handjog::scenario {
@@ -149,21 +150,7 @@ std::string Row(const ScenarioResult& r, const std::string& out_dir) {
 
 }  // namespace
 
-std::string HtmlEscape(const std::string& s) {
-  std::string o;
-  o.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      case '\'': o += "&#39;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
+std::string HtmlEscape(const std::string& s) { return render::XmlEscape(s); }
 
 std::string ShellQuote(const std::string& s) {
   const bool safe = !s.empty() && s.find_first_not_of(
