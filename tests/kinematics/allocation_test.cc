@@ -47,6 +47,12 @@ TEST(AllocationTest, CycleFunctionsDoNotAllocate) {
     const auto pj = PointJacobian(model, frames, 3, frames.joint[4].translation());
     const Vector6d qd = DampedLeastSquares(jac, twist, 0.05);
     sink += MinSingularValue(jac2) + qd[0] + pj(0, 0);
+    // the safety cycle's shortcuts
+    JointScrews screws;
+    ComputeScrews(model, frames, &screws);
+    sink += PointGradient(screws, 3, frames.joint[4].translation(), Vector3d::UnitZ())[0];
+    sink += DampedLeastSquares(jac, Eigen::Matrix<double, 6, 3>(Eigen::Matrix<double, 6, 3>::Identity()), 0.05)(0, 0);
+    sink += SingularValuesAbove(jac, 0.04) ? 1.0 : 0.0;
     sink += RotationError(frames.tool0.linear(), frames.tcp.linear()).norm();
     sink += TcpPose(model, q).translation().x();
     sink += AnalyticIk(model, frames.tcp, &solutions);
