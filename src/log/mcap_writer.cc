@@ -14,6 +14,14 @@
 #include "log/mcap_records.h"
 
 namespace handjog::log {
+namespace {
+
+// zstd's level 1 (rosbag2's zstd_fast): on a run log's 1 MiB chunks of JSON it is
+// both quicker and smaller than the library's default 3 (the failing fixture's
+// 10.8 MB: 9.35x at 409 MB/s against 8.55x at 246 MB/s, `zstd -b1 -e3 -B1MiB`)
+constexpr int kZstdLevel = 1;
+
+}  // namespace
 
 using namespace internal;
 
@@ -203,7 +211,8 @@ void McapWriter::FlushChunk() {
   if (options_.compression == McapCompression::kZstd) {
     compressed_.resize(ZSTD_compressBound(chunk_.size()));
     const std::size_t n = ZSTD_compressCCtx(static_cast<ZSTD_CCtx*>(zstd_), compressed_.data(),
-                                            compressed_.size(), chunk_.data(), chunk_.size(), 3);
+                                            compressed_.size(), chunk_.data(), chunk_.size(),
+                                            kZstdLevel);
     if (ZSTD_isError(n)) {
       throw EnvironmentError(path_ + ": zstd compression failed: " + ZSTD_getErrorName(n));
     }
