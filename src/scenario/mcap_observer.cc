@@ -1,8 +1,10 @@
 #include "scenario/mcap_observer.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -155,10 +157,22 @@ constexpr std::string_view kExpectationSchema =
 
 // ---- a small JSON formatter over one reused string ----
 
+// "00".."99", for the fraction's digits two at a time
+constexpr std::array<char, 200> MakeDigitPairs() {
+  std::array<char, 200> t{};
+  for (int i = 0; i < 100; ++i) {
+    t[2 * i] = static_cast<char>('0' + i / 10);
+    t[2 * i + 1] = static_cast<char>('0' + i % 10);
+  }
+  return t;
+}
+constexpr std::array<char, 200> kDigitPairs = MakeDigitPairs();
+
 // A number to 1e-9 (a nanometre, a nanoradian: the log's values are SI), trailing
-// zeros dropped: fixed point by integer arithmetic, four times quicker than
-// std::to_chars with a precision (which the per-cycle channels' few hundred numbers
-// a cycle made the log's main cost). Beyond 1e9 in magnitude, to_chars' shortest.
+// zeros dropped: fixed point by integer arithmetic, the fraction's nine digits two at
+// a time, several times quicker than std::to_chars with a precision (the per-cycle
+// channels' few hundred numbers a cycle are much of the log's cost). Beyond 1e9 in
+// magnitude, to_chars' shortest.
 void Num(std::string& s, double v) {
   if (!std::isfinite(v)) {
     s += "null";
@@ -174,18 +188,26 @@ void Num(std::string& s, double v) {
   }
   const auto n = static_cast<std::uint64_t>(std::llround(a * 1e9));
   const std::uint64_t whole = n / 1'000'000'000u;
-  std::uint64_t frac = n % 1'000'000'000u;
+  auto frac = static_cast<std::uint32_t>(n % 1'000'000'000u);
   if (v < 0 && n != 0) *p++ = '-';
   p = std::to_chars(p, b + sizeof b, whole).ptr;
   if (frac != 0) {
     // nine digits, the trailing zeros dropped
+    char d[9];
+    for (int k = 7; k > 0; k -= 2) {
+      const std::uint32_t pair = frac % 100;
+      frac /= 100;
+      d[k] = kDigitPairs[2 * pair];
+      d[k + 1] = kDigitPairs[2 * pair + 1];
+    }
+    d[0] = static_cast<char>('0' + frac);
     int digits = 9;
-    while (frac % 10 == 0) frac /= 10, --digits;
+    while (d[digits - 1] == '0') --digits;
     *p++ = '.';
-    for (int k = digits - 1; k >= 0; --k, frac /= 10) p[k] = static_cast<char>('0' + frac % 10);
+    std::memcpy(p, d, static_cast<std::size_t>(digits));
     p += digits;
   }
-  s.append(b, p);
+  s.append(b, static_cast<std::size_t>(p - b));
 }
 
 void Int(std::string& s, long long v) {
@@ -391,6 +413,32 @@ constexpr double kPalmDiameter = 0.036;  // m
 constexpr double kTipDiameter = 0.014;   // m
 constexpr float kWallAlpha = 0.25f;
 
+// The twin's arrays the messages read (and the ground truth's wall clearances):
+// copied after each cycle into a snapshot, and from it into the log's own mjData,
+// so that the readers above work on the log's thread as they would on the twin.
+struct Shadowed {
+  mjtNum* mjData::*array;
+  int mjModel::*count;
+  int per;   // values per element
+};
+constexpr Shadowed kShadowed[] = {
+    {&mjData::qpos, &mjModel::nq, 1},          {&mjData::qvel, &mjModel::nv, 1},
+    {&mjData::actuator_force, &mjModel::nu, 1}, {&mjData::xpos, &mjModel::nbody, 3},
+    {&mjData::xquat, &mjModel::nbody, 4},      {&mjData::site_xpos, &mjModel::nsite, 3},
+    {&mjData::site_xmat, &mjModel::nsite, 9},  {&mjData::geom_xpos, &mjModel::ngeom, 3},
+    {&mjData::geom_xmat, &mjModel::ngeom, 9},
+};
+
+std::size_t ShadowedSize(const mjModel* m) {
+  std::size_t n = 0;
+  for (const Shadowed& f : kShadowed) n += static_cast<std::size_t>(m->*f.count) * f.per;
+  return n;
+}
+
+// the log's thread wakes for this many snapshots at once (or as many as the ring
+// holds, or at the end), not once per cycle
+constexpr std::uint64_t kWakeBatch = 8;
+
 }  // namespace
 
 McapObserver::McapObserver(const std::string& path, const log::McapOptions& options,
@@ -398,6 +446,7 @@ McapObserver::McapObserver(const std::string& path, const log::McapOptions& opti
                            const McapRunInfo& info)
     : path_(path), writer_(path, options), stack_(stack), info_(info), truth_(twin, info.file) {
   const mjModel* m = twin.model();
+  model_ = m;
   const std::string where = info.file.empty() ? path : info.file;
   // the joints, the finger and their actuators (-1: the model has no gripper)
   for (int i = 0; i < 7; ++i) {
@@ -455,6 +504,7 @@ McapObserver::McapObserver(const std::string& path, const log::McapOptions& opti
   robot_text_ = ReadText(info.robot_urdf, "URDF for /robot_description");
   if (!(info.scene_rate_hz > 0.0))
     throw InputError(where, 0, "the /scene rate must be > 0 Hz");
+  if (info.queue_slots < 1) throw InputError(where, 0, "the MCAP log's queue needs >= 1 slot");
   scene_period_ = SecondsToNs(1.0 / info.scene_rate_hz);
 
   // the channels, each with its schema
@@ -482,9 +532,21 @@ McapObserver::McapObserver(const std::string& path, const log::McapOptions& opti
   last_menu_.reserve(1024);
   last_mode_.reserve(256);
   body_.reserve(1024);
+
+  // the ring (each slot sized for the model now: the loop's side never allocates)
+  // and the log's copy of the twin's arrays
+  slots_.resize(static_cast<std::size_t>(info.queue_slots));
+  for (Snapshot& slot : slots_) slot.arrays.resize(ShadowedSize(m));
+  wake_batch_ = std::min<std::uint64_t>(kWakeBatch, slots_.size());
+  shadow_ = mj_makeData(m);
+  if (shadow_ == nullptr) throw EnvironmentError("MuJoCo could not make the MCAP log's mjData");
+  if (info_.threaded) thread_ = std::thread([this] { ThreadMain(); });
 }
 
-McapObserver::~McapObserver() = default;
+McapObserver::~McapObserver() {
+  StopThread();
+  if (shadow_ != nullptr) mj_deleteData(shadow_);
+}
 
 void McapObserver::set_monitors(std::vector<const Monitor*> monitors,
                                 std::vector<std::string> names) {
@@ -493,6 +555,94 @@ void McapObserver::set_monitors(std::vector<const Monitor*> monitors,
   monitor_names_.resize(monitors_.size());
   monitor_failing_.assign(monitors_.size(), 0);
   monitor_reported_.assign(monitors_.size(), 0);
+  published_failing_.assign(monitors_.size(), 0);
+  // before the first cycle, so the log's thread has not read a slot yet
+  for (Snapshot& slot : slots_) {
+    slot.failing.assign(monitors_.size(), 0);
+    slot.first_failure.assign(monitors_.size(), std::nullopt);
+  }
+}
+
+McapObserver::Snapshot& McapObserver::Acquire() {
+  const std::uint64_t tail = tail_.load(std::memory_order_relaxed);
+  const std::uint64_t n = slots_.size();
+  if (info_.threaded && tail - head_.load() >= n) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    work_cv_.notify_one();   // a full ring is a batch, whatever its size
+    loop_waiting_ = true;
+    space_cv_.wait(lock, [&] { return tail - head_.load() < n || failed_.load(); });
+    loop_waiting_ = false;
+  }
+  return slots_[tail % n];
+}
+
+void McapObserver::Publish() {
+  const std::uint64_t tail = tail_.load(std::memory_order_relaxed) + 1;
+  if (!info_.threaded) {
+    // in line: the slot is written now, on this thread
+    Write(slots_[(tail - 1) % slots_.size()]);
+    return;
+  }
+  tail_.store(tail);
+  if (log_waiting_.load() && tail - head_.load() >= wake_batch_) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    work_cv_.notify_one();
+  }
+}
+
+void McapObserver::TakeVerdicts(Snapshot& s) {
+  for (std::size_t i = 0; i < monitors_.size(); ++i) {
+    s.failing[i] = monitors_[i]->failing();
+    s.first_failure[i] = monitors_[i]->first_failure();
+    published_failing_[i] = s.failing[i];
+  }
+}
+
+void McapObserver::ThrowIfFailed() {
+  if (!failed_.load()) return;
+  StopThread();
+  std::rethrow_exception(error_);
+}
+
+void McapObserver::StopThread() noexcept {
+  if (!thread_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  work_cv_.notify_one();
+  thread_.join();
+}
+
+void McapObserver::ThreadMain() noexcept {
+  const std::uint64_t n = slots_.size();
+  std::uint64_t head = head_.load();
+  for (;;) {
+    if (head == tail_.load()) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      log_waiting_ = true;
+      work_cv_.wait(lock, [&] { return tail_.load() - head >= wake_batch_ || stop_; });
+      log_waiting_ = false;
+      // stopping: what is left is written first
+      if (stop_ && head == tail_.load()) return;
+      continue;
+    }
+    if (!failed_.load()) {
+      try {
+        Write(slots_[head % n]);
+      } catch (...) {
+        // kept for the loop's side, which throws it at its next cycle; the
+        // snapshots after it are let go so the loop never waits on a dead log
+        error_ = std::current_exception();
+        failed_ = true;
+      }
+    }
+    head_.store(++head);
+    if (loop_waiting_.load() || failed_.load()) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      space_cv_.notify_one();
+    }
+  }
 }
 
 void McapObserver::Put(std::uint16_t channel, TimeNs now) {
@@ -502,41 +652,88 @@ void McapObserver::Put(std::uint16_t channel, TimeNs now) {
 
 void McapObserver::OnCycle(TimeNs now, const stack::StepResult& step,
                            const backend::SimBackend& twin) {
-  const bool first = !started_;
-  if (first) {
+  ThrowIfFailed();
+  const mjModel* m = twin.model();
+  const mjData* d = twin.data();
+  Snapshot& s = Acquire();
+  s.kind = Snapshot::Kind::kCycle;
+  s.first = !started_;
+  s.now = now;
+  mjtNum* out = s.arrays.data();
+  for (const Shadowed& f : kShadowed) {
+    const std::size_t count = static_cast<std::size_t>(m->*f.count) * f.per;
+    std::copy_n(d->*f.array, count, out);
+    out += count;
+  }
+  s.step = step;
+  s.frame = tap_ && tap_->has_frame() ? tap_->latest() : HandFrame{};
+  s.origin_center = stack_.teleop().origin_center();
+  s.zone_clearance = stack_.safety().zone_clearance();
+  s.self_clearance = stack_.safety().self_clearance();
+  TakeVerdicts(s);
+  started_ = true;
+  Publish();
+}
+
+void McapObserver::OnPhysicsStep(const backend::SimBackend& twin) {
+  // the monitors judging between cycles: a verdict's change at its own instant
+  if (!started_) return;
+  bool changed = false;
+  for (std::size_t i = 0; i < monitors_.size() && !changed; ++i)
+    changed = monitors_[i]->failing() != static_cast<bool>(published_failing_[i]);
+  if (!changed) return;
+  ThrowIfFailed();
+  Snapshot& s = Acquire();
+  s.kind = Snapshot::Kind::kVerdicts;
+  s.first = false;
+  s.now = twin.time();
+  TakeVerdicts(s);
+  Publish();
+}
+
+void McapObserver::Write(const Snapshot& s) {
+  if (s.kind == Snapshot::Kind::kVerdicts) {
+    WriteVerdicts(s.now, s, false);
+    return;
+  }
+  const TimeNs now = s.now;
+  // the twin's arrays into the log's mjData, for the pose readers
+  const mjtNum* in = s.arrays.data();
+  const mjModel* m = model_;
+  for (const Shadowed& f : kShadowed) {
+    const std::size_t count = static_cast<std::size_t>(m->*f.count) * f.per;
+    std::copy_n(in, count, shadow_->*f.array);
+    in += count;
+  }
+  shadow_->time = NsToSeconds(now);
+  const mjData* d = shadow_;
+  if (s.first) {
     // once at the start: the robot's description
     buf_.clear();
     buf_ += "{\"data\":";
     Str(buf_, robot_text_);
     buf_ += '}';
     Put(ch_robot_, now);
-    started_ = true;
   }
   // each wall's nearest robot geom now, for /scene's tints and /safety
-  truth_.WallClearances(twin.data(), wall_distance_.data(), wall_geom_.data());
-  WriteJointStates(now, twin);
-  WriteTf(now, twin);
-  const bool scene_due = first || now >= next_scene_;
+  truth_.WallClearances(d, wall_distance_.data(), wall_geom_.data());
+  WriteJointStates(now, d);
+  WriteTf(now, d);
+  const bool scene_due = s.first || now >= next_scene_;
   if (scene_due) {
-    WriteScene(now, twin);
+    WriteScene(now, d);
     // the next on the grid k * period from the first (a late cycle owes none twice)
-    if (first) next_scene_ = now;
+    if (s.first) next_scene_ = now;
     while (next_scene_ <= now) next_scene_ += scene_period_;
   }
-  WriteHands(now, step, twin, scene_due);
-  WriteEvents(now, step, first);
-  WriteCommand(now, step);
-  WriteSafety(now, step);
-  WriteVerdicts(now, first);
+  WriteHands(now, s, d, scene_due);
+  WriteEvents(now, s.step, s.first);
+  WriteCommand(now, s.step);
+  WriteSafety(now, s);
+  WriteVerdicts(now, s, s.first);
 }
 
-void McapObserver::OnPhysicsStep(const backend::SimBackend& twin) {
-  // the monitors judging between cycles: a verdict's change at its own instant
-  if (started_) WriteVerdicts(twin.time(), false);
-}
-
-void McapObserver::WriteJointStates(TimeNs now, const backend::SimBackend& twin) {
-  const mjData* d = twin.data();
+void McapObserver::WriteJointStates(TimeNs now, const mjData* d) {
   Open(buf_, now);
   buf_ += ",\"frame_id\":\"\",\"name\":[";
   int n = 0;
@@ -565,8 +762,7 @@ void McapObserver::WriteJointStates(TimeNs now, const backend::SimBackend& twin)
   Put(ch_joints_, now);
 }
 
-void McapObserver::WriteTf(TimeNs now, const backend::SimBackend& twin) {
-  const mjData* d = twin.data();
+void McapObserver::WriteTf(TimeNs now, const mjData* d) {
   std::array<Isometry3d, std::size(kFrames)> world;
   buf_.clear();
   buf_ += "{\"transforms\":[";
@@ -592,8 +788,7 @@ void McapObserver::WriteTf(TimeNs now, const backend::SimBackend& twin) {
   Put(ch_tf_, now);
 }
 
-void McapObserver::WriteScene(TimeNs now, const backend::SimBackend& twin) {
-  const mjData* d = twin.data();
+void McapObserver::WriteScene(TimeNs now, const mjData* d) {
   buf_.clear();
   buf_ += "{\"deletions\":[],\"entities\":[";
   for (std::size_t k = 0; k < scene_.size(); ++k) {
@@ -623,9 +818,9 @@ void McapObserver::WriteScene(TimeNs now, const backend::SimBackend& twin) {
   Put(ch_scene_, now);
 }
 
-void McapObserver::WriteHands(TimeNs now, const stack::StepResult& step,
-                              const backend::SimBackend& twin, bool markers) {
-  const mjtNum* tcp = twin.data()->site_xpos + 3 * tcp_site_;
+void McapObserver::WriteHands(TimeNs now, const Snapshot& s, const mjData* d, bool markers) {
+  const stack::StepResult& step = s.step;
+  const mjtNum* tcp = d->site_xpos + 3 * tcp_site_;
   const Vector3d tcp_pos(tcp[0], tcp[1], tcp[2]);
   if (step.engaged && !was_engaged_) anchor_ = tcp_pos;
   was_engaged_ = step.engaged;
@@ -635,10 +830,9 @@ void McapObserver::WriteHands(TimeNs now, const stack::StepResult& step,
   const Sphere& sphere = step.gestures.sphere;
   const bool engaged = step.engaged;
   const Vector3d base = engaged ? anchor_ : tcp_pos;
-  const Vector3d ref = engaged ? stack_.teleop().origin_center() : sphere.center;
+  const Vector3d ref = engaged ? s.origin_center : sphere.center;
   const auto place = [&](const Vector3d& p) -> Vector3d { return base + SensorToRobot(p - ref); };
-  static const HandFrame kNoFrame{};
-  const HandFrame& frame = tap_ && tap_->has_frame() ? tap_->latest() : kNoFrame;
+  const HandFrame& frame = s.frame;
 
   Open(buf_, now);
   buf_ += ",\"fresh\":";
@@ -784,8 +978,8 @@ void McapObserver::WriteCommand(TimeNs now, const stack::StepResult& step) {
   Put(ch_command_, now);
 }
 
-void McapObserver::WriteSafety(TimeNs now, const stack::StepResult& step) {
-  const StepStatus& s = step.status;
+void McapObserver::WriteSafety(TimeNs now, const Snapshot& snap) {
+  const StepStatus& s = snap.step.status;
   Open(buf_, now);
   buf_ += ",\"worst\":\"";
   buf_ += SafetyCodeName(s.worst);
@@ -804,9 +998,9 @@ void McapObserver::WriteSafety(TimeNs now, const stack::StepResult& step) {
   buf_ += "],\"active_constraint\":\"";
   if (acting) buf_ += SafetyCodeName(s.worst);
   buf_ += "\",\"zone_clearance\":";
-  Num(buf_, stack_.safety().zone_clearance());
+  Num(buf_, snap.zone_clearance);
   buf_ += ",\"self_clearance\":";
-  Num(buf_, stack_.safety().self_clearance());
+  Num(buf_, snap.self_clearance);
   // the ground truth: each wall's nearest robot geom, whole body
   int nearest = -1;
   for (int w = 0; w < truth_.num_walls(); ++w)
@@ -827,10 +1021,9 @@ void McapObserver::WriteSafety(TimeNs now, const stack::StepResult& step) {
   Put(ch_safety_, now);
 }
 
-void McapObserver::WriteVerdicts(TimeNs now, bool all) {
+void McapObserver::WriteVerdicts(TimeNs now, const Snapshot& s, bool all) {
   for (std::size_t i = 0; i < monitors_.size(); ++i) {
-    const Monitor& m = *monitors_[i];
-    const bool failing = m.failing();
+    const bool failing = s.failing[i];
     if (!all && monitor_reported_[i] && failing == static_cast<bool>(monitor_failing_[i])) continue;
     monitor_reported_[i] = 1;
     monitor_failing_[i] = failing;
@@ -842,7 +1035,7 @@ void McapObserver::WriteVerdicts(TimeNs now, bool all) {
     buf_ += ",\"final\":false,\"failing\":";
     Bool(buf_, failing);
     buf_ += ",\"first_failure_s\":";
-    const std::optional<TimeNs> at = m.first_failure();
+    const std::optional<TimeNs>& at = s.first_failure[i];
     if (at) Num(buf_, NsToSeconds(*at));
     else buf_ += "null";
     buf_ += '}';
@@ -851,6 +1044,9 @@ void McapObserver::WriteVerdicts(TimeNs now, bool all) {
 }
 
 void McapObserver::Finish(TimeNs end, const std::vector<ExpectationResult>& results) {
+  // every snapshot written first (the thread drains the ring before it stops)
+  StopThread();
+  if (failed_.load()) std::rethrow_exception(error_);
   for (std::size_t i = 0; i < results.size(); ++i) {
     const ExpectationResult& e = results[i];
     Open(buf_, end);
@@ -884,6 +1080,7 @@ void McapObserver::Finish(TimeNs end, const std::vector<ExpectationResult>& resu
                                       {"passed", passed ? "true" : "false"},
                                       {"sim_time_s", std::to_string(NsToSeconds(end))}});
   writer_.Close();
+  finished_ = true;
 }
 
 }  // namespace handjog::scenario

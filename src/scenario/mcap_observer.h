@@ -3,8 +3,13 @@
 // without configuration (issue 19): JSON messages with `jsonschema` schemas,
 // Foxglove's well-known ones where one fits, every message on the simulated clock
 // (log_time = publish_time = the twin's time, ns). Outside the control cycle like
-// the recorder: the cycle's result is read after the cycle, each message formatted
-// into one reused buffer and copied into the writer's chunk.
+// the recorder, and off the loop's thread (McapRunInfo::threaded): after each cycle
+// OnCycle copies what the messages need (the twin's poses and joint arrays, the
+// step's result, the raw hands, the stack's clearances, the monitors' verdicts)
+// into one slot of a ring of snapshots made at construction, and returns; the log's
+// own thread formats each snapshot into one reused buffer, in order, and the writer
+// chunks and compresses them. A full ring makes OnCycle wait: nothing is dropped,
+// and the file is byte for byte the one the same run writes unthreaded.
 //
 // Channels (the README's table says the same):
 //   /robot_description  {data}: the URDF text, once at t = 0
@@ -31,8 +36,14 @@
 //                       its first failure instant); one final verdict each at the end
 
 #include <array>
+#include <atomic>
+#include <condition_variable>
 #include <cstdint>
+#include <exception>
+#include <mutex>
+#include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "hand/hand_source.h"
@@ -71,6 +82,10 @@ struct McapRunInfo {
   double wall_margin_m = 0.05;   // the walls' tint band (safety config's wall_margin)
   double scene_rate_hz = 20.0;   // /scene after t = 0 (> 0)
   std::string file;          // the scenario file, for messages (may be empty)
+  // Format and write on a thread of the log's own (false: in OnCycle, on the
+  // loop's thread; the bytes are the same).
+  bool threaded = true;
+  int queue_slots = 128;     // snapshots the ring holds (>= 1): 0.5 s of cycles
 };
 
 class McapObserver final : public LoopObserver {
@@ -93,14 +108,16 @@ class McapObserver final : public LoopObserver {
   void OnCycle(TimeNs now, const stack::StepResult& step, const backend::SimBackend& twin) override;
   void OnPhysicsStep(const backend::SimBackend& twin) override;
 
-  // Writes the final verdicts at `end` (one per result, in the monitors' order),
-  // the run's metadata, and closes the file. Throws EnvironmentError when a write
-  // or the rename fails.
+  // Waits for the log's thread to write every snapshot, then writes the final
+  // verdicts at `end` (one per result, in the monitors' order), the run's metadata,
+  // and closes the file. Throws EnvironmentError when a write or the rename fails
+  // (OnCycle throws it too, at the first cycle after the thread met it).
   void Finish(TimeNs end, const std::vector<ExpectationResult>& results);
 
   const std::string& path() const { return path_; }
-  // Messages written so far, per topic in the order of the channel list above.
-  std::uint64_t message_count() const { return writer_.message_count(); }
+  // Messages written, after Finish (before it, what the log's thread wrote so far
+  // is not read from this thread).
+  std::uint64_t message_count() const { return finished_ ? writer_.message_count() : 0; }
 
  private:
   // one frame of /tf: a MuJoCo body or site, and the frame it hangs from
@@ -119,15 +136,39 @@ class McapObserver final : public LoopObserver {
     float rgba[4] = {0, 0, 0, 1};
   };
 
-  void WriteJointStates(TimeNs now, const backend::SimBackend& twin);
-  void WriteTf(TimeNs now, const backend::SimBackend& twin);
-  void WriteScene(TimeNs now, const backend::SimBackend& twin);
-  void WriteHands(TimeNs now, const stack::StepResult& step, const backend::SimBackend& twin,
-                  bool markers);
+  // What one cycle's messages (or a verdict's change between cycles) are made of,
+  // copied on the loop's thread: every slot is sized at construction.
+  struct Snapshot {
+    enum class Kind : std::uint8_t { kCycle, kVerdicts };
+    Kind kind = Kind::kCycle;
+    bool first = false;           // the run's first cycle
+    TimeNs now = 0;
+    std::vector<mjtNum> arrays;   // the twin's arrays the messages read (kShadowed)
+    stack::StepResult step;
+    HandFrame frame{};            // the newest raw frame (none: no hands)
+    Vector3d origin_center = Vector3d::Zero();   // teleop's engage origin
+    double zone_clearance = 0.0, self_clearance = 0.0;   // the safety filter's
+    std::vector<char> failing;                   // per monitor
+    std::vector<std::optional<TimeNs>> first_failure;
+  };
+
+  // the loop's side
+  Snapshot& Acquire();   // the next free slot (waits while the ring is full)
+  void Publish();        // hands the acquired slot to the log's thread
+  void TakeVerdicts(Snapshot& s);
+  void ThrowIfFailed();
+  void StopThread() noexcept;
+  // the log's side
+  void ThreadMain() noexcept;
+  void Write(const Snapshot& s);   // one snapshot's messages
+  void WriteJointStates(TimeNs now, const mjData* d);
+  void WriteTf(TimeNs now, const mjData* d);
+  void WriteScene(TimeNs now, const mjData* d);
+  void WriteHands(TimeNs now, const Snapshot& s, const mjData* d, bool markers);
   void WriteEvents(TimeNs now, const stack::StepResult& step, bool first);
   void WriteCommand(TimeNs now, const stack::StepResult& step);
-  void WriteSafety(TimeNs now, const stack::StepResult& step);
-  void WriteVerdicts(TimeNs now, bool all);
+  void WriteSafety(TimeNs now, const Snapshot& s);
+  void WriteVerdicts(TimeNs now, const Snapshot& s, bool all);
   void Put(std::uint16_t channel, TimeNs now);
 
   std::string path_;
@@ -138,6 +179,9 @@ class McapObserver final : public LoopObserver {
   const FrameTap* tap_ = nullptr;
   std::vector<const Monitor*> monitors_;
   std::vector<std::string> monitor_names_;
+  // the loop's side: whether each monitor failed in the last snapshot published
+  std::vector<char> published_failing_;
+  // the log's side: each monitor's verdict in its last message
   std::vector<char> monitor_failing_;
   std::vector<char> monitor_reported_;   // has had its first message
 
@@ -152,11 +196,27 @@ class McapObserver final : public LoopObserver {
                 ch_hand_markers_ = 0, ch_gestures_ = 0, ch_menu_ = 0, ch_mode_ = 0,
                 ch_command_ = 0, ch_safety_ = 0, ch_expect_ = 0;
 
+  // the ring of snapshots: the loop fills slot tail_ % n, the log's thread writes
+  // slot head_ % n (both count up)
+  std::vector<Snapshot> slots_;
+  std::atomic<std::uint64_t> head_{0}, tail_{0};
+  std::uint64_t wake_batch_ = 1;         // the log's thread wakes for this many
+  std::mutex mutex_;
+  std::condition_variable work_cv_, space_cv_;
+  std::atomic<bool> log_waiting_{false}, loop_waiting_{false};
+  bool stop_ = false;                    // under mutex_
+  std::atomic<bool> failed_{false};      // the log's thread met an error_
+  std::exception_ptr error_;
+  std::thread thread_;
+  bool started_ = false;                 // the loop's side: a cycle was published
+  bool finished_ = false;
+  const mjModel* model_ = nullptr;       // the twin's (it outlives the log)
+  mjData* shadow_ = nullptr;             // the log's copy of the twin's arrays
+
   // what the on-change channels said last
   std::string last_gestures_, last_menu_, last_mode_;
   TimeNs next_scene_ = 0;
   TimeNs scene_period_ = 0;
-  bool started_ = false;
   Vector3d anchor_ = Vector3d::Zero();
   bool was_engaged_ = false;
 

@@ -302,6 +302,8 @@ ScenarioResult RunScenario(const ScenarioSpec& spec, const RunOptions& options) 
     info.file = spec.file;
     info.robot_urdf = spec.robot;
     info.wall_margin_m = config.safety.wall_margin;
+    info.threaded = options.mcap_threaded;
+    info.queue_slots = options.mcap_queue_slots;
     mcap = std::make_unique<McapObserver>(mcap_path, options.mcap_options, *sim,
                                           stack, info);
     mcap->set_monitors(failing.monitors(), failing.names());

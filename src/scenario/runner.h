@@ -46,6 +46,10 @@ struct RunOptions {
   // write the run's MCAP to this file instead (with or without write); empty: as `mcap`
   std::string mcap_path;
   log::McapOptions mcap_options;
+  // the log's thread (McapRunInfo::threaded, queue_slots); the file is the same
+  // either way, which tests show
+  bool mcap_threaded = true;
+  int mcap_queue_slots = 128;
 };
 
 struct ScenarioResult {

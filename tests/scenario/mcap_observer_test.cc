@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -14,14 +15,22 @@
 #include <string>
 #include <vector>
 
+#include <sys/resource.h>
+
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include "common/files.h"
+#include "core/errors.h"
+#include "backend/sim/sim_backend.h"
+#include "kinematics/kinematics.h"
 #include "log/mcap_reader.h"
+#include "safety/safety_config_yaml.h"
 #include "scenario/fuzz.h"
+#include "scenario/mcap_observer.h"
 #include "scenario/runner.h"
 #include "scenario/scenario_spec.h"
+#include "stack/control_stack.h"
 
 namespace handjog::scenario {
 namespace {
@@ -389,6 +398,88 @@ TEST(McapObserver, TheFoxgloveLayoutNamesOnlyLoggedTopicsAndFields) {
   // the 3D panel draws the URDF from its topic
   EXPECT_EQ(layout.at("configById").at("3D!handjog").at("layers").at("irb140").at("topic"),
             "/robot_description");
+}
+
+// The log's thread changes nothing in the file: the failing fixture (verdicts that
+// change between cycles, the failure instant) logged in line on the loop's thread and
+// through a ring of one slot (the loop waits on the log at every cycle) is byte for
+// byte the file the default ring of the threaded log writes.
+TEST(McapObserver, TheThreadedLogIsByteForByteTheInlineOne) {
+  const std::string threaded = handjog::testing::ReadText(LogPath());
+  ASSERT_GT(threaded.size(), 100000u);
+  const auto run = [](bool threaded_log, int slots) {
+    const fs::path dir = handjog::testing::TempDir(threaded_log ? "mcap_ring" : "mcap_inline");
+    RunOptions o;
+    o.out_dir = dir.string();
+    o.render = false;
+    o.mcap = true;
+    o.mcap_threaded = threaded_log;
+    o.mcap_queue_slots = slots;
+    const ScenarioResult r = RunScenario(LoadScenario(kRoot + "/tests/fixtures/wall_stop_unguarded.yaml"), o);
+    EXPECT_FALSE(r.passed);
+    return handjog::testing::ReadText(dir / r.name / "run.mcap");
+  };
+  const std::string inline_log = run(false, 1);
+  EXPECT_TRUE(inline_log == threaded) << "inline " << inline_log.size() << " bytes, threaded "
+                                      << threaded.size();
+  const std::string one_slot = run(true, 1);
+  EXPECT_TRUE(one_slot == threaded) << "one slot " << one_slot.size() << " bytes, threaded "
+                                    << threaded.size();
+}
+
+
+// A disk that fills mid-run: the log's thread meets the failed write, and the loop
+// gets the writer's error, naming the file, from OnCycle a ring's length of cycles
+// later at most (as unthreaded, where it comes at once), not at the end; no half file
+// is left under either name. The file size limit (RLIMIT_FSIZE, SIGXFSZ ignored)
+// makes the first chunk's write fail: uncompressed, 1 MiB, after about 200 cycles.
+TEST(McapObserver, AFailedWriteOnTheLogsThreadStopsTheLoopWithItsError) {
+  const ScenarioSpec spec = LoadScenario(kRoot + "/tests/fixtures/wall_stop_unguarded.yaml");
+  auto twin = backend::SimBackend::Load(spec.cell);
+  twin->Reset(spec.start_q);
+  stack::StackConfig config;
+  config.robot = kinematics::RobotModel::FromUrdfFile(spec.robot);
+  config.safety = safety::LoadSafetyConfig(spec.safety);
+  stack::ControlStack stack;
+  stack.Configure(config);
+  const stack::StepResult step{};
+  for (const bool threaded_log : {true, false}) {
+    const fs::path dir = handjog::testing::TempDir(threaded_log ? "mcap_full_t" : "mcap_full_i");
+    const fs::path file = dir / "run.mcap";
+    McapRunInfo info;
+    info.robot_urdf = spec.robot;
+    info.threaded = threaded_log;
+    log::McapOptions options;
+    options.compression = log::McapCompression::kNone;
+    rlimit old{};
+    ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
+    const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit small = old;
+    small.rlim_cur = 256 * 1024;
+    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+    std::string error;
+    int stopped_at = -1;
+    {
+      McapObserver mcap(file.string(), options, *twin, stack, info);
+      for (int c = 0; c < 5000 && stopped_at < 0; ++c) {
+        try {
+          mcap.OnCycle(SecondsToNs(0.004 * c), step, *twin);
+        } catch (const EnvironmentError& e) {
+          error = e.what();
+          stopped_at = c;
+        }
+      }
+    }
+    setrlimit(RLIMIT_FSIZE, &old);
+    std::signal(SIGXFSZ, old_handler);
+    const char* how = threaded_log ? "threaded" : "inline";
+    EXPECT_NE(error.find("run.mcap.tmp: write failed"), std::string::npos) << how << ": " << error;
+    // about 200 cycles fill the chunk; the ring holds 128 more
+    EXPECT_GT(stopped_at, 100) << how;
+    EXPECT_LT(stopped_at, 200 + info.queue_slots + 100) << how;
+    EXPECT_FALSE(fs::exists(file)) << how;
+    EXPECT_FALSE(fs::exists(dir / "run.mcap.tmp")) << how;
+  }
 }
 
 }  // namespace
