@@ -33,6 +33,7 @@
 #include <vector>
 
 #include <sys/resource.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <benchmark/benchmark.h>
@@ -84,6 +85,13 @@ const std::string kRoot = [] {
 }();
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+// CPU time of the whole process, every thread, in s (precise: not the tick's)
+double ProcessCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 double Percentile(std::vector<double> v, double p) {
   std::sort(v.begin(), v.end());
@@ -416,6 +424,7 @@ class Render25 final : public scenario::LoopObserver {
 
 struct LoopRun {
   double wall_s = 0.0;
+  double cpu_s = 0.0;   // the process's CPU time over the runs, every thread
   double sim_s = 0.0;
   long steps = 0;
   double render_ms = 0.0;
@@ -446,6 +455,7 @@ LoopRun RunWallStop(bool render, int repeats,
     }
     const TimeNs end = SecondsToNs(w.trace.duration_s);
     const auto t0 = Clock::now();
+    const double c0 = ProcessCpuSeconds();
     std::unique_ptr<scenario::McapObserver> mcap_log;
     if (mcap) {
       log::McapOptions mo;
@@ -461,6 +471,7 @@ LoopRun RunWallStop(bool render, int repeats,
     scenario::RunClosedLoop(stack, source, *twin, scenario::LoopLink{}, end, SecondsToNs(0.004), observers);
     if (mcap_log) mcap_log->Finish(end, {});
     out.wall_s += Seconds(Clock::now() - t0);
+    out.cpu_s += ProcessCpuSeconds() - c0;
     out.sim_s += w.trace.duration_s;
     out.steps += end / twin->timestep();
     if (r) out.render_ms += r->render_s * 1e3 / static_cast<double>(std::max(1L, r->frames)) / repeats;
@@ -514,8 +525,22 @@ double RawMujocoSeconds(int repeats) {
 }
 
 void BenchThroughput(Figures* f) {
-  const LoopRun closed = RunWallStop(false, 5);
-  const LoopRun logged = RunWallStop(false, 5, render::RenderQuality::kFast, true);
+  // without and with the log in turns, one run each, so that the host's drift
+  // falls on both alike: the ratio is the median pair's
+  LoopRun closed, logged;
+  std::vector<double> mcap_ratio, mcap_cpu_ratio;
+  for (int k = 0; k < 5; ++k) {
+    const LoopRun a = RunWallStop(false, 1);
+    const LoopRun b = RunWallStop(false, 1, render::RenderQuality::kFast, true);
+    mcap_ratio.push_back(a.wall_s / b.wall_s);
+    mcap_cpu_ratio.push_back(b.cpu_s / a.cpu_s);
+    for (auto [sum, run] : {std::pair{&closed, &a}, std::pair{&logged, &b}}) {
+      sum->wall_s += run->wall_s;
+      sum->cpu_s += run->cpu_s;
+      sum->sim_s += run->sim_s;
+      sum->steps += run->steps;
+    }
+  }
   const double raw = RawMujocoSeconds(5) * 5;  // the same five runs' worth of stepping
   const LoopRun rendered = RunWallStop(true, 1);
   // the still frames' quality (shadows, reflections, multisampling), for comparison
@@ -526,7 +551,11 @@ void BenchThroughput(Figures* f) {
   f->Set("rtf_raw_mujoco", closed.sim_s / raw);
   // the MCAP log attached: its speed, and as a share of the speed without it
   f->Set("rtf_closed_loop_mcap", logged.sim_s / logged.wall_s);
-  f->Set("rtf_mcap_ratio", (logged.sim_s / logged.wall_s) / (closed.sim_s / closed.wall_s));
+  f->Set("rtf_mcap_ratio", Median(mcap_ratio));
+  f->Set("rtf_mcap_ratio_min", *std::min_element(mcap_ratio.begin(), mcap_ratio.end()));
+  f->Set("rtf_mcap_ratio_max", *std::max_element(mcap_ratio.begin(), mcap_ratio.end()));
+  // what the log costs in CPU time, its thread included (1: nothing)
+  f->Set("mcap_cpu_ratio", Median(mcap_cpu_ratio));
   f->Set("stack_overhead_ratio", closed.wall_s / raw);
   f->Set("render_ms_per_frame", rendered.render_ms);
   f->Target("rtf_no_render", ">=", 50.0);
