@@ -304,6 +304,17 @@ if(HANDJOG_BUILD_TESTS)
                          DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
   endfunction()
   handjog_tests(core        handjog::core)
+  # the ring that hands the MCAP log's snapshots to its thread, under GCC's
+  # ThreadSanitizer: the same tests, built with the ring's source, fail on a data race
+  add_executable(spsc_ring_tsan_tests ${CMAKE_SOURCE_DIR}/tests/core/spsc_ring_test.cc
+                                      ${CMAKE_SOURCE_DIR}/src/core/spsc_ring.cc)
+  target_include_directories(spsc_ring_tsan_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_compile_options(spsc_ring_tsan_tests PRIVATE ${HANDJOG_WARNINGS} -fsanitize=thread -O1 -g)
+  target_link_options(spsc_ring_tsan_tests PRIVATE -fsanitize=thread)
+  target_link_libraries(spsc_ring_tsan_tests PRIVATE GTest::gtest_main)
+  add_test(NAME SpscRing.UnderThreadSanitizer COMMAND spsc_ring_tsan_tests)
+  set_tests_properties(SpscRing.UnderThreadSanitizer PROPERTIES LABELS unit
+                       ENVIRONMENT TSAN_OPTIONS=halt_on_error=1:exitcode=66)
   handjog_tests(config      handjog::config)
   handjog_tests(log         handjog::log)
   handjog_tests(kinematics  handjog::kinematics mujoco::mujoco)

@@ -437,14 +437,19 @@ std::size_t ShadowedSize(const mjModel* m) {
 
 // the log's thread wakes for this many snapshots at once (or as many as the ring
 // holds, or at the end), not once per cycle
-constexpr std::uint64_t kWakeBatch = 8;
+constexpr std::size_t kWakeBatch = 8;
 
 }  // namespace
 
 McapObserver::McapObserver(const std::string& path, const log::McapOptions& options,
                            const backend::SimBackend& twin, const stack::ControlStack& stack,
                            const McapRunInfo& info)
-    : path_(path), writer_(path, options), stack_(stack), info_(info), truth_(twin, info.file) {
+    : path_(path),
+      writer_(path, options),
+      stack_(stack),
+      info_(info),
+      truth_(twin, info.file),
+      ring_(static_cast<std::size_t>(std::max(1, info.queue_slots)), kWakeBatch) {
   const mjModel* m = twin.model();
   model_ = m;
   const std::string where = info.file.empty() ? path : info.file;
@@ -535,9 +540,8 @@ McapObserver::McapObserver(const std::string& path, const log::McapOptions& opti
 
   // the ring (each slot sized for the model now: the loop's side never allocates)
   // and the log's copy of the twin's arrays
-  slots_.resize(static_cast<std::size_t>(info.queue_slots));
+  slots_.resize(ring_.size());
   for (Snapshot& slot : slots_) slot.arrays.resize(ShadowedSize(m));
-  wake_batch_ = std::min<std::uint64_t>(kWakeBatch, slots_.size());
   shadow_ = mj_makeData(m);
   if (shadow_ == nullptr) throw EnvironmentError("MuJoCo could not make the MCAP log's mjData");
   if (info_.threaded) thread_ = std::thread([this] { ThreadMain(); });
@@ -564,29 +568,15 @@ void McapObserver::set_monitors(std::vector<const Monitor*> monitors,
 }
 
 McapObserver::Snapshot& McapObserver::Acquire() {
-  const std::uint64_t tail = tail_.load(std::memory_order_relaxed);
-  const std::uint64_t n = slots_.size();
-  if (info_.threaded && tail - head_.load() >= n) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    work_cv_.notify_one();   // a full ring is a batch, whatever its size
-    loop_waiting_ = true;
-    space_cv_.wait(lock, [&] { return tail - head_.load() < n || failed_.load(); });
-    loop_waiting_ = false;
-  }
-  return slots_[tail % n];
+  acquired_ = info_.threaded ? ring_.Acquire() : 0;
+  return slots_[acquired_];
 }
 
 void McapObserver::Publish() {
-  const std::uint64_t tail = tail_.load(std::memory_order_relaxed) + 1;
-  if (!info_.threaded) {
-    // in line: the slot is written now, on this thread
-    Write(slots_[(tail - 1) % slots_.size()]);
-    return;
-  }
-  tail_.store(tail);
-  if (log_waiting_.load() && tail - head_.load() >= wake_batch_) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    work_cv_.notify_one();
+  if (info_.threaded) {
+    ring_.Publish();
+  } else {
+    Write(slots_[acquired_]);   // in line, on this thread
   }
 }
 
@@ -606,30 +596,16 @@ void McapObserver::ThrowIfFailed() {
 
 void McapObserver::StopThread() noexcept {
   if (!thread_.joinable()) return;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    stop_ = true;
-  }
-  work_cv_.notify_one();
+  ring_.Close();   // the thread writes what is left first
   thread_.join();
 }
 
 void McapObserver::ThreadMain() noexcept {
-  const std::uint64_t n = slots_.size();
-  std::uint64_t head = head_.load();
-  for (;;) {
-    if (head == tail_.load()) {
-      std::unique_lock<std::mutex> lock(mutex_);
-      log_waiting_ = true;
-      work_cv_.wait(lock, [&] { return tail_.load() - head >= wake_batch_ || stop_; });
-      log_waiting_ = false;
-      // stopping: what is left is written first
-      if (stop_ && head == tail_.load()) return;
-      continue;
-    }
+  std::size_t slot = 0;
+  while (ring_.Take(&slot)) {
     if (!failed_.load()) {
       try {
-        Write(slots_[head % n]);
+        Write(slots_[slot]);
       } catch (...) {
         // kept for the loop's side, which throws it at its next cycle; the
         // snapshots after it are let go so the loop never waits on a dead log
@@ -637,11 +613,7 @@ void McapObserver::ThreadMain() noexcept {
         failed_ = true;
       }
     }
-    head_.store(++head);
-    if (loop_waiting_.load() || failed_.load()) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      space_cv_.notify_one();
-    }
+    ring_.Release();
   }
 }
 

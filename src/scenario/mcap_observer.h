@@ -37,15 +37,14 @@
 
 #include <array>
 #include <atomic>
-#include <condition_variable>
 #include <cstdint>
 #include <exception>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "core/spsc_ring.h"
 #include "hand/hand_source.h"
 #include "log/mcap_writer.h"
 #include "scenario/closed_loop.h"
@@ -154,7 +153,7 @@ class McapObserver final : public LoopObserver {
 
   // the loop's side
   Snapshot& Acquire();   // the next free slot (waits while the ring is full)
-  void Publish();        // hands the acquired slot to the log's thread
+  void Publish();        // hands the acquired slot to the log's thread (or writes it)
   void TakeVerdicts(Snapshot& s);
   void ThrowIfFailed();
   void StopThread() noexcept;
@@ -196,15 +195,10 @@ class McapObserver final : public LoopObserver {
                 ch_hand_markers_ = 0, ch_gestures_ = 0, ch_menu_ = 0, ch_mode_ = 0,
                 ch_command_ = 0, ch_safety_ = 0, ch_expect_ = 0;
 
-  // the ring of snapshots: the loop fills slot tail_ % n, the log's thread writes
-  // slot head_ % n (both count up)
+  // the snapshots, handed from the loop to the log's thread by the ring
   std::vector<Snapshot> slots_;
-  std::atomic<std::uint64_t> head_{0}, tail_{0};
-  std::uint64_t wake_batch_ = 1;         // the log's thread wakes for this many
-  std::mutex mutex_;
-  std::condition_variable work_cv_, space_cv_;
-  std::atomic<bool> log_waiting_{false}, loop_waiting_{false};
-  bool stop_ = false;                    // under mutex_
+  SpscRing ring_;
+  std::size_t acquired_ = 0;             // the loop's slot between Acquire and Publish
   std::atomic<bool> failed_{false};      // the log's thread met an error_
   std::exception_ptr error_;
   std::thread thread_;
