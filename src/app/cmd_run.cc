@@ -1,6 +1,7 @@
 // handjog run --input trace:FILE|leap[:HOST:PORT]
 //     [--backend sim | labcomm[:listen:[HOST:]PORT | :connect:HOST:PORT] | egm[:[HOST:]PORT]]
 //     [--labcomm-version 2014|2014-pre|2013|2006] [--wire joint|legacy] [--egm-timeout S]
+//     [--egm-robot HOST[:PORT]]
 //     [--duration S] [--out DIR] [--view] [--library DIR]
 // Live teleoperation in real time from a trace or a Leap tracker: of the MuJoCo twin
 // in process (sim), of a robot over the LabComm link (the lab's ExtCtrl, or
@@ -68,6 +69,7 @@ struct RunArgs {
   std::string labcomm_version = "2014";
   std::string wire = "joint";
   double egm_timeout_s = 0.05;
+  std::string egm_robot;  // HOST[:PORT]; "": the first accepted EgmRobot's address
   bool view = false;
   std::string library;   // the action library; empty: actions/<cell>/
 };
@@ -192,6 +194,11 @@ int Run(const RunArgs& a) {
   // configure everything before anything moves: bad input stops here
   const BackendKind kind = ParseBackendKind(a.backend);
   const bool over_link = kind != BackendKind::kSim;
+  egm::UdpAddress egm_robot{"", 0};
+  if (!a.egm_robot.empty()) {
+    if (kind != BackendKind::kEgm) throw InputError("", 0, "--egm-robot: only with --backend egm");
+    egm_robot = egm::ParseUdpHost(a.egm_robot, "--egm-robot");
+  }
   const InputSpec input = ParseInput(a.input);
   // the same options as a scenario file's, checked the same way
   scenario::ScenarioSpec spec;
@@ -248,11 +255,17 @@ int Run(const RunArgs& a) {
   if (kind == BackendKind::kEgm) {
     backend::EgmLinkOptions egm_options;
     egm_options.timeout_s = a.egm_timeout_s;
+    egm_options.robot_host = egm_robot.host;
+    egm_options.robot_port = egm_robot.port;
     egm = backend::MakeEgmBackend(a.backend, egm_options);
     robot_link = egm.get();
+    const std::string only_from =
+        egm_robot.host.empty() ? ""
+        : egm_robot.port == 0  ? ", only from " + egm_robot.host
+                               : ", only from " + egm_robot.host + ":" + std::to_string(egm_robot.port);
     std::printf("backend: EGM joint mode, listening on UDP %s:%u; waiting for the robot's EgmRobot "
-                "stream (timeout %.0f ms)\n",
-                egm->local().host.c_str(), egm->port(), egm->options().timeout_s * 1e3);
+                "stream (timeout %.0f ms%s)\n",
+                egm->local().host.c_str(), egm->port(), egm->options().timeout_s * 1e3, only_from.c_str());
     std::fflush(stdout);
     if (!WaitForEgmRobot(*egm)) {
       std::printf("stopped before the robot side connected\n");
@@ -509,6 +522,9 @@ void AddRunCommand(CLI::App& app, Commands* out) {
                   "controller's sample rate)")
       ->check(InRange(0.008, 5.0))
       ->capture_default_str();
+  cmd->add_option("--egm-robot", args->egm_robot,
+                  "egm: only the controller at HOST (dotted IPv4) and, when given, PORT is heard; "
+                  "default: the first valid EgmRobot's host is pinned");
   cmd->add_flag("--view", args->view, "show the twin in a window (GLFW) with the overlay");
   cmd->add_option("--duration", args->duration_s,
                   "seconds (0: the trace's length, or until Ctrl-C for leap)")

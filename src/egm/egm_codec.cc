@@ -62,6 +62,7 @@ const char* EgmRefusalName(EgmRefusal r) noexcept {
     case EgmRefusal::kOutOfRange: return "out_of_range";
     case EgmRefusal::kWrongCount: return "wrong_count";
     case EgmRefusal::kJointJump: return "joint_jump";
+    case EgmRefusal::kForeignPeer: return "foreign_peer";
     case EgmRefusal::kCount: break;
   }
   return "unknown";

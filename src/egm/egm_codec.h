@@ -48,11 +48,12 @@ enum class EgmRefusal : std::uint8_t {
   kOutOfRange,    // a joint beyond kAbsurdJointRad
   kWrongCount,    // not exactly 6 robot joints (or none at all)
   kJointJump,     // feedback farther from the last accepted than the joints' top speeds allow
+  kForeignPeer,   // from an address other than the robot's the PC side pinned (its check, unread)
   kCount
 };
 inline constexpr int kNumEgmRefusals = static_cast<int>(EgmRefusal::kCount);
 // "truncated", "not_egm_robot", "not_egm_sensor", "oversized", "seq_backwards",
-// "non_finite", "out_of_range", "wrong_count", "joint_jump"
+// "non_finite", "out_of_range", "wrong_count", "joint_jump", "foreign_peer"
 const char* EgmRefusalName(EgmRefusal r) noexcept;
 
 // The controller's states, with the wire's numbers.

@@ -63,6 +63,26 @@ UdpAddress ParseUdpAddress(const std::string& text, const std::string& what) {
   return a;
 }
 
+UdpAddress ParseUdpHost(const std::string& text, const std::string& what) {
+  // a bare host has no ':' (a bare number is a host here, and not an IPv4 one)
+  if (text.find(':') != std::string::npos) return ParseUdpAddress(text, what);
+  if (text.empty()) throw InputError(what + ": needs a host (HOST or HOST:PORT)");
+  ParseHost(text, what);
+  return UdpAddress{text, 0};
+}
+
+UdpEndpoint ResolveUdpEndpoint(const UdpAddress& a, const std::string& what) {
+  return UdpEndpoint{ntohl(ParseHost(a.host, what).s_addr), a.port};
+}
+
+std::string UdpEndpointText(const UdpEndpoint& e) {
+  in_addr a{};
+  a.s_addr = htonl(e.ip);
+  char ip[INET_ADDRSTRLEN] = "";
+  inet_ntop(AF_INET, &a, ip, sizeof ip);
+  return std::string(ip) + ":" + std::to_string(e.port);
+}
+
 UdpSocket UdpSocket::Bind(const UdpAddress& local) {
   const std::string what = "udp " + local.host + ":" + std::to_string(local.port);
   const sockaddr_in s = ToSockaddr(local, what);
@@ -104,7 +124,8 @@ UdpSocket::~UdpSocket() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-ReceiveResult UdpSocket::Receive(std::uint8_t* buf, std::size_t capacity, std::size_t* size) noexcept {
+ReceiveResult UdpSocket::Receive(std::uint8_t* buf, std::size_t capacity, std::size_t* size,
+                                 UdpEndpoint* from_out) noexcept {
   *size = 0;
   sockaddr_in from{};
   socklen_t from_len = sizeof from;
@@ -116,9 +137,10 @@ ReceiveResult UdpSocket::Receive(std::uint8_t* buf, std::size_t capacity, std::s
     if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) return ReceiveResult::kNone;
     return ReceiveResult::kError;
   }
-  if (from_len == sizeof from && from.sin_family == AF_INET) {
-    peer_ = from;
-    has_peer_ = true;
+  if (from_out != nullptr) {
+    *from_out = from_len == sizeof from && from.sin_family == AF_INET
+                    ? UdpEndpoint{ntohl(from.sin_addr.s_addr), ntohs(from.sin_port)}
+                    : UdpEndpoint{};
   }
   if (static_cast<std::size_t>(n) > capacity) return ReceiveResult::kTruncated;
   *size = static_cast<std::size_t>(n);
@@ -136,6 +158,19 @@ bool UdpSocket::Send(const std::uint8_t* data, std::size_t size) noexcept {
   const ssize_t n = ::sendto(fd_, data, size, 0, reinterpret_cast<const sockaddr*>(&peer_),
                              sizeof peer_);
   return n == static_cast<ssize_t>(size);
+}
+
+void UdpSocket::SetPeer(const UdpEndpoint& peer) noexcept {
+  peer_ = sockaddr_in{};
+  peer_.sin_family = AF_INET;
+  peer_.sin_addr.s_addr = htonl(peer.ip);
+  peer_.sin_port = htons(peer.port);
+  has_peer_ = true;
+}
+
+UdpEndpoint UdpSocket::peer() const noexcept {
+  if (!has_peer_) return UdpEndpoint{};
+  return UdpEndpoint{ntohl(peer_.sin_addr.s_addr), ntohs(peer_.sin_port)};
 }
 
 bool UdpSocket::SendTo(const UdpAddress& to, const std::uint8_t* data, std::size_t size) noexcept {
@@ -157,10 +192,7 @@ std::uint16_t UdpSocket::port() const noexcept {
 }
 
 std::string UdpSocket::peer_text() const {
-  if (!has_peer_) return "";
-  char ip[INET_ADDRSTRLEN] = "";
-  inet_ntop(AF_INET, &peer_.sin_addr, ip, sizeof ip);
-  return std::string(ip) + ":" + std::to_string(ntohs(peer_.sin_port));
+  return has_peer_ ? UdpEndpointText(peer()) : "";
 }
 
 }  // namespace handjog::egm

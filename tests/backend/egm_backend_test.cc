@@ -139,13 +139,12 @@ TEST(EgmBackend, SeqnoWrapsAroundButNeverGoesBack) {
   EXPECT_NE(std::string(pc->reason()).find("seq_backwards"), std::string::npos) << pc->reason();
 }
 
-// Each hostile datagram, from the robot's address or a stranger's, is refused with
-// its counted reason; the state, the answered seqno and the validity stay as they
-// were, and the stranger is never answered.
+// Each hostile datagram from the robot's own (pinned) address is refused with its
+// counted reason; the state, the answered seqno and the validity stay as they were.
+// (From any other address it is refused unread: the tests after this one.)
 TEST(EgmBackend, HostileDatagramsAreRefusedByReasonAndNeverChangeTheState) {
   auto pc = Loopback(Lockstep());
   FakeEgmController robot(pc->port());
-  FakeEgmController stranger(pc->port());
   SetPoseDeg(&robot, {5, 10, 15, 20, 25, 30});
   robot.feedback().seqno = 99;  // Send() counts first: 100
   Stream(&robot, pc.get());
@@ -155,12 +154,13 @@ TEST(EgmBackend, HostileDatagramsAreRefusedByReasonAndNeverChangeTheState) {
   ASSERT_TRUE(robot.Receive(2.0));
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  // well-formed EgmRobots that lie, from the stranger (its own seqnos run ahead)
-  stranger.feedback().seqno = 500;
+  // well-formed EgmRobots that lie, each the next seqno after 100
   std::vector<std::pair<std::string, EgmRefusal>> sent;
+  const egm::EgmFeedback honest = robot.feedback();
   auto lie = [&](const std::vector<double>& deg, EgmRefusal r, const char* what) {
-    SetPoseDeg(&stranger, deg);
-    ASSERT_TRUE(stranger.Send());
+    SetPoseDeg(&robot, deg);
+    ASSERT_TRUE(robot.Send());
+    robot.feedback() = honest;
     sent.emplace_back(what, r);
   };
   lie({5, 10, nan, 20, 25, 30}, EgmRefusal::kNonFinite, "NaN joint");
@@ -172,29 +172,29 @@ TEST(EgmBackend, HostileDatagramsAreRefusedByReasonAndNeverChangeTheState) {
   abb::egm::EgmRobot full;
   egm::FillEgmRobot(robot.feedback(), &full);
   const std::size_t n = egm::SerializeEgm(full, buf, sizeof buf);
-  ASSERT_TRUE(stranger.SendBytes(buf, n - 5));
+  ASSERT_TRUE(robot.SendBytes(buf, n - 5));
   sent.emplace_back("truncated", EgmRefusal::kTruncated);
   const std::uint8_t garbage[] = {0x0A, 0xFF, 0xFF, 0xFF, 0x0F};
-  ASSERT_TRUE(stranger.SendBytes(garbage, sizeof garbage));
+  ASSERT_TRUE(robot.SendBytes(garbage, sizeof garbage));
   sent.emplace_back("garbage", EgmRefusal::kTruncated);
   abb::egm::EgmSensor sensor;
   JointCommand far;
   far.position.setConstant(1.0);
   egm::FillEgmSensor(far, 101, 0, &sensor);
-  ASSERT_TRUE(stranger.SendMessage(sensor));
+  ASSERT_TRUE(robot.SendMessage(sensor));
   sent.emplace_back("an EgmSensor", EgmRefusal::kNotEgmRobot);
   abb::egm::EgmRobot not_data = full;
   not_data.mutable_header()->set_mtype(abb::egm::EgmHeader::MSGTYPE_COMMAND);
   not_data.mutable_header()->set_seqno(600);
-  ASSERT_TRUE(stranger.SendMessage(not_data));
+  ASSERT_TRUE(robot.SendMessage(not_data));
   sent.emplace_back("mtype COMMAND", EgmRefusal::kNotEgmRobot);
   const std::vector<std::uint8_t> giant(65507, 0x08);  // the largest IPv4 UDP payload
-  ASSERT_TRUE(stranger.SendBytes(giant.data(), giant.size()));
+  ASSERT_TRUE(robot.SendBytes(giant.data(), giant.size()));
   sent.emplace_back("64 KiB", EgmRefusal::kOversized);
   abb::egm::EgmRobot five = full;
   five.mutable_feedback()->mutable_joints()->mutable_joints()->RemoveLast();
   five.mutable_header()->set_seqno(700);
-  ASSERT_TRUE(stranger.SendMessage(five));
+  ASSERT_TRUE(robot.SendMessage(five));
   sent.emplace_back("five joints", EgmRefusal::kWrongCount);
   // and the robot's own address, going back in seqno with a new pose
   abb::egm::EgmRobot old = full;
@@ -220,7 +220,7 @@ TEST(EgmBackend, HostileDatagramsAreRefusedByReasonAndNeverChangeTheState) {
   EXPECT_EQ(pc->state(), EgmLinkState::kRunning);
   // nothing new to answer, and nobody but the robot is ever answered
   pc->WriteCommand(far);
-  EXPECT_FALSE(stranger.Pending(0.05));
+  EXPECT_FALSE(robot.Pending(0.05));
   EXPECT_FALSE(robot.Pending(0.0));
 
   // the robot's next message is taken and answered as if nothing happened
@@ -228,26 +228,91 @@ TEST(EgmBackend, HostileDatagramsAreRefusedByReasonAndNeverChangeTheState) {
   pc->WriteCommand(far);
   ASSERT_TRUE(robot.Receive(2.0));
   EXPECT_EQ(robot.sensor().header().seqno(), 101u);
-  EXPECT_FALSE(stranger.Pending(0.05));
 }
 
-// A stranger's refused datagram after the robot's message: the reply waits for the
-// robot's next message rather than go to the stranger.
-TEST(EgmBackend, AStrangerSpeakingLastIsNotAnswered) {
+// The first accepted EgmRobot pins the robot. A well-formed, plausible EgmRobot
+// from another port of its host, or from another host, is refused unread
+// (foreign_peer): the state, validity and seqno stay the robot's, nothing is sent to
+// the stranger, and the robot's own message is still the one answered, even when the
+// stranger spoke last.
+TEST(EgmBackend, AForeignPeersValidEgmRobotIsRefusedCountedAndNeverAnswered) {
   auto pc = Loopback(Lockstep());
   FakeEgmController robot(pc->port());
-  FakeEgmController stranger(pc->port());
+  FakeEgmController neighbour(pc->port());              // the robot's host, another port
+  FakeEgmController stranger(pc->port(), "127.0.0.2");  // another host
+  SetPoseDeg(&robot, {5, 10, 15, 20, 25, 30});
+  robot.feedback().seqno = 9;
   Stream(&robot, pc.get());
+  const RobotState before = pc->ReadState();
+  ASSERT_TRUE(before.valid);
+  EXPECT_TRUE(pc->robot_pinned());
+  EXPECT_EQ(pc->peer_text(), "127.0.0.1:" + std::to_string(robot.port()));
+
+  // spoofs one cycle on: the next seqnos, a pose 0.1 deg away, motors off for one
+  for (FakeEgmController* spoof : {&neighbour, &stranger}) {
+    spoof->feedback().seqno = 10;
+    SetPoseDeg(spoof, {5.1, 10, 15, 20, 25, 30});
+    ASSERT_TRUE(spoof->Send());
+  }
+  neighbour.feedback().motors = egm::MotorState::kOff;
+  ASSERT_TRUE(neighbour.Send());
+  WaitReceived(pc.get(), 4);
+  EXPECT_EQ(pc->refused(EgmRefusal::kForeignPeer), 3);
+  EXPECT_EQ(pc->refused(), 3);
+  EXPECT_EQ(pc->accepted(), 1);
+  EXPECT_EQ(std::string(pc->reason()),
+            "refused an EGM datagram: foreign_peer (from 127.0.0.1:" + std::to_string(neighbour.port()) +
+                "; the robot is 127.0.0.1:" + std::to_string(robot.port()) + ")");
+  const RobotState after = pc->ReadState();
+  EXPECT_TRUE(after.valid) << "the spoofed motors off changed nothing";
+  EXPECT_EQ(pc->state(), EgmLinkState::kRunning);
+  EXPECT_EQ(after.position, before.position);
+  EXPECT_EQ(after.velocity, before.velocity);
+  EXPECT_EQ(after.stamp, before.stamp);
+  EXPECT_EQ(pc->feedback().seqno, 10u);
+  EXPECT_EQ(pc->links_lost(), 0);
+
+  // the robot's message (seqno 10) is the one answered, though a stranger spoke last
+  JointCommand c;
+  c.position = before.position;
+  pc->WriteCommand(c);
+  ASSERT_TRUE(robot.Receive(2.0));
+  EXPECT_EQ(robot.sensor().header().seqno(), 10u);
+  EXPECT_EQ(pc->replies(), 1);
+  EXPECT_FALSE(neighbour.Pending(0.05));
+  EXPECT_FALSE(stranger.Pending(0.0));
+
+  // the robot goes on; a stranger's message between two of its own changes nothing
+  Stream(&robot, pc.get());
+  ASSERT_TRUE(stranger.Send());
+  WaitReceived(pc.get(), 6);
+  pc->WriteCommand(c);
+  ASSERT_TRUE(robot.Receive(2.0));
+  EXPECT_EQ(robot.sensor().header().seqno(), 11u);
+  EXPECT_EQ(pc->refused(EgmRefusal::kForeignPeer), 4);
+  EXPECT_NE(std::string(pc->reason()).find("from 127.0.0.2:"), std::string::npos) << pc->reason();
+  EXPECT_FALSE(stranger.Pending(0.05));
+  EXPECT_FALSE(neighbour.Pending(0.0));
+}
+
+// Before anything is accepted nothing is pinned: a stranger's junk pins nothing, and
+// the first valid EgmRobot, whoever sends it, pins its sender.
+TEST(EgmBackend, OnlyAnAcceptedEgmRobotPinsTheRobot) {
+  auto pc = Loopback(Lockstep());
+  FakeEgmController stranger(pc->port(), "127.0.0.2");
+  FakeEgmController robot(pc->port());
   const std::uint8_t junk[] = {0xFF};
   ASSERT_TRUE(stranger.SendBytes(junk, 1));
-  WaitReceived(pc.get(), 2);
-  pc->WriteCommand(JointCommand{});
-  EXPECT_FALSE(stranger.Pending(0.05));
-  EXPECT_EQ(pc->replies(), 0);
+  WaitReceived(pc.get(), 1);
+  EXPECT_EQ(pc->refused(EgmRefusal::kTruncated), 1);
+  EXPECT_FALSE(pc->robot_pinned());
+  EXPECT_EQ(pc->peer_text(), "");
   Stream(&robot, pc.get());
-  pc->WriteCommand(JointCommand{});
-  ASSERT_TRUE(robot.Receive(2.0));
-  EXPECT_EQ(robot.sensor().header().seqno(), 2u);
+  EXPECT_EQ(pc->peer_text(), "127.0.0.1:" + std::to_string(robot.port()));
+  ASSERT_TRUE(stranger.Send());
+  WaitReceived(pc.get(), 3);
+  EXPECT_EQ(pc->refused(EgmRefusal::kForeignPeer), 1);
+  EXPECT_EQ(pc->accepted(), 1);
 }
 
 // A joint jump is held on; the same pose is believed once enough time has passed for
@@ -354,6 +419,91 @@ TEST(EgmBackend, AfterASilenceWaitStateTakesARestartedController) {
   EXPECT_EQ(pc->feedback().seqno, 1u);
   EXPECT_TRUE(pc->ReadState().valid);
   EXPECT_EQ(pc->links_lost(), 1) << "the silence was a loss";
+}
+
+// The port is pinned for a session, the host for good. During the session another
+// port of the robot's host is a stranger; after a silence (a RAPID restart) the
+// pinned host's fresh handshake from a new port starts the next session and pins that
+// port, while another host is still refused.
+TEST(EgmBackend, AfterALinkLossThePinnedHostRestartsFromANewPort) {
+  EgmLinkOptions o;
+  o.timeout_s = 0.25;
+  auto pc = Loopback(o);
+  FakeEgmController robot(pc->port());
+  FakeEgmController restarted(pc->port());  // RAPID restarted: a new port
+  FakeEgmController stranger(pc->port(), "127.0.0.2");
+  robot.feedback().seqno = 1000;
+  Stream(&robot, pc.get());
+  ASSERT_TRUE(restarted.Send());
+  WaitReceived(pc.get(), 2);
+  EXPECT_EQ(pc->refused(EgmRefusal::kForeignPeer), 1) << "a new port mid-session";
+
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  EXPECT_FALSE(pc->ReadState().valid);
+  EXPECT_EQ(pc->links_lost(), 1);
+  ASSERT_TRUE(stranger.Send());
+  WaitReceived(pc.get(), 3);
+  EXPECT_EQ(pc->refused(EgmRefusal::kForeignPeer), 2) << "another host, even after the loss";
+  EXPECT_NE(std::string(pc->reason()).find("the robot is 127.0.0.1, any port"), std::string::npos)
+      << pc->reason();
+  EXPECT_EQ(pc->accepted(), 1);
+
+  SetPoseDeg(&restarted, {45, 0, 0, 0, 0, 0});
+  Stream(&restarted, pc.get());
+  EXPECT_TRUE(pc->ReadState().valid);
+  EXPECT_NEAR(pc->ReadState().position[0], M_PI / 4, 1e-12);
+  EXPECT_EQ(pc->peer_text(), "127.0.0.1:" + std::to_string(restarted.port()));
+  pc->WriteCommand(JointCommand{});
+  ASSERT_TRUE(restarted.Receive(2.0));
+  EXPECT_EQ(restarted.sensor().header().seqno(), 2u);
+  // now the old port is the stranger
+  ASSERT_TRUE(robot.Send());
+  WaitReceived(pc.get(), 5);
+  EXPECT_EQ(pc->refused(EgmRefusal::kForeignPeer), 3);
+  EXPECT_FALSE(robot.Pending(0.05));
+}
+
+// options.robot_host pins the host before anything arrives, so no stranger can be
+// first; robot_port pins the port for good, across sessions too.
+TEST(EgmBackend, AGivenRobotAddressIsPinnedFromTheStart) {
+  EgmLinkOptions o;
+  o.timeout_s = 0.25;
+  o.robot_host = "127.0.0.2";
+  auto pc = Loopback(o);
+  EXPECT_TRUE(pc->robot_pinned());
+  FakeEgmController first(pc->port());  // 127.0.0.1: first, but not the robot
+  FakeEgmController robot(pc->port(), "127.0.0.2");
+  ASSERT_TRUE(first.Send());
+  WaitReceived(pc.get(), 1);
+  EXPECT_EQ(pc->refused(EgmRefusal::kForeignPeer), 1);
+  EXPECT_FALSE(pc->ReadState().valid);
+  EXPECT_EQ(pc->state(), EgmLinkState::kWaiting);
+  Stream(&robot, pc.get());
+  EXPECT_TRUE(pc->ReadState().valid);
+  EXPECT_EQ(pc->peer_text(), "127.0.0.2:" + std::to_string(robot.port()));
+
+  EgmLinkOptions fixed = o;
+  fixed.robot_port = robot.port();
+  auto pc2 = Loopback(fixed);
+  FakeEgmController other_port(pc2->port(), "127.0.0.2");
+  ASSERT_TRUE(other_port.Send());
+  WaitReceived(pc2.get(), 1);
+  EXPECT_EQ(pc2->refused(EgmRefusal::kForeignPeer), 1);
+  EXPECT_NE(std::string(pc2->reason()).find("the robot is 127.0.0.2:" + std::to_string(robot.port())),
+            std::string::npos)
+      << pc2->reason();
+
+  for (const auto& [host, port] : std::vector<std::pair<std::string, int>>{{"robot.lab", 0}, {"", 6510}}) {
+    EgmLinkOptions bad;
+    bad.robot_host = host;
+    bad.robot_port = static_cast<std::uint16_t>(port);
+    try {
+      Loopback(bad);
+      ADD_FAILURE() << host << ":" << port << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("egm: ", 0), 0u) << e.what();
+    }
+  }
 }
 
 TEST(EgmBackend, LockstepNeverTimesOut) {

@@ -35,7 +35,8 @@ Vector6d StartPose() {
   return q;
 }
 
-// The PC: a bound socket that reads EgmRobot and answers EgmSensor (or anything).
+// The PC: a bound socket that reads EgmRobot and answers EgmSensor (or anything) to
+// the robot's address.
 struct Pc {
   egm::UdpSocket socket = egm::UdpSocket::Bind(egm::UdpAddress{"127.0.0.1", 0});
   std::vector<std::uint8_t> buffer = std::vector<std::uint8_t>(egm::kMaxDatagram);
@@ -44,8 +45,11 @@ struct Pc {
   // The next EgmRobot (false when none comes within a second or it does not parse).
   bool Receive() {
     std::size_t size = 0;
+    egm::UdpEndpoint from{};
     if (!socket.WaitReadable(1.0)) return false;
-    if (socket.Receive(buffer.data(), buffer.size(), &size) != egm::ReceiveResult::kDatagram) return false;
+    if (socket.Receive(buffer.data(), buffer.size(), &size, &from) != egm::ReceiveResult::kDatagram)
+      return false;
+    socket.SetPeer(from);
     return robot.ParseFromArray(buffer.data(), static_cast<int>(size));
   }
   // A reference (rad, rad/s) answering `seqno`.
@@ -219,6 +223,35 @@ TEST(EgmTwin, HostileDatagramsAreRefusedByReasonAndNeverMoveTheTwin) {
   r.Cycle(step, Vector6d::Zero());
   EXPECT_EQ(r.twin->accepted(), 3);
   EXPECT_FALSE(r.twin->holding());
+}
+
+// The twin's socket is connected to the PC's address: a valid, plausible EgmSensor
+// answering the twin's own seqno from any other address (another port, another host)
+// never reaches it. The kernel drops it, so it is neither accepted nor counted, and
+// the twin does not move; the PC's own answer is followed as before.
+TEST(EgmTwin, AnEgmSensorFromAnyAddressButThePcsNeverReachesTheTwin) {
+  Rig r;
+  r.Cycle(StartPose(), Vector6d::Zero());
+  const Vector6d q0 = r.q();
+  egm::UdpSocket neighbour = egm::UdpSocket::Bind(egm::UdpAddress{"127.0.0.1", 0});
+  egm::UdpSocket stranger = egm::UdpSocket::Bind(egm::UdpAddress{"127.0.0.2", 0});
+  Vector6d lure = StartPose();
+  lure[0] += 0.002;  // a step the twin would take from the PC
+  r.twin->SendRobot();
+  ASSERT_TRUE(r.pc.Receive());
+  const std::string spoof = Pc::Sensor(r.pc.robot.header().seqno(), lure, Vector6d::Zero()).SerializeAsString();
+  const auto* bytes = reinterpret_cast<const std::uint8_t*>(spoof.data());
+  for (egm::UdpSocket* s : {&neighbour, &stranger})
+    ASSERT_TRUE(s->SendTo({"127.0.0.1", r.twin->port()}, bytes, spoof.size()));
+  EXPECT_FALSE(r.twin->ReceiveSensor(0.1));
+  EXPECT_EQ(r.twin->Poll(), 0);
+  EXPECT_EQ(r.twin->accepted(), 1);
+  EXPECT_EQ(r.twin->refused(), 0) << "dropped by the kernel, never seen";
+  ExpectUnmoved(r, q0, "a stranger's EgmSensor");
+  // the same reference from the PC is taken
+  r.pc.Answer(lure, Vector6d::Zero());
+  ASSERT_TRUE(r.twin->ReceiveSensor(1.0));
+  EXPECT_EQ(r.twin->accepted(), 2);
 }
 
 TEST(EgmTwin, ReferencesOutsideTheRangesOrTheDeviationAreRefused) {

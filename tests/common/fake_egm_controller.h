@@ -3,10 +3,12 @@
 // socket "connected" to the PC's port that sends EgmRobot feedback and reads the
 // EgmSensor answers, made from the codec both ends share (egm/egm_codec.h). It is an
 // ideal robot when asked: Follow() moves its joints to the reference it was sent.
+// Made on another loopback host (127.0.0.2) it is a stranger with its own address.
 // Send and receive are allocation-free after the first message (kept messages).
 
 #include <array>
 #include <cstdint>
+#include <string>
 
 #include "egm/egm.pb.h"
 #include "egm/egm_codec.h"
@@ -18,13 +20,20 @@ class FakeEgmController {
  public:
   explicit FakeEgmController(std::uint16_t pc_port)
       : socket_(egm::UdpSocket::Connect({"127.0.0.1", pc_port})) {
-    feedback_.motors = egm::MotorState::kOn;
-    feedback_.mci = egm::MciState::kRunning;
-    feedback_.rapid = egm::RapidState::kRunning;
+    Init();
+  }
+  // A controller on another loopback host (e.g. "127.0.0.2": Linux answers all of
+  // 127/8), sending to the PC on 127.0.0.1.
+  FakeEgmController(std::uint16_t pc_port, const std::string& local_host)
+      : socket_(egm::UdpSocket::Bind({local_host, 0})) {
+    socket_.SetPeer(egm::ResolveUdpEndpoint({"127.0.0.1", pc_port}, "fake controller"));
+    Init();
   }
 
   // What the next Send() says (seqno and tm advance by themselves).
   egm::EgmFeedback& feedback() { return feedback_; }
+  // The port it sends from.
+  std::uint16_t port() const { return socket_.port(); }
 
   // Sends one EgmRobot: the next seqno, tm 4 ms on.
   bool Send() {
@@ -61,6 +70,12 @@ class FakeEgmController {
   int received() const { return received_; }
 
  private:
+  void Init() {
+    feedback_.motors = egm::MotorState::kOn;
+    feedback_.mci = egm::MciState::kRunning;
+    feedback_.rapid = egm::RapidState::kRunning;
+  }
+
   egm::UdpSocket socket_;
   egm::EgmFeedback feedback_;
   egm::EgmReference reference_;

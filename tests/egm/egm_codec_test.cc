@@ -265,7 +265,8 @@ TEST(EgmCodec, RefusesEachBrokenSensorMessageByReason) {
 TEST(EgmCodec, EveryRefusalHasAName) {
   const std::vector<std::string> names = {"truncated",    "not_egm_robot", "not_egm_sensor",
                                           "oversized",    "seq_backwards", "non_finite",
-                                          "out_of_range", "wrong_count",   "joint_jump"};
+                                          "out_of_range", "wrong_count",   "joint_jump",
+                                          "foreign_peer"};
   ASSERT_EQ(static_cast<int>(names.size()), kNumEgmRefusals);
   for (int r = 0; r < kNumEgmRefusals; ++r)
     EXPECT_EQ(EgmRefusalName(static_cast<EgmRefusal>(r)), names[r]);

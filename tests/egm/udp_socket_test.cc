@@ -34,7 +34,34 @@ TEST(UdpAddress, RefusesWhatIsNotAnAddressNamingIt) {
   }
 }
 
-TEST(UdpSocket, BoundSocketAnswersWhoeverSpokeLast) {
+TEST(UdpAddress, ParsesAPeersHostWithOrWithoutItsPort) {
+  const UdpAddress a = ParseUdpHost("192.168.125.1", "--egm-robot");
+  EXPECT_EQ(a.host, "192.168.125.1");
+  EXPECT_EQ(a.port, 0) << "no port: any";
+  const UdpAddress b = ParseUdpHost("192.168.125.1:6511", "--egm-robot");
+  EXPECT_EQ(b.port, 6511);
+  for (const char* bad : {"", "6510", "robot.lab", "1.2.3", ":6510", "1.2.3.4:x"}) {
+    try {
+      ParseUdpHost(bad, "--egm-robot");
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("--egm-robot: ", 0), 0u) << e.what();
+    }
+  }
+}
+
+TEST(UdpEndpoint, ResolvesAndPrints) {
+  const UdpEndpoint e = ResolveUdpEndpoint({"192.168.125.1", 6510}, "x");
+  EXPECT_EQ(e.ip, 0xC0A87D01u);
+  EXPECT_EQ(e.port, 6510);
+  EXPECT_EQ(UdpEndpointText(e), "192.168.125.1:6510");
+  EXPECT_EQ(ResolveUdpEndpoint({"localhost", 1}, "x").ip, 0x7F000001u);
+  EXPECT_THROW(ResolveUdpEndpoint({"robot.lab", 1}, "x"), InputError);
+}
+
+// A bound socket reports each sender and answers only the peer it is given: a
+// second sender speaking last does not redirect the answer.
+TEST(UdpSocket, BoundSocketReportsTheSenderAndAnswersItsPeerOnly) {
   UdpSocket pc = UdpSocket::Bind({"127.0.0.1", 0});
   ASSERT_NE(pc.port(), 0);
   EXPECT_FALSE(pc.has_peer());
@@ -44,19 +71,57 @@ TEST(UdpSocket, BoundSocketAnswersWhoeverSpokeLast) {
   EXPECT_FALSE(pc.Send(buf, 1)) << "nobody to answer yet";
 
   UdpSocket robot = UdpSocket::Connect({"127.0.0.1", pc.port()});
+  UdpSocket other = UdpSocket::Connect({"127.0.0.1", pc.port()});
   const std::uint8_t hello[] = {1, 2, 3};
   ASSERT_TRUE(robot.Send(hello, sizeof hello));
   ASSERT_TRUE(pc.WaitReadable(1.0));
-  ASSERT_EQ(pc.Receive(buf, sizeof buf, &n), ReceiveResult::kDatagram);
+  UdpEndpoint from{};
+  ASSERT_EQ(pc.Receive(buf, sizeof buf, &n, &from), ReceiveResult::kDatagram);
   EXPECT_EQ(n, 3u);
   EXPECT_EQ(std::memcmp(buf, hello, 3), 0);
-  EXPECT_TRUE(pc.has_peer());
+  EXPECT_EQ(from, (UdpEndpoint{0x7F000001u, robot.port()}));
+  EXPECT_FALSE(pc.has_peer()) << "receiving chooses no peer";
+  pc.SetPeer(from);
+  EXPECT_EQ(pc.peer(), from);
+  EXPECT_EQ(pc.peer_text(), "127.0.0.1:" + std::to_string(robot.port()));
+
+  ASSERT_TRUE(other.Send(hello, 1));
+  ASSERT_TRUE(pc.WaitReadable(1.0));
+  ASSERT_EQ(pc.Receive(buf, sizeof buf, &n, &from), ReceiveResult::kDatagram);
+  EXPECT_EQ(from.port, other.port());
+  EXPECT_EQ(pc.peer().port, robot.port()) << "the peer stays";
   const std::uint8_t reply[] = {9};
   ASSERT_TRUE(pc.Send(reply, 1));
   ASSERT_TRUE(robot.WaitReadable(1.0));
   ASSERT_EQ(robot.Receive(buf, sizeof buf, &n), ReceiveResult::kDatagram);
   EXPECT_EQ(n, 1u);
   EXPECT_EQ(buf[0], 9);
+  EXPECT_FALSE(other.WaitReadable(0.05));
+}
+
+// A connected socket hears only its remote: the kernel drops a stranger's datagram
+// (what keeps egm-sim's references the PC's own).
+TEST(UdpSocket, ConnectedSocketHearsOnlyItsRemote) {
+  UdpSocket pc = UdpSocket::Bind({"127.0.0.1", 0});
+  UdpSocket robot = UdpSocket::Connect({"127.0.0.1", pc.port()});
+  UdpSocket stranger = UdpSocket::Bind({"127.0.0.1", 0});
+  const std::uint8_t spoof[] = {7};
+  ASSERT_TRUE(stranger.SendTo({"127.0.0.1", robot.port()}, spoof, 1));
+  std::uint8_t buf[64];
+  std::size_t n = 0;
+  EXPECT_FALSE(robot.WaitReadable(0.05));
+  EXPECT_EQ(robot.Receive(buf, sizeof buf, &n), ReceiveResult::kNone);
+  // its remote is heard
+  ASSERT_TRUE(robot.Send(spoof, 1));
+  ASSERT_TRUE(pc.WaitReadable(1.0));
+  UdpEndpoint from{};
+  ASSERT_EQ(pc.Receive(buf, sizeof buf, &n, &from), ReceiveResult::kDatagram);
+  pc.SetPeer(from);
+  ASSERT_TRUE(pc.Send(spoof, 1));
+  ASSERT_TRUE(robot.WaitReadable(1.0));
+  UdpEndpoint back{};
+  ASSERT_EQ(robot.Receive(buf, sizeof buf, &n, &back), ReceiveResult::kDatagram);
+  EXPECT_EQ(back.port, pc.port());
 }
 
 TEST(UdpSocket, OversizedDatagramIsReportedNotCut) {

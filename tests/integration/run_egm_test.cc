@@ -3,7 +3,8 @@
 // controller: one EgmRobot every 4 ms to the PC's UDP port, the joints following
 // every EgmSensor answer (an ideal robot). The same trace ends where the in-process
 // twin ends; a controller that goes silent mid-session is a lost link (exit 3, one
-// line); bad --backend egm specs are one line, exit 2.
+// line); a controller on another address than --egm-robot's is never heard; bad
+// --backend egm specs are one line, exit 2.
 
 #include <signal.h>
 
@@ -162,6 +163,28 @@ TEST(RunEgm, AControllerGoingSilentIsALostLinkExitThree) {
             std::string::npos)
       << out;
   EXPECT_GT(robot.answers(), 100) << "answered while waiting, and during the session";
+}
+
+// --egm-robot pins the controller's host before anything arrives: a controller on
+// another address streams valid EgmRobots and is never heard nor answered.
+TEST(RunEgm, AGivenRobotHostHearsNoOtherController) {
+  ChildProcess run = Handjog({"run", "--input", kTrace, "--backend", "egm:127.0.0.1:0", "--egm-robot",
+                              "127.0.0.2"});
+  const std::string listening = run.WaitForLine("listening on UDP 127.0.0.1:", In(20.0));
+  ASSERT_FALSE(listening.empty()) << run.output();
+  EXPECT_NE(listening.find("(timeout 50 ms, only from 127.0.0.2)"), std::string::npos) << listening;
+  const std::uint16_t port =
+      static_cast<std::uint16_t>(std::stoi(listening.substr(listening.find("127.0.0.1:") + 10)));
+  {
+    PacedController other(port, -1.0);
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    EXPECT_EQ(other.answers(), 0);
+  }
+  run.Kill(SIGINT);
+  EXPECT_EQ(run.exit_code(), 0) << run.output();
+  const std::string out = run.output();
+  EXPECT_EQ(out.find("egm: robot"), std::string::npos) << out;
+  EXPECT_NE(out.find("stopped before the robot side connected"), std::string::npos) << out;
 }
 
 TEST(RunEgm, BadEgmSpecsAreOneLineExitTwo) {

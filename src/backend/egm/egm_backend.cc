@@ -37,6 +37,13 @@ EgmBackend::EgmBackend(const egm::UdpAddress& local, const EgmLinkOptions& optio
   if (!(options_.speed_tolerance > 0.0) || !options_.max_speed.allFinite() ||
       (options_.max_speed.array() <= 0.0).any())
     throw InputError("egm: max_speed and speed_tolerance must be positive");
+  if (!options_.robot_host.empty()) {
+    robot_ = egm::ResolveUdpEndpoint({options_.robot_host, options_.robot_port}, "egm: robot");
+    host_pinned_ = true;
+    port_pinned_ = options_.robot_port != 0;
+  } else if (options_.robot_port != 0) {
+    throw InputError("egm: a robot port needs the robot's host");
+  }
 }
 
 std::uint16_t EgmBackend::port() const { return socket_.port(); }
@@ -53,7 +60,12 @@ void EgmBackend::Refuse(EgmRefusal why) noexcept {
                 egm::EgmRefusalName(why));
 }
 
-bool EgmBackend::Absorb(std::size_t size, std::int64_t now_ns) noexcept {
+bool EgmBackend::FromRobot(const egm::UdpEndpoint& from) const noexcept {
+  if (host_pinned_ && from.ip != robot_.ip) return false;
+  return !port_pinned_ || from.port == robot_.port;
+}
+
+bool EgmBackend::Absorb(std::size_t size, const egm::UdpEndpoint& from, std::int64_t now_ns) noexcept {
   EgmRefusal why{};
   if (!egm::ReadEgmRobot(rx_.data(), size, &robot_msg_, &incoming_, &why)) {
     Refuse(why);
@@ -97,6 +109,12 @@ bool EgmBackend::Absorb(std::size_t size, std::int64_t now_ns) noexcept {
   last_accept_ns_ = now_ns;
   answered_ = false;
   ++accepted_;
+  // the robot: pinned, and the one answered
+  if (!host_pinned_ || !port_pinned_ || robot_ != from) {
+    robot_ = from;
+    host_pinned_ = port_pinned_ = true;
+    socket_.SetPeer(from);
+  }
   return true;
 }
 
@@ -107,16 +125,32 @@ void EgmBackend::Drain(std::int64_t now_ns) noexcept {
   // call (and a flood that buries the robot's messages ends in silence, a hold)
   for (int i = 0; i < kMaxDatagramsPerRead; ++i) {
     std::size_t n = 0;
-    const egm::ReceiveResult r = socket_.Receive(rx_.data(), rx_.size(), &n);
+    egm::UdpEndpoint from{};
+    const egm::ReceiveResult r = socket_.Receive(rx_.data(), rx_.size(), &n, &from);
     if (r == egm::ReceiveResult::kNone) return;
     if (r == egm::ReceiveResult::kError) continue;  // e.g. an ICMP error for an old reply
     ++received_;
-    if (r == egm::ReceiveResult::kTruncated) {
-      Refuse(EgmRefusal::kOversized);
-      peer_is_robot_ = false;
+    // a stranger's datagram is not even parsed
+    if (!FromRobot(from)) {
+      ++refused_[static_cast<int>(EgmRefusal::kForeignPeer)];
+      char robot[40] = "";
+      if (port_pinned_)
+        std::snprintf(robot, sizeof robot, "%u.%u.%u.%u:%u", robot_.ip >> 24, (robot_.ip >> 16) & 255u,
+                      (robot_.ip >> 8) & 255u, robot_.ip & 255u, static_cast<unsigned>(robot_.port));
+      else
+        std::snprintf(robot, sizeof robot, "%u.%u.%u.%u, any port", robot_.ip >> 24,
+                      (robot_.ip >> 16) & 255u, (robot_.ip >> 8) & 255u, robot_.ip & 255u);
+      std::snprintf(reason_.data(), reason_.size(),
+                    "refused an EGM datagram: foreign_peer (from %u.%u.%u.%u:%u; the robot is %s)",
+                    from.ip >> 24, (from.ip >> 16) & 255u, (from.ip >> 8) & 255u, from.ip & 255u,
+                    static_cast<unsigned>(from.port), robot);
       continue;
     }
-    peer_is_robot_ = Absorb(n, now_ns);
+    if (r == egm::ReceiveResult::kTruncated) {
+      Refuse(EgmRefusal::kOversized);
+      continue;
+    }
+    Absorb(n, from, now_ns);
   }
 }
 
@@ -128,6 +162,8 @@ void EgmBackend::CheckSilence(std::int64_t now_ns) noexcept {
   have_last_ = false;
   answered_ = true;
   link_state_ = EgmLinkState::kSilent;
+  // a restarted RAPID may send from a new port of the same host
+  if (options_.robot_port == 0) port_pinned_ = false;
   if (valid_) {
     ++losses_;
     valid_ = false;
@@ -184,7 +220,7 @@ bool EgmBackend::WaitState(double timeout_s) noexcept {
 
 void EgmBackend::WriteCommand(const JointCommand& command) noexcept {
   gripper_ = command.gripper;
-  if (answered_ || !peer_is_robot_) return;
+  if (answered_) return;
   // header.tm is the sender's clock: ms since this backend was made
   const auto tm_ms = static_cast<std::uint32_t>((SteadyNs() - origin_ns_) / 1'000'000);
   egm::FillEgmSensor(command, last_.seqno, tm_ms, &sensor_msg_);

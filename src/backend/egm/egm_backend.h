@@ -22,10 +22,19 @@
 // its seqno and pose (a restarted controller counts from 0 again). A valid state
 // turning invalid counts as one link loss (links_lost(), reason()).
 //
-// Replies. WriteCommand answers the newest accepted EgmRobot once. Only the sender
-// of the last datagram read can be answered (egm::UdpSocket answers whoever spoke
-// last), so when a refused datagram came after it the reply waits for the robot's
-// next message: a stranger's datagram never draws a reply.
+// The robot's address. The first accepted EgmRobot pins the robot: its host for the
+// backend's life, its port for the session. Any later datagram from another host,
+// or from another port during the session, is refused unread (foreign_peer): never
+// used, never answered, and it pins nothing. A session ends with a silence (above),
+// so a controller whose RAPID restarted may send its fresh handshake from a new port
+// of the pinned host; it then pins that port. options.robot_host pins the host from
+// the start (no first-come stranger can take the link), options.robot_port the port
+// for good. In lockstep (timeout_s 0) a session never ends: the port stays pinned.
+// This refuses a stranger that sends from its own address; a forged source address
+// (UDP has no handshake) is only caught by the content checks above.
+//
+// Replies. WriteCommand answers the newest accepted EgmRobot once, always to the
+// pinned robot, whoever spoke last.
 //
 // EGM carries no gripper: the state's gripper is the last gripper reference
 // written (a cell drives its gripper over I/O). The state's velocity is the
@@ -59,6 +68,10 @@ struct EgmLinkOptions {
   double timeout_s = 0.05;
   Vector6d max_speed = Irb140MaxJointSpeed();  // rad/s, feedback jump check (from extctrl_twin.h)
   double speed_tolerance = 2.0;
+  // the robot's host (dotted IPv4) pinned from the start; "" pins the first accepted
+  // EgmRobot's. A robot_port of 0 accepts any port for each new session
+  std::string robot_host;
+  std::uint16_t robot_port = 0;
 };
 
 // What the link looks like from the PC.
@@ -77,7 +90,8 @@ class EgmBackend final : public RobotBackend {
   // ReadState and WaitState read at most this many datagrams per call (a flood waits).
   static constexpr int kMaxDatagramsPerRead = 256;
 
-  // Binds the PC's UDP port (EnvironmentError when it cannot). Configure-time.
+  // Binds the PC's UDP port (EnvironmentError when it cannot; InputError for options
+  // out of range or a robot_host that is no IPv4 address). Configure-time.
   EgmBackend(const egm::UdpAddress& local, const EgmLinkOptions& options);
 
   // Drains every waiting datagram; the newest accepted state (see Validity above).
@@ -108,14 +122,20 @@ class EgmBackend final : public RobotBackend {
   std::int64_t replies() const { return replies_; }
   // The newest accepted EgmRobot (planned, states, utilization), SI.
   const egm::EgmFeedback& feedback() const { return last_; }
-  // The robot's address as "a.b.c.d:port" ("" before any datagram). Allocates.
+  // The pinned robot's address as "a.b.c.d:port" ("" before any accepted EgmRobot).
+  // Allocates.
   std::string peer_text() const { return socket_.peer_text(); }
+  // True once a robot host is pinned (by options.robot_host or the first EgmRobot).
+  bool robot_pinned() const { return host_pinned_; }
   const EgmLinkOptions& options() const { return options_; }
 
  private:
   void Drain(std::int64_t now_ns) noexcept;
-  // Reads one datagram of `size` bytes: accepted (true) or refused and counted.
-  bool Absorb(std::size_t size, std::int64_t now_ns) noexcept;
+  // True when `from` may be the robot: the pinned host, and port during a session.
+  bool FromRobot(const egm::UdpEndpoint& from) const noexcept;
+  // Reads one datagram of `size` bytes from the robot's address: accepted (true, and
+  // `from` pinned) or refused and counted.
+  bool Absorb(std::size_t size, const egm::UdpEndpoint& from, std::int64_t now_ns) noexcept;
   void Refuse(EgmRefusal why) noexcept;
   // A silence of timeout_s ends the session.
   void CheckSilence(std::int64_t now_ns) noexcept;
@@ -135,7 +155,9 @@ class EgmBackend final : public RobotBackend {
   bool have_last_ = false;                               // a session is on
   std::int64_t last_accept_ns_ = 0;                      // steady clock
   bool answered_ = true;                                 // the newest accepted was answered
-  bool peer_is_robot_ = false;                           // the last datagram read was accepted
+  egm::UdpEndpoint robot_{};                             // the pinned robot's address
+  bool host_pinned_ = false;                             // robot_.ip is the robot's
+  bool port_pinned_ = false;                             // robot_.port is, this session
   bool valid_ = false;                                   // the last ReadState's validity
   EgmLinkState link_state_ = EgmLinkState::kWaiting;
   int losses_ = 0;

@@ -70,6 +70,18 @@
   args: [run, --input, "trace:{root}/traces/demo.yaml", --backend, egm, --egm-timeout, nan]
   exit: 2
   error: "--egm-timeout: 'nan' is not a finite number"
+- name: run_egm_robot_not_ipv4
+  args: [run, --input, "trace:{root}/traces/demo.yaml", --backend, egm, --egm-robot, "controller.lab"]
+  exit: 2
+  error: "--egm-robot: 'controller.lab' is not an IPv4 address"
+- name: run_egm_robot_port_too_large
+  args: [run, --input, "trace:{root}/traces/demo.yaml", --backend, egm, --egm-robot, "192.168.125.1:70000"]
+  exit: 2
+  error: "--egm-robot: '70000' is not a port (0..65535)"
+- name: run_egm_robot_without_egm
+  args: [run, --input, "trace:{root}/traces/demo.yaml", --egm-robot, "192.168.125.1"]
+  exit: 2
+  error: "--egm-robot: only with --backend egm"
 - name: run_out_unwritable_before_the_session
   args: [run, --input, "trace:{root}/traces/demo.yaml", --duration, "0.5", --out, "/proc/handjog-no/run"]
   exit: 3
