@@ -4,7 +4,10 @@
 // function of the test run in a forked copy of it. RunCommand: a shell command run
 // to its end, its output captured. The destructors SIGKILL and reap a child that is
 // still running, so a failing test (an ASSERT returning early) never leaves one
-// behind. Every wait has a deadline.
+// behind. Every wait has a deadline: In(s). For the end-to-end tests (built with
+// HANDJOG_BINARY): Handjog(args) runs the binary under test, and InProcessTcpMm
+// where a trace leaves the in-process twin's TCP, the reference a robot side over a
+// link must reach; LastTcpMm reads a robot side's own last `tcp [x y z] mm`.
 
 #include <fcntl.h>
 #include <poll.h>
@@ -13,14 +16,22 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <regex>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "common/files.h"
 
 extern char** environ;
 
@@ -202,6 +213,51 @@ class ForkedChild {
   bool reaped_ = false;
   int status_ = 0;
 };
+
+// The deadline `s` seconds from now (for ChildProcess::WaitForLine and Wait).
+inline ChildProcess::Clock::time_point In(double s) {
+  using Clock = ChildProcess::Clock;
+  return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
+// Waits up to timeout_s for `c` to end (SIGKILL after) and returns its exit code
+// (-1 when it was killed or timed out).
+inline int ExitCode(ChildProcess& c, double timeout_s) {
+  c.Wait(In(timeout_s));
+  return c.exit_code();
+}
+
+// The last `tcp [x y z] mm` in `text` (a robot side's final line), NaN when none.
+inline std::array<double, 3> LastTcpMm(const std::string& text) {
+  const std::regex re(R"(tcp \[(-?[0-9.]+) (-?[0-9.]+) (-?[0-9.]+)\] mm)");
+  std::array<double, 3> p{NAN, NAN, NAN};
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it)
+    p = {std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3])};
+  return p;
+}
+
+// A run.json's tcp_mm (the twin's or the robot mirror's TCP at the end, mm).
+inline std::array<double, 3> TcpMmOf(const nlohmann::json& run) {
+  return {run["tcp_mm"][0].get<double>(), run["tcp_mm"][1].get<double>(), run["tcp_mm"][2].get<double>()};
+}
+
+#ifdef HANDJOG_BINARY
+// The handjog binary under test, with `args` (argv[1..]).
+inline ChildProcess Handjog(const std::vector<std::string>& args) { return ChildProcess(HANDJOG_BINARY, args); }
+
+// `handjog run --input INPUT --backend sim`: where the in-process twin's TCP ends
+// (mm, its run.json). A failed run is a test failure, and NaN.
+inline std::array<double, 3> InProcessTcpMm(const std::string& input) {
+  const std::filesystem::path dir = TempDir("in_process");
+  ChildProcess run = Handjog({"run", "--input", input, "--backend", "sim", "--out", dir.string()});
+  const int code = ExitCode(run, 60.0);
+  if (code != 0) {
+    ADD_FAILURE() << "the in-process run exited " << code << "\n" << run.output();
+    return {NAN, NAN, NAN};
+  }
+  return TcpMmOf(ReadJson(dir / "run.json"));
+}
+#endif
 
 struct CommandResult {
   int exit_code = -1;   // -1: killed by a signal, or the shell could not start

@@ -10,7 +10,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -23,36 +22,20 @@
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 using handjog::testing::ChildProcess;
+using handjog::testing::Handjog;
+using handjog::testing::In;
+using handjog::testing::InProcessTcpMm;
 using handjog::testing::kRoot;
+using handjog::testing::LastTcpMm;
 using handjog::testing::ReadJson;
 using handjog::testing::TempDir;
-
-ChildProcess Handjog(const std::vector<std::string>& args) { return ChildProcess(HANDJOG_BINARY, args); }
-
-Clock::time_point In(double s) {
-  return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
-}
-
-std::array<double, 3> ParseTcp(const std::string& text) {
-  const std::regex re(R"(tcp \[(-?[0-9.]+) (-?[0-9.]+) (-?[0-9.]+)\] mm)");
-  std::array<double, 3> p{NAN, NAN, NAN};
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it)
-    p = {std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3])};
-  return p;
-}
 
 const std::string kTrace = "trace:" + kRoot + "/traces/wall_stop.yaml";
 
 TEST(EgmSim, RunOverEgmSimEndsWhereTheInProcessTwinEnds) {
-  const fs::path sim_dir = TempDir("egmsim_ref");
-  ChildProcess sim = Handjog({"run", "--input", kTrace, "--backend", "sim", "--out", sim_dir.string()});
-  sim.Wait(In(60.0));
-  ASSERT_EQ(sim.exit_code(), 0) << sim.output();
-  const nlohmann::json ref = ReadJson(sim_dir / "run.json");
-  const std::array<double, 3> reference = {ref["tcp_mm"][0].get<double>(), ref["tcp_mm"][1].get<double>(),
-                                           ref["tcp_mm"][2].get<double>()};
+  const std::array<double, 3> reference = InProcessTcpMm(kTrace);
+  ASSERT_FALSE(std::isnan(reference[0]));
 
   const fs::path dir = TempDir("egmsim_run");
   // a loaded machine stalls either process for 100 ms and more: the PC's link
@@ -82,7 +65,7 @@ TEST(EgmSim, RunOverEgmSimEndsWhereTheInProcessTwinEnds) {
   EXPECT_NE(out.find(" 0 refused, 1 timeout(s), 0 restart(s)"), std::string::npos) << out;
   // the robot side's own ground truth rests where the in-process twin rests; 2 mm as
   // over LabComm (cycles a loaded machine skips, each worth < 1 mm at 250 mm/s)
-  const std::array<double, 3> end = ParseTcp(out);
+  const std::array<double, 3> end = LastTcpMm(out);
   ASSERT_FALSE(std::isnan(end[0])) << out;
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(end[i], reference[i], 2.0) << "axis " << i << "\n" << out;
   EXPECT_GT(end[2], 220.0) << "above the table guard (models/cell_safety.yaml)";

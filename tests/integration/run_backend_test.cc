@@ -23,7 +23,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <regex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -42,47 +41,22 @@
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 using handjog::testing::kRoot;
 using handjog::testing::ReadJson;
 using handjog::testing::TempDir;
 
 using handjog::testing::ChildProcess;
-
-ChildProcess Handjog(const std::vector<std::string>& args) {
-  return ChildProcess(HANDJOG_BINARY, args);
-}
-
-Clock::time_point In(double s) {
-  return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
-}
-
-int ExitCode(ChildProcess& c, double timeout_s) {
-  c.Wait(In(timeout_s));
-  return c.exit_code();
-}
-
-std::array<double, 3> ParseTcp(const std::string& text) {
-  const std::regex re(R"(tcp \[(-?[0-9.]+) (-?[0-9.]+) (-?[0-9.]+)\] mm)");
-  std::array<double, 3> p{NAN, NAN, NAN};
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it)
-    p = {std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3])};
-  return p;
-}
+using handjog::testing::ExitCode;
+using handjog::testing::Handjog;
+using handjog::testing::In;
+using handjog::testing::InProcessTcpMm;
+using handjog::testing::LastTcpMm;
 
 const std::string kTrace = "trace:" + kRoot + "/traces/wall_stop.yaml";
 
-// The in-process reference: where the twin's TCP ends (MuJoCo site, mm).
-std::array<double, 3> RunInProcess() {
-  const fs::path dir = TempDir("sim");
-  ChildProcess run = Handjog({"run", "--input", kTrace, "--backend", "sim", "--out", dir.string()});
-  EXPECT_EQ(ExitCode(run, 40.0), 0) << run.output();
-  const nlohmann::json j = ReadJson(dir / "run.json");
-  return {j["tcp_mm"][0].get<double>(), j["tcp_mm"][1].get<double>(), j["tcp_mm"][2].get<double>()};
-}
-
+// The in-process reference, run once: where the twin's TCP ends (MuJoCo site, mm).
 const std::array<double, 3>& InProcessEnd() {
-  static const std::array<double, 3> end = RunInProcess();
+  static const std::array<double, 3> end = InProcessTcpMm(kTrace);
   return end;
 }
 
@@ -135,7 +109,7 @@ void ExpectSameEndOverTheLink(const std::string& wire, const std::string& versio
   // in-process twin rests (the same wall stops both; 2 mm leaves room for cycles
   // the wall clock skips on a loaded machine, each worth < 1 mm at 250 mm/s)
   const std::string robot_out = robot.output();
-  const std::array<double, 3> end = ParseTcp(robot_out);
+  const std::array<double, 3> end = LastTcpMm(robot_out);
   ASSERT_FALSE(std::isnan(end[0])) << robot_out;
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(end[i], reference[i], 2.0) << "axis " << i << "\n" << robot_out;
   EXPECT_GT(end[2], 220.0) << "above the table guard (models/cell_safety.yaml)";

@@ -29,21 +29,15 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 using handjog::testing::ChildProcess;
+using handjog::testing::Handjog;
+using handjog::testing::In;
+using handjog::testing::InProcessTcpMm;
 using handjog::testing::kRoot;
 using handjog::testing::ReadJson;
+using handjog::testing::TcpMmOf;
 using handjog::testing::TempDir;
 
-ChildProcess Handjog(const std::vector<std::string>& args) { return ChildProcess(HANDJOG_BINARY, args); }
-
-Clock::time_point In(double s) {
-  return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
-}
-
 const std::string kTrace = "trace:" + kRoot + "/traces/wall_stop.yaml";
-
-std::array<double, 3> TcpOf(const nlohmann::json& j) {
-  return {j["tcp_mm"][0].get<double>(), j["tcp_mm"][1].get<double>(), j["tcp_mm"][2].get<double>()};
-}
 
 // The controller on its own thread: an EgmRobot every 4 ms (absolute deadlines)
 // until silent_after_s (< 0: never), motors off for the first motors_off_s, reading
@@ -100,11 +94,8 @@ std::uint16_t PortFrom(ChildProcess& run) {
 }
 
 TEST(RunEgm, TheTraceOverEgmEndsWhereTheInProcessTwinEnds) {
-  const fs::path sim_dir = TempDir("egm_sim");
-  ChildProcess sim = Handjog({"run", "--input", kTrace, "--backend", "sim", "--out", sim_dir.string()});
-  sim.Wait(In(60.0));
-  ASSERT_EQ(sim.exit_code(), 0) << sim.output();
-  const std::array<double, 3> reference = TcpOf(ReadJson(sim_dir / "run.json"));
+  const std::array<double, 3> reference = InProcessTcpMm(kTrace);
+  ASSERT_FALSE(std::isnan(reference[0]));
 
   const fs::path dir = TempDir("egm_run");
   ChildProcess run = Handjog({"run", "--input", kTrace, "--backend", "egm:127.0.0.1:0", "--out", dir.string()});
@@ -132,7 +123,7 @@ TEST(RunEgm, TheTraceOverEgmEndsWhereTheInProcessTwinEnds) {
   // the robot's joints (the mirror posed at them) rest where the in-process twin
   // rests: the same wall stops both; 2 mm as over LabComm (cycles a loaded machine
   // skips, each worth < 1 mm at 250 mm/s)
-  const std::array<double, 3> end = TcpOf(j);
+  const std::array<double, 3> end = TcpMmOf(j);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(end[i], reference[i], 2.0) << "axis " << i;
   EXPECT_GT(end[2], 220.0) << "above the table guard (models/cell_safety.yaml)";
   EXPECT_NE(run.output().find("link: egm running"), std::string::npos) << run.output();
@@ -170,11 +161,9 @@ TEST(RunEgm, AControllerGoingSilentIsALostLinkExitThree) {
 TEST(RunEgm, AGivenRobotHostHearsNoOtherController) {
   ChildProcess run = Handjog({"run", "--input", kTrace, "--backend", "egm:127.0.0.1:0", "--egm-robot",
                               "127.0.0.2"});
-  const std::string listening = run.WaitForLine("listening on UDP 127.0.0.1:", In(20.0));
-  ASSERT_FALSE(listening.empty()) << run.output();
-  EXPECT_NE(listening.find("(timeout 50 ms, only from 127.0.0.2)"), std::string::npos) << listening;
-  const std::uint16_t port =
-      static_cast<std::uint16_t>(std::stoi(listening.substr(listening.find("127.0.0.1:") + 10)));
+  const std::uint16_t port = PortFrom(run);
+  ASSERT_NE(port, 0) << run.output();
+  EXPECT_NE(run.output().find("(timeout 50 ms, only from 127.0.0.2)"), std::string::npos) << run.output();
   {
     PacedController other(port, -1.0);
     std::this_thread::sleep_for(std::chrono::seconds(1));
