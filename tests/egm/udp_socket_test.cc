@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -23,15 +24,22 @@ TEST(UdpAddress, ParsesPortAndHostPort) {
   EXPECT_EQ(ParseUdpAddress("localhost:1", "x").host, "localhost");
 }
 
-TEST(UdpAddress, RefusesWhatIsNotAnAddressNamingIt) {
-  for (const char* bad : {"70000", "port", ":6510", "1.2.3:6510", "host.example:6510", "6510x", "-1"}) {
+// every text in `bad` makes `parse(text, what)` throw an InputError that starts "what: "
+void ExpectRefused(UdpAddress (*parse)(const std::string&, const std::string&),
+                   std::initializer_list<const char*> bad, const std::string& what) {
+  for (const char* text : bad) {
     try {
-      ParseUdpAddress(bad, "--backend egm");
-      ADD_FAILURE() << bad << " was accepted";
+      parse(text, what);
+      ADD_FAILURE() << text << " was accepted";
     } catch (const InputError& e) {
-      EXPECT_EQ(std::string(e.what()).rfind("--backend egm: ", 0), 0u) << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind(what + ": ", 0), 0u) << e.what();
     }
   }
+}
+
+TEST(UdpAddress, RefusesWhatIsNotAnAddressNamingIt) {
+  ExpectRefused(ParseUdpAddress, {"70000", "port", ":6510", "1.2.3:6510", "host.example:6510", "6510x", "-1"},
+                "--backend egm");
 }
 
 TEST(UdpAddress, ParsesAPeersHostWithOrWithoutItsPort) {
@@ -40,14 +48,7 @@ TEST(UdpAddress, ParsesAPeersHostWithOrWithoutItsPort) {
   EXPECT_EQ(a.port, 0) << "no port: any";
   const UdpAddress b = ParseUdpHost("192.168.125.1:6511", "--egm-robot");
   EXPECT_EQ(b.port, 6511);
-  for (const char* bad : {"", "6510", "robot.lab", "1.2.3", ":6510", "1.2.3.4:x"}) {
-    try {
-      ParseUdpHost(bad, "--egm-robot");
-      ADD_FAILURE() << bad << " was accepted";
-    } catch (const InputError& e) {
-      EXPECT_EQ(std::string(e.what()).rfind("--egm-robot: ", 0), 0u) << e.what();
-    }
-  }
+  ExpectRefused(ParseUdpHost, {"", "6510", "robot.lab", "1.2.3", ":6510", "1.2.3.4:x"}, "--egm-robot");
 }
 
 TEST(UdpEndpoint, ResolvesAndPrints) {

@@ -19,17 +19,10 @@
 #include "common/child_process.h"
 #include "common/files.h"
 
+namespace handjog::testing {
 namespace {
 
 namespace fs = std::filesystem;
-using handjog::testing::ChildProcess;
-using handjog::testing::Handjog;
-using handjog::testing::In;
-using handjog::testing::InProcessTcpMm;
-using handjog::testing::kRoot;
-using handjog::testing::LastTcpMm;
-using handjog::testing::ReadJson;
-using handjog::testing::TempDir;
 
 const std::string kTrace = "trace:" + kRoot + "/traces/wall_stop.yaml";
 
@@ -72,3 +65,4 @@ TEST(EgmSim, RunOverEgmSimEndsWhereTheInProcessTwinEnds) {
 }
 
 }  // namespace
+}  // namespace handjog::testing

@@ -37,20 +37,10 @@
 #include "common/files.h"
 #include "scenario/monitors_safety.h"
 
-
+namespace handjog::testing {
 namespace {
 
 namespace fs = std::filesystem;
-using handjog::testing::kRoot;
-using handjog::testing::ReadJson;
-using handjog::testing::TempDir;
-
-using handjog::testing::ChildProcess;
-using handjog::testing::ExitCode;
-using handjog::testing::Handjog;
-using handjog::testing::In;
-using handjog::testing::InProcessTcpMm;
-using handjog::testing::LastTcpMm;
 
 const std::string kTrace = "trace:" + kRoot + "/traces/wall_stop.yaml";
 
@@ -140,7 +130,7 @@ std::pair<int, std::string> DumpOverTcp(const std::string& file) {
   addr.sin_port = htons(static_cast<std::uint16_t>(port));
   addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   EXPECT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)), 0);
-  const std::string bytes = handjog::testing::ReadText(file);
+  const std::string bytes = ReadText(file);
   EXPECT_EQ(::send(fd, bytes.data(), bytes.size(), 0), static_cast<ssize_t>(bytes.size()));
   ::close(fd);
   const int code = ExitCode(dump, 10.0);
@@ -306,3 +296,4 @@ TEST(RunBackend, BadBackendFlagsAreOneLineExitTwo) {
 }
 
 }  // namespace
+}  // namespace handjog::testing

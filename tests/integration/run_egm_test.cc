@@ -24,18 +24,11 @@
 #include "common/fake_egm_controller.h"
 #include "common/files.h"
 
+namespace handjog::testing {
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-using handjog::testing::ChildProcess;
-using handjog::testing::Handjog;
-using handjog::testing::In;
-using handjog::testing::InProcessTcpMm;
-using handjog::testing::kRoot;
-using handjog::testing::ReadJson;
-using handjog::testing::TcpMmOf;
-using handjog::testing::TempDir;
 
 const std::string kTrace = "trace:" + kRoot + "/traces/wall_stop.yaml";
 
@@ -79,7 +72,7 @@ class PacedController {
     }
   }
 
-  handjog::testing::FakeEgmController robot_;
+  FakeEgmController robot_;
   double silent_after_s_;
   double motors_off_s_;
   std::atomic<bool> stop_{false};
@@ -188,3 +181,4 @@ TEST(RunEgm, BadEgmSpecsAreOneLineExitTwo) {
 }
 
 }  // namespace
+}  // namespace handjog::testing
