@@ -16,6 +16,11 @@ std::int64_t SteadyNs() noexcept {
       .count();
 }
 
+// "a.b.c.d" of a host-order IPv4 address, without allocating
+void IpText(std::uint32_t ip, char (&out)[16]) noexcept {
+  std::snprintf(out, sizeof out, "%u.%u.%u.%u", ip >> 24, (ip >> 16) & 255u, (ip >> 8) & 255u, ip & 255u);
+}
+
 }  // namespace
 
 const char* EgmLinkStateName(EgmLinkState s) {
@@ -133,17 +138,17 @@ void EgmBackend::Drain(std::int64_t now_ns) noexcept {
     // a stranger's datagram is not even parsed
     if (!FromRobot(from)) {
       ++refused_[static_cast<int>(EgmRefusal::kForeignPeer)];
-      char robot[40] = "";
+      char from_ip[16], robot_ip[16];
+      IpText(from.ip, from_ip);
+      IpText(robot_.ip, robot_ip);
       if (port_pinned_)
-        std::snprintf(robot, sizeof robot, "%u.%u.%u.%u:%u", robot_.ip >> 24, (robot_.ip >> 16) & 255u,
-                      (robot_.ip >> 8) & 255u, robot_.ip & 255u, static_cast<unsigned>(robot_.port));
+        std::snprintf(reason_.data(), reason_.size(),
+                      "refused an EGM datagram: foreign_peer (from %s:%u; the robot is %s:%u)", from_ip,
+                      static_cast<unsigned>(from.port), robot_ip, static_cast<unsigned>(robot_.port));
       else
-        std::snprintf(robot, sizeof robot, "%u.%u.%u.%u, any port", robot_.ip >> 24,
-                      (robot_.ip >> 16) & 255u, (robot_.ip >> 8) & 255u, robot_.ip & 255u);
-      std::snprintf(reason_.data(), reason_.size(),
-                    "refused an EGM datagram: foreign_peer (from %u.%u.%u.%u:%u; the robot is %s)",
-                    from.ip >> 24, (from.ip >> 16) & 255u, (from.ip >> 8) & 255u, from.ip & 255u,
-                    static_cast<unsigned>(from.port), robot);
+        std::snprintf(reason_.data(), reason_.size(),
+                      "refused an EGM datagram: foreign_peer (from %s:%u; the robot is %s, any port)",
+                      from_ip, static_cast<unsigned>(from.port), robot_ip);
       continue;
     }
     if (r == egm::ReceiveResult::kTruncated) {
