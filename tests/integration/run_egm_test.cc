@@ -3,7 +3,8 @@
 // controller: one EgmRobot every 4 ms to the PC's UDP port, the joints following
 // every EgmSensor answer (an ideal robot). The same trace ends where the in-process
 // twin ends; a controller that goes silent mid-session is a lost link (exit 3, one
-// line); bad --backend egm specs are one line, exit 2.
+// line); a controller on another address than --egm-robot's is never heard; bad
+// --backend egm specs are one line, exit 2.
 
 #include <signal.h>
 
@@ -23,26 +24,13 @@
 #include "common/fake_egm_controller.h"
 #include "common/files.h"
 
+namespace handjog::testing {
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-using handjog::testing::ChildProcess;
-using handjog::testing::kRoot;
-using handjog::testing::ReadJson;
-using handjog::testing::TempDir;
-
-ChildProcess Handjog(const std::vector<std::string>& args) { return ChildProcess(HANDJOG_BINARY, args); }
-
-Clock::time_point In(double s) {
-  return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
-}
 
 const std::string kTrace = "trace:" + kRoot + "/traces/wall_stop.yaml";
-
-std::array<double, 3> TcpOf(const nlohmann::json& j) {
-  return {j["tcp_mm"][0].get<double>(), j["tcp_mm"][1].get<double>(), j["tcp_mm"][2].get<double>()};
-}
 
 // The controller on its own thread: an EgmRobot every 4 ms (absolute deadlines)
 // until silent_after_s (< 0: never), motors off for the first motors_off_s, reading
@@ -84,7 +72,7 @@ class PacedController {
     }
   }
 
-  handjog::testing::FakeEgmController robot_;
+  FakeEgmController robot_;
   double silent_after_s_;
   double motors_off_s_;
   std::atomic<bool> stop_{false};
@@ -99,11 +87,8 @@ std::uint16_t PortFrom(ChildProcess& run) {
 }
 
 TEST(RunEgm, TheTraceOverEgmEndsWhereTheInProcessTwinEnds) {
-  const fs::path sim_dir = TempDir("egm_sim");
-  ChildProcess sim = Handjog({"run", "--input", kTrace, "--backend", "sim", "--out", sim_dir.string()});
-  sim.Wait(In(60.0));
-  ASSERT_EQ(sim.exit_code(), 0) << sim.output();
-  const std::array<double, 3> reference = TcpOf(ReadJson(sim_dir / "run.json"));
+  const std::array<double, 3> reference = InProcessTcpMm(kTrace);
+  ASSERT_FALSE(std::isnan(reference[0]));
 
   const fs::path dir = TempDir("egm_run");
   ChildProcess run = Handjog({"run", "--input", kTrace, "--backend", "egm:127.0.0.1:0", "--out", dir.string()});
@@ -131,7 +116,7 @@ TEST(RunEgm, TheTraceOverEgmEndsWhereTheInProcessTwinEnds) {
   // the robot's joints (the mirror posed at them) rest where the in-process twin
   // rests: the same wall stops both; 2 mm as over LabComm (cycles a loaded machine
   // skips, each worth < 1 mm at 250 mm/s)
-  const std::array<double, 3> end = TcpOf(j);
+  const std::array<double, 3> end = TcpMmOf(j);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(end[i], reference[i], 2.0) << "axis " << i;
   EXPECT_GT(end[2], 220.0) << "above the table guard (models/cell_safety.yaml)";
   EXPECT_NE(run.output().find("link: egm running"), std::string::npos) << run.output();
@@ -164,6 +149,26 @@ TEST(RunEgm, AControllerGoingSilentIsALostLinkExitThree) {
   EXPECT_GT(robot.answers(), 100) << "answered while waiting, and during the session";
 }
 
+// --egm-robot pins the controller's host before anything arrives: a controller on
+// another address streams valid EgmRobots and is never heard nor answered.
+TEST(RunEgm, AGivenRobotHostHearsNoOtherController) {
+  ChildProcess run = Handjog({"run", "--input", kTrace, "--backend", "egm:127.0.0.1:0", "--egm-robot",
+                              "127.0.0.2"});
+  const std::uint16_t port = PortFrom(run);
+  ASSERT_NE(port, 0) << run.output();
+  EXPECT_NE(run.output().find("(timeout 50 ms, only from 127.0.0.2)"), std::string::npos) << run.output();
+  {
+    PacedController other(port, -1.0);
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    EXPECT_EQ(other.answers(), 0);
+  }
+  run.Kill(SIGINT);
+  EXPECT_EQ(run.exit_code(), 0) << run.output();
+  const std::string out = run.output();
+  EXPECT_EQ(out.find("egm: robot"), std::string::npos) << out;
+  EXPECT_NE(out.find("stopped before the robot side connected"), std::string::npos) << out;
+}
+
 TEST(RunEgm, BadEgmSpecsAreOneLineExitTwo) {
   for (const std::string spec : {"egm:", "egm:70000", "egm:host.example:6510", "egm:1.2.3:6510", "egmm"}) {
     ChildProcess c = Handjog({"run", "--input", kTrace, "--backend", spec});
@@ -176,3 +181,4 @@ TEST(RunEgm, BadEgmSpecsAreOneLineExitTwo) {
 }
 
 }  // namespace
+}  // namespace handjog::testing
