@@ -125,6 +125,20 @@ Vector6d PointGradient(const JointScrews& s, int link, const Vector3d& p, const 
   return g;
 }
 
+void ComputePlaneGradient(const JointScrews& s, int link, const Vector3d& n,
+                          PlaneGradient* out) noexcept {
+  // z_i . (p x n) = p . (n x z_i): the point's part is linear, the rest constant
+  for (int i = 0; i < kNumJoints; ++i) {
+    if (i <= link) {
+      out->rows.row(i) = n.cross(s.axis[i]).transpose();
+      out->offset[i] = n.dot(s.moment[i]);
+    } else {
+      out->rows.row(i).setZero();
+      out->offset[i] = 0.0;
+    }
+  }
+}
+
 namespace {
 
 // (J J^T + lambda^2 I)^-1 b for the columns of b

@@ -50,6 +50,18 @@ void ComputeScrews(const RobotModel& model, const ChainFrames& f, JointScrews* o
 // flops of the Jacobian and its product (the safety filter makes one per constraint).
 Vector6d PointGradient(const JointScrews& s, int link, const Vector3d& p, const Vector3d& n) noexcept;
 
+// The same gradient for many points of one link along one direction n (a wall's
+// normal), affine in the point: PointGradient(s, link, p, n) = rows p + offset, row i
+// of rows (n x z_i)^T and offset_i = n . (o_i x z_i) (rows after `link` zero). Made
+// once per link and direction; each point then costs one 6x3 product.
+struct PlaneGradient {
+  Eigen::Matrix<double, 6, 3> rows = Eigen::Matrix<double, 6, 3>::Zero();
+  Vector6d offset = Vector6d::Zero();
+  Vector6d At(const Vector3d& p) const noexcept { return rows * p + offset; }
+};
+void ComputePlaneGradient(const JointScrews& s, int link, const Vector3d& n,
+                          PlaneGradient* out) noexcept;
+
 // Damped least squares: qd = J^T (J J^T + lambda^2 I)^-1 twist. J J^T + lambda^2 I
 // is symmetric positive definite unless J is singular and lambda 0: a Cholesky
 // factor, with a pivoted LU where that fails.

@@ -82,14 +82,17 @@ Eigen::Matrix<double, 6, 3> TranslationColumns(const FilterModel& m, const Filte
   return kinematics::DampedLeastSquares(free, unit, damping);
 }
 
-// The zone constraint of shape k at point p (base frame) along the zone normal.
+// The zone constraint of shape k at point p (base frame) along the zone normal:
+// through the wall's gradient rows for the shape's link when `rows` is given (a
+// wall), else through the point's own gradient (a box's face or axis).
 void AddZoneConstraint(const FilterModel& m, FilterScratch* x, int k, const Vector3d& p,
-                       const Vector3d& normal, double distance) noexcept {
+                       const Vector3d& normal, double distance,
+                       const kinematics::PlaneGradient* rows) noexcept {
   const Shape& s = m.config.shapes[static_cast<std::size_t>(k)];
   const double allowed = RampedApproachSpeed(distance, m.config.wall_stop, m.config.wall_margin,
                                              m.config.cartesian_speed, m.period_s);
-  x->constraints.Add(kinematics::PointGradient(x->screws, s.link, p, normal), allowed, false,
-                     m.shape_tool[static_cast<std::size_t>(k)], normal);
+  x->constraints.Add(rows != nullptr ? rows->At(p) : kinematics::PointGradient(x->screws, s.link, p, normal),
+                     allowed, false, m.shape_tool[static_cast<std::size_t>(k)], normal);
 }
 
 }  // namespace
@@ -280,7 +283,8 @@ void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch*
   int num_built = 0;
   // the constraint at the closest point, and at the points tied with it (none when
   // the exact distance is out of reach like a bound: the tied points lie no closer)
-  auto constrain = [&](int k, const Proximity& p, double distance, double far) {
+  auto constrain = [&](int k, const Proximity& p, double distance, double far,
+                       const kinematics::PlaneGradient* rows) {
     zone_clear = std::min(zone_clear, distance);
     if (!m.config.zones_enabled || distance > far) return;
     // the same closest point and normal as a zone already constrained with no more
@@ -292,11 +296,11 @@ void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch*
       if (b.distance <= distance && b.on_a == p.on_a && b.normal == p.normal) return;
     }
     built[static_cast<std::size_t>(num_built++)] = {p.on_a, p.normal, distance};
-    AddZoneConstraint(m, x, k, p.on_a, p.normal, distance);
+    AddZoneConstraint(m, x, k, p.on_a, p.normal, distance, rows);
     const PlacedShape& ps = x->placed[static_cast<std::size_t>(k)];
     const int n = TiedPlanePoints(ps, p.normal, p.on_a, kTie, tied);
     for (int i = 0; i < n; ++i)
-      AddZoneConstraint(m, x, k, tied[i], p.normal, distance + p.normal.dot(tied[i] - p.on_a));
+      AddZoneConstraint(m, x, k, tied[i], p.normal, distance + p.normal.dot(tied[i] - p.on_a), rows);
   };
   // The same test first for a link's bounding sphere (it holds all of its shapes):
   // a link whose sphere is out of reach of a zone leaves every one of its shapes
@@ -304,6 +308,7 @@ void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch*
   // there, one test per link and zone instead of one per shape.
   std::array<std::array<double, kMaxZones>, kNumJoints + 1> link_zone;   // m, the sphere's bound
   const std::size_t nw = m.config.walls.size(), nb = m.config.boxes.size();
+  std::fill_n(x->wall_rows_link.begin(), nw, -2);
   for (int link = -1; link < kNumJoints; ++link) {
     const auto l = static_cast<std::size_t>(link + 1);
     const Vector3d& c = centre[l];
@@ -334,7 +339,12 @@ void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch*
         continue;
       }
       const Proximity p = ShapePlane(ps, w.point, w.normal);
-      constrain(k, p, p.distance, far);
+      // the wall's gradient rows for this link, made at its first shape in reach
+      if (x->wall_rows_link[wi] != sh.link) {
+        kinematics::ComputePlaneGradient(x->screws, sh.link, w.normal, &x->wall_rows[wi]);
+        x->wall_rows_link[wi] = sh.link;
+      }
+      constrain(k, p, p.distance, far, &x->wall_rows[wi]);
     }
     // an object to be gripped: the open gripper may enclose it (GripRole)
     for (std::size_t bi = 0; bi < m.config.boxes.size(); ++bi) {
@@ -352,7 +362,7 @@ void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch*
         continue;
       }
       const Proximity p = ShapeAabb(ps, b.min, b.max);
-      constrain(k, p, p.distance - clearance, far);
+      constrain(k, p, p.distance - clearance, far, nullptr);
     }
   }
   // per run of one pair of links (two or more apart): their spheres first, as for

@@ -78,6 +78,10 @@ struct FilterScratch {
   Matrix6d jac = Matrix6d::Zero();       // the TCP Jacobian there
   kinematics::JointScrews screws{};      // the joint axes there, for the constraints
   std::array<PlacedShape, kMaxShapes> placed{};
+  // per wall, its normal's gradient rows for the link wall_rows_link[w] (-2: none
+  // yet this build): the shapes of one link share them
+  std::array<kinematics::PlaneGradient, kMaxZones> wall_rows{};
+  std::array<int, kMaxZones> wall_rows_link{};
   Constraints constraints;
   double zone_clearance = 0.0;           // m, least shape-zone clearance seen
   double self_clearance = 0.0;           // m, least shape-shape clearance seen

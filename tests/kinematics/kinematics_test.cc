@@ -333,6 +333,34 @@ TEST(KinematicsShortcuts, PointGradientIsThePointJacobianAlongTheNormal) {
   }
 }
 
+TEST(KinematicsShortcuts, PlaneGradientIsPointGradientAtEveryPoint) {
+  const RobotModel model = Irb140();
+  std::srand(13);
+  auto uniform = [] { return 2.0 * std::rand() / RAND_MAX - 1.0; };
+  for (int trial = 0; trial < 200; ++trial) {
+    Vector6d q;
+    for (int i = 0; i < kNumJoints; ++i) q[i] = 2.5 * uniform();
+    ChainFrames f;
+    ComputeFrames(model, q, &f);
+    JointScrews s;
+    ComputeScrews(model, f, &s);
+    const Vector3d n = Vector3d(uniform(), uniform(), uniform()).normalized();
+    for (int link = -1; link < kNumJoints; ++link) {
+      PlaneGradient rows;
+      rows.rows.setConstant(7.0);   // stale rows of another link must not survive
+      rows.offset.setConstant(7.0);
+      ComputePlaneGradient(s, link, n, &rows);
+      // one set of rows serves every point of the link
+      for (int point = 0; point < 4; ++point) {
+        const Vector3d p(uniform(), uniform(), uniform());
+        const Vector6d plain = PointJacobian(model, f, link, p).transpose() * n;
+        EXPECT_LT((rows.At(p) - plain).norm(), 1e-13) << "link " << link;
+        EXPECT_LT((rows.At(p) - PointGradient(s, link, p, n)).norm(), 1e-13) << "link " << link;
+      }
+    }
+  }
+}
+
 TEST(KinematicsShortcuts, ThreeTwistsAtOnceEqualThreeSolves) {
   const RobotModel model = Irb140();
   const Vector6d q = (Vector6d() << 0.3, 0.2, -0.5, 0.4, 0.8, -0.3).finished();
