@@ -166,6 +166,18 @@ Eigen::Matrix<double, 6, 3> DampedLeastSquares(const Matrix6d& jacobian,
   return jacobian.transpose() * SolveDamped<3>(jacobian, twists, lambda);
 }
 
+void DampedSolver::Factor(const Matrix6d& jacobian, double lambda) noexcept {
+  // as SolveDamped: a Cholesky factor, the pivoted LU where that fails
+  jacobian_ = jacobian;
+  lambda_ = lambda;
+  Matrix6d a = jacobian * jacobian.transpose();
+  a.diagonal().array() += lambda * lambda;
+  llt_.compute(a);
+  cholesky_ = llt_.info() == Eigen::Success;
+  if (!cholesky_) lu_.compute(a);
+  factored_ = true;
+}
+
 bool SingularValuesAbove(const Matrix6d& jacobian, double sigma) noexcept {
   Matrix6d a = jacobian.transpose() * jacobian;
   a.diagonal().array() -= sigma * sigma;

@@ -4,6 +4,9 @@
 
 #include <array>
 
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
 #include "core/types.h"
 #include "kinematics/robot_model.h"
 
@@ -71,6 +74,37 @@ Vector6d DampedLeastSquares(const Matrix6d& jacobian, const Vector6d& twist,
 Eigen::Matrix<double, 6, 3> DampedLeastSquares(const Matrix6d& jacobian,
                                                const Eigen::Matrix<double, 6, 3>& twists,
                                                double lambda) noexcept;
+
+// One factorisation of J J^T + lambda^2 I, solved for any twists afterwards:
+// Solve(b) = DampedLeastSquares(J, b, lambda), the same operations, without factoring
+// again (the cycle's twist and its unit translations share one). Fixed-size.
+class DampedSolver {
+ public:
+  void Factor(const Matrix6d& jacobian, double lambda) noexcept;
+  template <int N>
+  Eigen::Matrix<double, 6, N> Solve(const Eigen::Matrix<double, 6, N>& twists) const noexcept {
+    if (cholesky_) return jacobian_.transpose() * llt_.solve(twists);
+    return jacobian_.transpose() * lu_.solve(twists);
+  }
+  double lambda() const noexcept { return lambda_; }
+  // Forgets the factorisation (FactoredFor is false until the next Factor).
+  void Clear() noexcept { factored_ = false; }
+  // Whether Factor was last called with this Jacobian (bitwise) and damping.
+  bool FactoredFor(const Matrix6d& jacobian, double lambda) const noexcept {
+    return factored_ && lambda == lambda_ && jacobian == jacobian_;
+  }
+  bool FactoredFor(const Matrix6d& jacobian) const noexcept {
+    return factored_ && jacobian == jacobian_;
+  }
+
+ private:
+  bool factored_ = false;
+  Matrix6d jacobian_ = Matrix6d::Zero();
+  double lambda_ = 0.0;
+  Eigen::LLT<Matrix6d> llt_;
+  Eigen::PartialPivLU<Matrix6d> lu_;
+  bool cholesky_ = true;
+};
 
 // Whether every singular value of J is above sigma (> 0): J^T J - sigma^2 I has a
 // Cholesky factor. About a tenth of MinSingularValueFast's cost, so the cycle needs

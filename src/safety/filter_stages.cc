@@ -67,7 +67,8 @@ Vector3d ShapeCentre(const Shape& s) noexcept {
 // The joint velocities of unit TCP translations along base x, y, z with the tool's
 // orientation kept (damped least squares; joints crossing a singular band held).
 Eigen::Matrix<double, 6, 3> TranslationColumns(const FilterModel& m, const FilterState& s,
-                                               const Matrix6d& jac, double lambda) noexcept {
+                                               const Matrix6d& jac, double lambda,
+                                               const kinematics::DampedSolver& dls) noexcept {
   // a joint inside its singular band keeps the crossing speed: it takes no part
   Matrix6d free = jac;
   for (int k = 0; k < kNumJoints; ++k)
@@ -79,6 +80,8 @@ Eigen::Matrix<double, 6, 3> TranslationColumns(const FilterModel& m, const Filte
   // the three unit translations over one factorisation
   Eigen::Matrix<double, 6, 3> unit = Eigen::Matrix<double, 6, 3>::Zero();
   unit.topRows<3>().setIdentity();
+  // no joint held: the matrix the twist's DLS factored, when that was this one
+  if (!crossing && dls.FactoredFor(jac, damping)) return dls.Solve(unit);
   return kinematics::DampedLeastSquares(free, unit, damping);
 }
 
@@ -219,6 +222,7 @@ void ResetState(const FilterModel& m, const RobotState& robot, FilterState* s,
   UpdateHolding(m, x->frames, s);  // a robot that starts closed around the object holds it
   BuildConstraints(m, *s, x);
   x->prepared = false;   // (no Jacobian yet)
+  x->dls.Clear();        // (nor a damping: the config may be another's)
 }
 
 void PrepareCycle(const FilterModel& m, const FilterState& s, FilterScratch* x) noexcept {
@@ -515,7 +519,7 @@ void ProjectZones(const FilterModel& m, const FilterState& s, const FilterScratc
     // singularities, where the damped translation still moves the point outward)
     if (cs.tool[k]) {
       if (!have_shift) {
-        shift = TranslationColumns(m, s, x.jac, lambda);
+        shift = TranslationColumns(m, s, x.jac, lambda, x.dls);
         have_shift = true;
       }
       const Vector6d u = shift * cs.normal[k];

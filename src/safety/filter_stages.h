@@ -86,6 +86,9 @@ struct FilterScratch {
   double zone_clearance = 0.0;           // m, least shape-zone clearance seen
   double self_clearance = 0.0;           // m, least shape-shape clearance seen
   double lambda = 0.0;                   // the DLS damping of the last twist cycle
+  // J J^T + lambda^2 I factored for the last twist cycle's Jacobian: a cycle that
+  // keeps its build keeps it, and the translation columns solve with it too
+  kinematics::DampedSolver dls;
   // what PrepareCycle last built the frames, the Jacobian and the constraints from
   // (everything of the state they depend on); `prepared` false: nothing to reuse
   struct Key {

@@ -39,13 +39,19 @@ void SafetyFilter::Filter(const MotionRequest& request, double softener, TimeNs 
       // (the eigenvalue route: within ~1e-8 of the SVD, far below the 0.04 onset)
       // (the eigenvalues only near a singularity: far from one, a Cholesky proves
       // every singular value above the onset, where the damping is 0)
-      const double onset = model_.config.singularity_sigma;
-      const double lambda = Damping(kinematics::SingularValuesAbove(scratch_.jac, onset)
+      // (the damping and the factorisation depend on the Jacobian alone: a cycle
+      // that kept its build, and so its Jacobian, keeps both)
+      if (!scratch_.dls.FactoredFor(scratch_.jac)) {
+        const double onset = model_.config.singularity_sigma;
+        scratch_.dls.Factor(scratch_.jac,
+                            Damping(kinematics::SingularValuesAbove(scratch_.jac, onset)
                                         ? onset
-                                        : kinematics::MinSingularValueFast(scratch_.jac));
+                                        : kinematics::MinSingularValueFast(scratch_.jac)));
+      }
+      const double lambda = scratch_.dls.lambda();
       scratch_.lambda = lambda;
       if (lambda > 0.0) status->Raise(SafetyCode::kScaledForSingularity);
-      qd = kinematics::DampedLeastSquares(scratch_.jac, twist, lambda);
+      qd = scratch_.dls.Solve(twist);
       CrossSingularities(model_, &state_, scratch_.jac, twist, lambda, &qd, status);
       ProjectZones(model_, state_, scratch_, lambda, &qd, status);
     } else {

@@ -377,6 +377,40 @@ TEST(KinematicsShortcuts, ThreeTwistsAtOnceEqualThreeSolves) {
   EXPECT_TRUE(DampedLeastSquares(singular, twist, 0.05).allFinite());
 }
 
+TEST(KinematicsShortcuts, OneFactorisationSolvesAsDampedLeastSquares) {
+  const RobotModel model = Irb140();
+  const Vector6d q = (Vector6d() << 0.3, 0.2, -0.5, 0.4, 0.8, -0.3).finished();
+  const Matrix6d jac = TcpJacobian(model, q);
+  const Vector6d twist = (Vector6d() << 0.1, -0.2, 0.05, 0.3, 0.0, -0.1).finished();
+  Eigen::Matrix<double, 6, 3> unit = Eigen::Matrix<double, 6, 3>::Zero();
+  unit.topRows<3>().setIdentity();
+  DampedSolver solver;
+  EXPECT_FALSE(solver.FactoredFor(jac));
+  for (double lambda : {0.0, 0.01, 0.05}) {
+    solver.Factor(jac, lambda);
+    EXPECT_TRUE(solver.FactoredFor(jac, lambda));
+    EXPECT_FALSE(solver.FactoredFor(jac, lambda + 0.001));
+    // the same operations: bitwise what the one-shot forms give
+    EXPECT_EQ(solver.Solve(twist), DampedLeastSquares(jac, twist, lambda));
+    EXPECT_EQ(solver.Solve(unit), DampedLeastSquares(jac, unit, lambda));
+  }
+  // another Jacobian is not this factorisation's, nor is anything after Clear
+  EXPECT_FALSE(solver.FactoredFor(TcpJacobian(model, Vector6d::Zero())));
+  solver.Clear();
+  EXPECT_FALSE(solver.FactoredFor(jac));
+  // a singular Jacobian without damping: the LU route, as DampedLeastSquares (both
+  // give the same values, NaN where the LU divides by a zero pivot)
+  const Matrix6d singular = TcpJacobian(model, Vector6d::Zero());
+  solver.Factor(singular, 0.0);
+  const Vector6d kept = solver.Solve(twist), fresh = DampedLeastSquares(singular, twist, 0.0);
+  for (int i = 0; i < kNumJoints; ++i) {
+    EXPECT_EQ(std::isnan(kept[i]), std::isnan(fresh[i])) << i;
+    if (!std::isnan(fresh[i])) {
+      EXPECT_EQ(kept[i], fresh[i]) << i;
+    }
+  }
+}
+
 TEST(KinematicsShortcuts, SingularValuesAboveAgreesWithTheSvd) {
   const RobotModel model = Irb140();
   std::srand(11);
