@@ -125,6 +125,20 @@ Vector6d PointGradient(const JointScrews& s, int link, const Vector3d& p, const 
   return g;
 }
 
+void ComputePlaneGradient(const JointScrews& s, int link, const Vector3d& n,
+                          PlaneGradient* out) noexcept {
+  // z_i . (p x n) = p . (n x z_i): the point's part is linear, the rest constant
+  for (int i = 0; i < kNumJoints; ++i) {
+    if (i <= link) {
+      out->rows.row(i) = n.cross(s.axis[i]).transpose();
+      out->offset[i] = n.dot(s.moment[i]);
+    } else {
+      out->rows.row(i).setZero();
+      out->offset[i] = 0.0;
+    }
+  }
+}
+
 namespace {
 
 // (J J^T + lambda^2 I)^-1 b for the columns of b
@@ -150,6 +164,18 @@ Eigen::Matrix<double, 6, 3> DampedLeastSquares(const Matrix6d& jacobian,
                                                const Eigen::Matrix<double, 6, 3>& twists,
                                                double lambda) noexcept {
   return jacobian.transpose() * SolveDamped<3>(jacobian, twists, lambda);
+}
+
+void DampedSolver::Factor(const Matrix6d& jacobian, double lambda) noexcept {
+  // as SolveDamped: a Cholesky factor, the pivoted LU where that fails
+  jacobian_ = jacobian;
+  lambda_ = lambda;
+  Matrix6d a = jacobian * jacobian.transpose();
+  a.diagonal().array() += lambda * lambda;
+  llt_.compute(a);
+  cholesky_ = llt_.info() == Eigen::Success;
+  if (!cholesky_) lu_.compute(a);
+  factored_ = true;
 }
 
 bool SingularValuesAbove(const Matrix6d& jacobian, double sigma) noexcept {
