@@ -313,38 +313,45 @@ namespace handjog::kinematics {
 namespace {
 
 // The cycle's shortcuts give what the plain forms give, at random poses.
-TEST(KinematicsShortcuts, PointGradientIsThePointJacobianAlongTheNormal) {
-  const RobotModel model = Irb140();
-  std::srand(7);
-  auto uniform = [] { return 2.0 * std::rand() / RAND_MAX - 1.0; };
+
+// a value in [-1, 1] from std::rand
+double Uniform() { return 2.0 * std::rand() / RAND_MAX - 1.0; }
+Vector3d RandomVector() {
+  const double x = Uniform(), y = Uniform(), z = Uniform();
+  return Vector3d(x, y, z);
+}
+
+// fn(frames, screws) at 200 random poses (+-2.5 rad a joint) drawn from `seed`
+template <class Fn>
+void AtRandomPoses(const RobotModel& model, unsigned seed, Fn fn) {
+  std::srand(seed);
   for (int trial = 0; trial < 200; ++trial) {
     Vector6d q;
-    for (int i = 0; i < kNumJoints; ++i) q[i] = 2.5 * uniform();
+    for (int i = 0; i < kNumJoints; ++i) q[i] = 2.5 * Uniform();
     ChainFrames f;
     ComputeFrames(model, q, &f);
     JointScrews s;
     ComputeScrews(model, f, &s);
-    const Vector3d p(uniform(), uniform(), uniform());
-    const Vector3d n = Vector3d(uniform(), uniform(), uniform()).normalized();
+    fn(f, s);
+  }
+}
+
+TEST(KinematicsShortcuts, PointGradientIsThePointJacobianAlongTheNormal) {
+  const RobotModel model = Irb140();
+  AtRandomPoses(model, 7, [&](const ChainFrames& f, const JointScrews& s) {
+    const Vector3d p = RandomVector();
+    const Vector3d n = RandomVector().normalized();
     for (int link = -1; link < kNumJoints; ++link) {
       const Vector6d plain = PointJacobian(model, f, link, p).transpose() * n;
       EXPECT_LT((PointGradient(s, link, p, n) - plain).norm(), 1e-13) << "link " << link;
     }
-  }
+  });
 }
 
 TEST(KinematicsShortcuts, PlaneGradientIsPointGradientAtEveryPoint) {
   const RobotModel model = Irb140();
-  std::srand(13);
-  auto uniform = [] { return 2.0 * std::rand() / RAND_MAX - 1.0; };
-  for (int trial = 0; trial < 200; ++trial) {
-    Vector6d q;
-    for (int i = 0; i < kNumJoints; ++i) q[i] = 2.5 * uniform();
-    ChainFrames f;
-    ComputeFrames(model, q, &f);
-    JointScrews s;
-    ComputeScrews(model, f, &s);
-    const Vector3d n = Vector3d(uniform(), uniform(), uniform()).normalized();
+  AtRandomPoses(model, 13, [&](const ChainFrames& f, const JointScrews& s) {
+    const Vector3d n = RandomVector().normalized();
     for (int link = -1; link < kNumJoints; ++link) {
       PlaneGradient rows;
       rows.rows.setConstant(7.0);   // stale rows of another link must not survive
@@ -352,13 +359,13 @@ TEST(KinematicsShortcuts, PlaneGradientIsPointGradientAtEveryPoint) {
       ComputePlaneGradient(s, link, n, &rows);
       // one set of rows serves every point of the link
       for (int point = 0; point < 4; ++point) {
-        const Vector3d p(uniform(), uniform(), uniform());
+        const Vector3d p = RandomVector();
         const Vector6d plain = PointJacobian(model, f, link, p).transpose() * n;
         EXPECT_LT((rows.At(p) - plain).norm(), 1e-13) << "link " << link;
         EXPECT_LT((rows.At(p) - PointGradient(s, link, p, n)).norm(), 1e-13) << "link " << link;
       }
     }
-  }
+  });
 }
 
 TEST(KinematicsShortcuts, ThreeTwistsAtOnceEqualThreeSolves) {
