@@ -625,7 +625,7 @@ void McapObserver::Put(std::uint16_t channel, TimeNs now) {
 void McapObserver::OnCycle(TimeNs now, const stack::StepResult& step,
                            const backend::SimBackend& twin) {
   ThrowIfFailed();
-  const mjModel* m = twin.model();
+  const mjModel* m = model_;   // the slots' sizes are this model's (the twin's)
   const mjData* d = twin.data();
   Snapshot& s = Acquire();
   s.kind = Snapshot::Kind::kCycle;
