@@ -31,11 +31,16 @@ TEST(SafetyAllocationTest, CounterSeesAllocations) {
   EXPECT_EQ(AllocationCount() - before, 1);
 }
 
-TEST(SafetyAllocationTest, FilterDoesNotAllocate) {
+// the IRB 140 in the lab cell, at the 4 ms cycle
+void ConfigureForTheCell(SafetyFilter* filter) {
   const std::string& src = handjog::testing::kRoot;
+  filter->Configure(kinematics::RobotModel::FromUrdfFile(src + "/models/irb140.urdf"),
+                    LoadSafetyConfig(src + "/models/cell_safety.yaml"), 0.004);
+}
+
+TEST(SafetyAllocationTest, FilterDoesNotAllocate) {
   SafetyFilter filter;
-  filter.Configure(kinematics::RobotModel::FromUrdfFile(src + "/models/irb140.urdf"),
-                   LoadSafetyConfig(src + "/models/cell_safety.yaml"), 0.004);
+  ConfigureForTheCell(&filter);
   RobotState s;
   s.position << 0.2, 0.3, -0.4, 0.5, 0.05, 1.2;   // joint 5 in its band: crossing runs
   filter.Reset(s);
@@ -62,10 +67,8 @@ TEST(SafetyAllocationTest, RestingAtTheTableDoesNotAllocate) {
   // at rest: the fingers over the table box's top face (its exact face distance, the
   // constraints it shares with the guard plane skipped) and the cycles that keep the
   // last build
-  const std::string& src = handjog::testing::kRoot;
   SafetyFilter filter;
-  filter.Configure(kinematics::RobotModel::FromUrdfFile(src + "/models/irb140.urdf"),
-                   LoadSafetyConfig(src + "/models/cell_safety.yaml"), 0.004);
+  ConfigureForTheCell(&filter);
   RobotState s;
   s.position << 0.0, 0.0, 0.0, 0.0, M_PI / 2, 0.0;
   filter.Reset(s);
