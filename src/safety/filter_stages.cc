@@ -169,6 +169,7 @@ FilterModel MakeFilterModel(const kinematics::RobotModel& robot, const SafetyCon
     m.self_runs.back().end = static_cast<int>(i) + 1;
   }
   // each link's bounding sphere (link frame): about the mean of its shapes' centres
+  m.link_centre.fill(Vector3d::Zero());
   for (int link = -1; link < kNumJoints; ++link) {
     const auto l = static_cast<std::size_t>(link + 1);
     int count = 0;

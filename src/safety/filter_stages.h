@@ -36,7 +36,8 @@ struct FilterModel {
   };
   std::vector<SelfRun> self_runs;
   // per link (index link + 1, 0: the base) a sphere holding its shapes, link frame
-  std::array<Vector3d, kNumJoints + 1> link_centre{};
+  // (zeroed by MakeFilterModel: `{}` leaves an Eigen vector uninitialised)
+  std::array<Vector3d, kNumJoints + 1> link_centre;
   std::array<double, kNumJoints + 1> link_radius{};
   std::size_t constraint_capacity = 0;    // every pair's constraint and tie points
 };

@@ -4,6 +4,8 @@
 #include "safety/filter_stages.h"
 
 #include <cmath>
+#include <cstring>
+#include <new>
 #include <random>
 #include <string>
 
@@ -174,6 +176,29 @@ bool HasConstraint(const FilterScratch& x, const Vector6d& g, double allowed) {
     if ((c.g - g).norm() <= 1e-12 && c.allowed <= allowed + 1e-12) return true;
   }
   return false;
+}
+
+TEST(FilterStages, EachLinksSphereIsAboutTheMeanOfItsShapesCentres) {
+  // made in memory full of garbage: the sphere's centre must not start from what the
+  // memory held (an Eigen vector in `std::array<Vector3d, N> a{}` is not zeroed)
+  const SafetyConfig c = Cell();
+  alignas(FilterModel) unsigned char memory[sizeof(FilterModel)];
+  std::memset(memory, 0x5a, sizeof(memory));
+  FilterModel* m = new (memory) FilterModel(MakeFilterModel(Robot(), c, 0.004));
+  for (int link = -1; link < kNumJoints; ++link) {
+    const auto l = static_cast<std::size_t>(link + 1);
+    Vector3d mean = Vector3d::Zero();
+    int count = 0;
+    for (const Shape& s : c.shapes)
+      if (s.link == link) {
+        mean += s.kind == ShapeKind::kCapsule ? Vector3d(0.5 * (s.a + s.b)) : s.center;
+        ++count;
+      }
+    if (count > 0) mean /= count;
+    EXPECT_LT((m->link_centre[l] - mean).norm(), 1e-12) << "link " << link;
+    EXPECT_LT(m->link_radius[l], 0.7) << "link " << link;   // the IRB 140's links are under 0.7 m
+  }
+  m->~FilterModel();
 }
 
 TEST(FilterStages, ConstraintsLeftOutCouldNotBindThisCycle) {
