@@ -52,8 +52,13 @@ struct LeapFrame {
   HandFrame frame;                        // SI; timestamp = the message's us * 1000
   double frame_rate_hz = 0.0;             // currentFrameRate, 0 when absent
   // per HandSide: tip velocities (m/s), given or by differences (zero for a hand
-  // seen for the first time), and timeVisible in seconds (-1 when absent)
-  std::array<std::array<Vector3d, kFingersPerHand>, 2> tip_velocity{};
+  // seen for the first time), and timeVisible in seconds (-1 when absent). (Zeroed
+  // here: `{}` leaves an Eigen vector uninitialised.)
+  std::array<std::array<Vector3d, kFingersPerHand>, 2> tip_velocity = [] {
+    std::array<std::array<Vector3d, kFingersPerHand>, 2> z;
+    for (auto& hand : z) hand.fill(Vector3d::Zero());
+    return z;
+  }();
   std::array<double, 2> time_visible_s{-1.0, -1.0};
   std::array<bool, 2> palm_velocity_given{};  // false: computed by differences
 };

@@ -258,6 +258,8 @@ TEST(LeapFrameParserTest, VelocitiesByDifferencesWhenAbsent) {
   ASSERT_EQ(p.Parse(a.dump(), &out).kind, LeapMessageKind::kFrame);
   EXPECT_FALSE(out.palm_velocity_given[1]);
   EXPECT_EQ(out.frame.right().palm_velocity, Vector3d::Zero());  // first sight: no history
+  for (int side = 0; side < 2; ++side)   // nor for the fingertips (zero, not what memory held)
+    for (int k = 0; k < kFingersPerHand; ++k) EXPECT_EQ(out.tip_velocity[side][k], Vector3d::Zero());
   ASSERT_EQ(p.Parse(b.dump(), &out).kind, LeapMessageKind::kFrame);
   const Vector3d v = out.frame.right().palm_velocity;  // (1, -2, 0.5) mm / 10 ms
   EXPECT_NEAR(v.x(), 0.1, 1e-12);
