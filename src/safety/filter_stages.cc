@@ -49,6 +49,12 @@ constexpr int kMaxTiePoints = 3;
 // sweeps of the zone projection over the constraints (each meets one, a later one
 // may undo a little of it)
 constexpr int kProjectionPasses = 3;
+// m: the skin of the constraint build's pair lists (FilterScratch::Cull): a pair
+// farther than its reach plus this at a full build is left asleep until the arm's
+// motion and the reach's growth since add up to it
+constexpr double kCullSkin = 0.01;
+// m: the motion bound's allowance for rounding (the shapes' placement, the frames)
+constexpr double kCullRounding = 1e-9;
 
 // Largest speed (rad/s, >= 0) from which a joint braking by accel * dt per cycle stops
 // within `room` (rad): it travels about v^2 / (2 accel) + v dt / 2 while braking.
@@ -185,6 +191,18 @@ FilterModel MakeFilterModel(const kinematics::RobotModel& robot, const SafetyCon
         m.link_radius[l] = std::max(m.link_radius[l],
                                     (ShapeCentre(s) - m.link_centre[l]).norm() + BoundingRadius(s));
   }
+  // the levers: joint i's origin lies on its axis, and from one joint's origin to the
+  // next is a fixed offset (the next joint's origin translation) at every pose
+  for (int link = 0; link < kNumJoints; ++link) {
+    const auto l = static_cast<std::size_t>(link + 1);
+    double reach = m.link_centre[l].norm() + m.link_radius[l];
+    for (int i = link; i >= 0; --i) {
+      m.lever[l][static_cast<std::size_t>(i)] = reach;
+      reach += robot.joints()[static_cast<std::size_t>(i)].origin.translation().norm();
+    }
+  }
+  if (m.self_runs.size() > kMaxSelfRuns || m.self_pairs.size() > kMaxSelfPairs)
+    throw InputError(from, 0, "geometry.shapes: more self-collision pairs than the filter holds");
   // room for every pair's constraint and a zone pair's tie points
   m.constraint_capacity =
       static_cast<std::size_t>(zone_shapes) * (config.walls.size() + config.boxes.size()) *
@@ -236,22 +254,28 @@ void PrepareCycle(const FilterModel& m, const FilterState& s, FilterScratch* x) 
   if (x->prepared && key == x->prepared_for) return;
   // frames and the TCP Jacobian of the reference, once for every stage of the cycle
   kinematics::ComputeFrames(m.robot, s.q_ref, &x->frames);
-  BuildConstraints(m, s, x);
+  // (after an edit of x, or a reset, everything afresh)
+  if (x->prepared)
+    UpdateConstraints(m, s, x);
+  else
+    BuildConstraints(m, s, x);
   x->jac = kinematics::JacobianFromFrames(m.robot, x->frames);
   x->prepared_for = key;
   x->prepared = true;
 }
 
-void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch* x) noexcept {
+namespace {
+
+// The constraint build. full: every pair, recording which are awake (x->cull);
+// otherwise only the pairs x->cull has awake, when the motion since that build cannot
+// have brought another within reach (else a full build after all). Both ways run the
+// same tests on a pair in the same order, so an awake pair gets exactly the
+// constraints a full build gives it, and an asleep one would get none.
+void Build(const FilterModel& m, const FilterState& s, FilterScratch* x, bool full) noexcept {
   x->constraints.n = 0;
   kinematics::ComputeScrews(m.robot, x->frames, &x->screws);
-  // the clearances add up in registers and are stored once at the end
-  double zone_clear = kInf, self_clear = kInf;
-  const int ns = static_cast<int>(m.config.shapes.size());
-  for (int k = 0; k < ns; ++k) {
-    const Shape& sh = m.config.shapes[static_cast<std::size_t>(k)];
-    PlaceShape(sh, LinkFrame(x->frames, sh.link), &x->placed[static_cast<std::size_t>(k)]);
-  }
+  FilterScratch::Cull& cull = x->cull;
+  const bool open = s.gripper_ref < kGripperClosedAt;
   // A pair needs a constraint only if the ramp could bind it this cycle: no joint
   // moves faster than |qd_prev| + accel dt after this cycle's stages (the
   // acceleration bound, and later stages only slow), so no point of link k moves
@@ -262,22 +286,97 @@ void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch*
   // exactly the ones whose constraint could not bind.
   std::array<double, kNumJoints + 1> link_speed{};   // index link + 1 (0: the base)
   std::array<Vector3d, kNumJoints + 1> centre;        // the bounding spheres, base frame
+  // how far any point of each link may have moved since the cull's reference
+  std::array<double, kNumJoints + 1> moved{};
   centre[0] = m.link_centre[0];
   for (int k = 0; k < kNumJoints; ++k) {
-    const Vector3d c = x->frames.joint[k] * m.link_centre[static_cast<std::size_t>(k + 1)];
-    centre[static_cast<std::size_t>(k + 1)] = c;
-    double v = kSpeedBoundSlack;
-    for (int i = 0; i <= k; ++i)
+    const auto l = static_cast<std::size_t>(k + 1);
+    const Vector3d c = x->frames.joint[k] * m.link_centre[l];
+    centre[l] = c;
+    double v = kSpeedBoundSlack, d = kCullRounding;
+    for (int i = 0; i <= k; ++i) {
       v += (std::abs(s.qd_prev[i]) + m.config.joint_accel * m.period_s) *
-           ((c - x->frames.joint[i].translation()).norm() + m.link_radius[static_cast<std::size_t>(k + 1)]);
-    link_speed[static_cast<std::size_t>(k + 1)] = v;
+           ((c - x->frames.joint[i].translation()).norm() + m.link_radius[l]);
+      d += std::abs(s.q_ref[i] - cull.q_ref[i]) * m.lever[l][static_cast<std::size_t>(i)];
+    }
+    link_speed[l] = v;
+    moved[l] = d;
   }
   auto speed_of = [&](int link) { return link_speed[static_cast<std::size_t>(link + 1)]; };
   auto radius_of = [&](int link) { return m.link_radius[static_cast<std::size_t>(link + 1)]; };
   const double zone_time = std::max(m.config.wall_margin / m.config.cartesian_speed, m.period_s);
   const double self_time = std::max(m.config.self_margin / m.config.self_speed, m.period_s);
-  // clearances are measured even with a stage off (tests and overlays see them)
-  const bool open = s.gripper_ref < kGripperClosedAt;
+  auto zone_far = [&](int link) { return m.config.wall_stop + speed_of(link) * zone_time; };
+  auto self_far = [&](const FilterModel::SelfRun& r) {
+    return m.config.self_stop + (speed_of(r.link_a) + speed_of(r.link_b)) * self_time;
+  };
+  const std::size_t nw = m.config.walls.size(), nb = m.config.boxes.size();
+  const std::size_t nruns = m.self_runs.size();
+  // An asleep pair was farther than its reach plus the skin at the cull: it is still
+  // out of reach while its link's motion since and the growth of the reach stay
+  // within the skin (a self pair: both links' motions).
+  if (!full) {
+    full = !cull.valid || cull.open != open || cull.holding != s.holding;
+    for (int link = -1; link < kNumJoints && !full; ++link) {
+      const auto l = static_cast<std::size_t>(link + 1);
+      full = moved[l] + zone_far(link) - cull.zone_far[l] > kCullSkin;
+    }
+    for (std::size_t r = 0; r < nruns && !full; ++r) {
+      const FilterModel::SelfRun& run = m.self_runs[r];
+      full = moved[static_cast<std::size_t>(run.link_a + 1)] + moved[static_cast<std::size_t>(run.link_b + 1)] +
+                 self_far(run) - cull.self_far[r] > kCullSkin;
+    }
+  }
+  const int ns = static_cast<int>(m.config.shapes.size());
+  // the clearances add up in registers and are stored once at the end; the asleep
+  // pairs count with their bound at the cull less the motion since
+  double zone_clear = kInf, self_clear = kInf;
+  if (full) {
+    cull.valid = true;
+    cull.q_ref = s.q_ref;
+    cull.open = open;
+    cull.holding = s.holding;
+    for (int link = -1; link < kNumJoints; ++link) {
+      const auto l = static_cast<std::size_t>(link + 1);
+      cull.zone_far[l] = zone_far(link);
+      cull.zone_floor[l] = kInf;
+      moved[l] = 0.0;
+    }
+    for (std::size_t r = 0; r < nruns; ++r) {
+      cull.self_far[r] = self_far(m.self_runs[r]);
+      cull.run_floor[r] = kInf;
+      cull.run_awake[r] = false;
+    }
+    std::fill_n(cull.zone_awake.begin(), ns, 0U);
+    std::fill_n(cull.place.begin(), ns, false);
+  } else {
+    for (int link = -1; link < kNumJoints; ++link) {
+      const auto l = static_cast<std::size_t>(link + 1);
+      zone_clear = std::min(zone_clear, cull.zone_floor[l] - moved[l]);
+    }
+    for (std::size_t r = 0; r < nruns; ++r)
+      self_clear = std::min(self_clear, cull.run_floor[r] - moved[static_cast<std::size_t>(m.self_runs[r].link_a + 1)] -
+                                            moved[static_cast<std::size_t>(m.self_runs[r].link_b + 1)]);
+  }
+  // A full build sorts each pair by the value it counted in the clearance (a
+  // bound, or the exact distance): within its reach plus the skin, awake.
+  auto zone_seen = [&](int k, std::size_t z, double value, double far) {
+    zone_clear = std::min(zone_clear, value);
+    if (!full) return;
+    const int link = m.config.shapes[static_cast<std::size_t>(k)].link;
+    if (value <= far + kCullSkin) {
+      cull.zone_awake[static_cast<std::size_t>(k)] |= 1U << z;
+      cull.place[static_cast<std::size_t>(k)] = true;
+    } else {
+      double& floor = cull.zone_floor[static_cast<std::size_t>(link + 1)];
+      floor = std::min(floor, value);
+    }
+  };
+  for (int k = 0; k < ns; ++k) {
+    if (!full && !cull.place[static_cast<std::size_t>(k)]) continue;
+    const Shape& sh = m.config.shapes[static_cast<std::size_t>(k)];
+    PlaceShape(sh, LinkFrame(x->frames, sh.link), &x->placed[static_cast<std::size_t>(k)]);
+  }
   Vector3d tied[kMaxTiePoints];
   // the closest points constrained so far for the shape at hand (reset per shape)
   struct Built {
@@ -290,7 +389,6 @@ void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch*
   // the exact distance is out of reach like a bound: the tied points lie no closer)
   auto constrain = [&](int k, const Proximity& p, double distance, double far,
                        const kinematics::PlaneGradient* rows) {
-    zone_clear = std::min(zone_clear, distance);
     if (!m.config.zones_enabled || distance > far) return;
     // the same closest point and normal as a zone already constrained with no more
     // room (a finger over the table box, under the table guard plane): the same
@@ -310,16 +408,27 @@ void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch*
   // The same test first for a link's bounding sphere (it holds all of its shapes):
   // a link whose sphere is out of reach of a zone leaves every one of its shapes
   // out, and the sphere's distance is the clearance they count with. Most pairs end
-  // there, one test per link and zone instead of one per shape.
+  // there, one test per link and zone instead of one per shape. (An update makes
+  // them for the zones some awake pair of the link needs.)
   std::array<std::array<double, kMaxZones>, kNumJoints + 1> link_zone;   // m, the sphere's bound
-  const std::size_t nw = m.config.walls.size(), nb = m.config.boxes.size();
+  std::array<std::uint32_t, kNumJoints + 1> link_zones{};
+  if (full) {
+    link_zones.fill(~0U);
+  } else {
+    for (int k = 0; k < ns; ++k)
+      link_zones[static_cast<std::size_t>(m.config.shapes[static_cast<std::size_t>(k)].link + 1)] |=
+          cull.zone_awake[static_cast<std::size_t>(k)];
+  }
   std::fill_n(x->wall_rows_link.begin(), nw, -2);
   for (int link = -1; link < kNumJoints; ++link) {
     const auto l = static_cast<std::size_t>(link + 1);
+    if (link_zones[l] == 0) continue;
     const Vector3d& c = centre[l];
     for (std::size_t w = 0; w < nw; ++w)
-      link_zone[l][w] = m.config.walls[w].normal.dot(c - m.config.walls[w].point) - radius_of(link);
+      if (link_zones[l] >> w & 1U)
+        link_zone[l][w] = m.config.walls[w].normal.dot(c - m.config.walls[w].point) - radius_of(link);
     for (std::size_t b = 0; b < nb; ++b) {
+      if (!(link_zones[l] >> (nw + b) & 1U)) continue;
       Vector3d unused;
       link_zone[l][nw + b] = PointBoxDistance(m.config.boxes[b].min, m.config.boxes[b].max, c, &unused) -
                              radius_of(link) - m.config.box_clearance;
@@ -328,22 +437,27 @@ void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch*
   for (int k = 0; k < ns; ++k) {
     const Shape& sh = m.config.shapes[static_cast<std::size_t>(k)];
     if (!sh.zones) continue;
+    const std::uint32_t awake = full ? ~0U : cull.zone_awake[static_cast<std::size_t>(k)];
+    if (awake == 0) continue;
     const PlacedShape& ps = x->placed[static_cast<std::size_t>(k)];
-    const double far = m.config.wall_stop + speed_of(sh.link) * zone_time;
+    const double far = zone_far(sh.link);
     const std::array<double, kMaxZones>& sphere = link_zone[static_cast<std::size_t>(sh.link + 1)];
     num_built = 0;
     for (std::size_t wi = 0; wi < nw; ++wi) {
+      if (!(awake >> wi & 1U)) continue;
       if (sphere[wi] > far) {
-        zone_clear = std::min(zone_clear, sphere[wi]);
+        zone_seen(k, wi, sphere[wi], far);
         continue;
       }
       const Wall& w = m.config.walls[wi];
       const double bound = BoundPlane(ps, w.point, w.normal);
       if (bound > far) {
-        zone_clear = std::min(zone_clear, bound);
+        zone_seen(k, wi, bound, far);
         continue;
       }
       const Proximity p = ShapePlane(ps, w.point, w.normal);
+      zone_seen(k, wi, p.distance, far);
+      if (p.distance > far) continue;
       // the wall's gradient rows for this link, made at its first shape in reach
       if (x->wall_rows_link[wi] != sh.link) {
         kinematics::ComputePlaneGradient(x->screws, sh.link, w.normal, &x->wall_rows[wi]);
@@ -352,49 +466,74 @@ void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch*
       constrain(k, p, p.distance, far, &x->wall_rows[wi]);
     }
     // an object to be gripped: the open gripper may enclose it (GripRole)
-    for (std::size_t bi = 0; bi < m.config.boxes.size(); ++bi) {
+    for (std::size_t bi = 0; bi < nb; ++bi) {
+      if (!(awake >> (nw + bi) & 1U)) continue;
       const KeepOutBox& b = m.config.boxes[bi];
       if (ExemptFromBox(sh, b, open, s.holding[bi])) continue;
       // (the sphere's bound takes the largest clearance a shape keeps, box_clearance)
       if (sphere[nw + bi] > far) {
-        zone_clear = std::min(zone_clear, sphere[nw + bi]);
+        zone_seen(k, nw + bi, sphere[nw + bi], far);
         continue;
       }
       const double clearance = BoxClearanceOf(sh, b, m.config.box_clearance);
       const double bound = BoundAabb(ps, b.min, b.max) - clearance;
       if (bound > far) {
-        zone_clear = std::min(zone_clear, bound);
+        zone_seen(k, nw + bi, bound, far);
         continue;
       }
       const Proximity p = ShapeAabb(ps, b.min, b.max);
+      zone_seen(k, nw + bi, p.distance - clearance, far);
       constrain(k, p, p.distance - clearance, far, nullptr);
     }
   }
   // per run of one pair of links (two or more apart): their spheres first, as for
   // the zones, one test for every pair of shapes on them
-  for (const FilterModel::SelfRun& run : m.self_runs) {
+  for (std::size_t r = 0; r < nruns; ++r) {
+    if (!full && !cull.run_awake[r]) continue;
+    const FilterModel::SelfRun& run = m.self_runs[r];
     const int la = run.link_a, lb = run.link_b;
-    const double far = m.config.self_stop + (speed_of(la) + speed_of(lb)) * self_time;
+    const double far = self_far(run);
     const double spheres = (centre[static_cast<std::size_t>(la + 1)] - centre[static_cast<std::size_t>(lb + 1)]).norm() -
                            radius_of(la) - radius_of(lb);
     if (spheres > far) {
       self_clear = std::min(self_clear, spheres);
+      if (!full) continue;
+      // within the skin: every pair of the run awake (their shapes placed)
+      const bool awake = spheres <= far + kCullSkin;
+      cull.run_awake[r] = awake;
+      if (!awake) cull.run_floor[r] = spheres;
+      for (int i = run.first; i < run.end; ++i) {
+        const std::array<int, 2>& pair = m.self_pairs[static_cast<std::size_t>(i)];
+        cull.self_awake[static_cast<std::size_t>(i)] = awake;
+        if (!awake) continue;
+        cull.place[static_cast<std::size_t>(pair[0])] = true;
+        cull.place[static_cast<std::size_t>(pair[1])] = true;
+      }
       continue;
     }
     for (int i = run.first; i < run.end; ++i) {
+      if (!full && !cull.self_awake[static_cast<std::size_t>(i)]) continue;
       const std::array<int, 2>& pair = m.self_pairs[static_cast<std::size_t>(i)];
       const PlacedShape& a = x->placed[static_cast<std::size_t>(pair[0])];
       const PlacedShape& b = x->placed[static_cast<std::size_t>(pair[1])];
       const int sa = m.config.shapes[static_cast<std::size_t>(pair[0])].link;
       const int sb = m.config.shapes[static_cast<std::size_t>(pair[1])].link;
       const double bound = BoundShape(a, b);
-      if (bound > far) {
-        self_clear = std::min(self_clear, bound);
-        continue;
+      const Proximity p = bound > far ? Proximity{} : ShapeShape(a, b);
+      const double value = bound > far ? bound : p.distance;
+      self_clear = std::min(self_clear, value);
+      if (full) {
+        const bool awake = value <= far + kCullSkin;
+        cull.self_awake[static_cast<std::size_t>(i)] = awake;
+        if (awake) {
+          cull.run_awake[r] = true;
+          cull.place[static_cast<std::size_t>(pair[0])] = true;
+          cull.place[static_cast<std::size_t>(pair[1])] = true;
+        } else {
+          cull.run_floor[r] = std::min(cull.run_floor[r], value);
+        }
       }
-      const Proximity p = ShapeShape(a, b);
-      self_clear = std::min(self_clear, p.distance);
-      if (!m.config.self_collision_enabled || p.distance > far) continue;
+      if (bound > far || !m.config.self_collision_enabled || p.distance > far) continue;
       const double allowed = RampedApproachSpeed(p.distance, m.config.self_stop, m.config.self_margin,
                                                  m.config.self_speed, m.period_s);
       x->constraints.Add(kinematics::PointGradient(x->screws, sa, p.on_a, p.normal) -
@@ -404,6 +543,16 @@ void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch*
   }
   x->zone_clearance = zone_clear;
   x->self_clearance = self_clear;
+}
+
+}  // namespace
+
+void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch* x) noexcept {
+  Build(m, s, x, true);
+}
+
+void UpdateConstraints(const FilterModel& m, const FilterState& s, FilterScratch* x) noexcept {
+  Build(m, s, x, false);
 }
 
 double Damping(const SafetyConfig& c, double sigma) noexcept {

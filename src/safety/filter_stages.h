@@ -6,6 +6,7 @@
 // SafetyFilter::Filter is their sequence. All stages are noexcept and allocation-free.
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "core/motion.h"
@@ -17,6 +18,10 @@
 #include "safety/safety_config.h"
 
 namespace handjog::safety {
+
+// Bounds of the pair lists a full constraint build records (FilterScratch::Cull).
+inline constexpr std::size_t kMaxSelfRuns = (kNumJoints + 1) * kNumJoints / 2;  // pairs of links
+inline constexpr std::size_t kMaxSelfPairs = kMaxShapes * (kMaxShapes - 1) / 2;
 
 // What never changes after configure: the arm, the rules, and what follows from them.
 struct FilterModel {
@@ -39,6 +44,12 @@ struct FilterModel {
   // (zeroed by MakeFilterModel: `{}` leaves an Eigen vector uninitialised)
   std::array<Vector3d, kNumJoints + 1> link_centre;
   std::array<double, kNumJoints + 1> link_radius{};
+  // per link (index link + 1) and joint i before it, a bound at every pose on the
+  // distance from joint i's axis of any point in the link's sphere: the chain's
+  // offsets from joint i's origin to the link's, and the sphere's reach from there.
+  // sum_i |dq_i| lever[l][i] bounds how far any point of the link moves for a
+  // change dq of the joints.
+  std::array<std::array<double, kNumJoints>, kNumJoints + 1> lever{};
   std::size_t constraint_capacity = 0;    // every pair's constraint and tie points
 };
 
@@ -103,6 +114,27 @@ struct FilterScratch {
   };
   Key prepared_for;
   bool prepared = false;
+  // What the last full build (BuildConstraints) found, for UpdateConstraints: the
+  // pairs it saw within reach plus a skin (kCullSkin) stay "awake" and are built
+  // every cycle; the others are asleep, each farther than its reach plus the skin,
+  // until the arm's motion since (a bound from the joints' change, FilterModel::
+  // lever) and the growth of the reach together exceed the skin. A Verlet list.
+  struct Cull {
+    bool valid = false;
+    Vector6d q_ref = Vector6d::Zero();        // the reference it was made at
+    bool open = false;                        // the grip rules it applied
+    std::array<bool, kMaxZones> holding{};
+    std::array<double, kNumJoints + 1> zone_far{};   // per link, its zone reach then
+    std::array<double, kMaxSelfRuns> self_far{};     // per self run, its reach then
+    std::array<std::uint32_t, kMaxShapes> zone_awake{};   // per shape: bit z, zone z awake
+    std::array<bool, kMaxShapes> place{};                 // shape k has an awake pair
+    std::array<bool, kMaxSelfRuns> run_awake{};
+    std::array<bool, kMaxSelfPairs> self_awake{};
+    // least clearance bound of the asleep pairs, per link (zones) and per run (self)
+    std::array<double, kNumJoints + 1> zone_floor{};
+    std::array<double, kMaxSelfRuns> run_floor{};
+  };
+  Cull cull;
 };
 
 // A fresh state at the measured robot state (the reference clamped into the joint
@@ -115,8 +147,10 @@ void ResetState(const FilterModel& m, const RobotState& robot, FilterState* s,
 // Frames, the TCP Jacobian and the constraints at the reference. A state that is
 // the last prepared one again in all they depend on (the reference and last
 // velocity bitwise, the gripper's open flag and what it holds: a robot at rest, a
-// hold) keeps what x has: the same inputs give the same values. (So x must hold
-// what PrepareCycle or ResetState left in it: clear x->prepared after editing it.)
+// hold) keeps what x has: the same inputs give the same values. Otherwise the
+// constraints come from UpdateConstraints (the last full build's awake pairs). (So
+// x must hold what PrepareCycle or ResetState left in it: clear x->prepared after
+// editing it, and the next cycle builds everything afresh.)
 void PrepareCycle(const FilterModel& m, const FilterState& s, FilterScratch* x) noexcept;
 
 // The zone and self-collision constraints at the reference (frames in x): every
@@ -128,7 +162,18 @@ void PrepareCycle(const FilterModel& m, const FilterState& s, FilterScratch* x) 
 // where the spheres could not tell. A zone pair with the same closest point and
 // normal as one already constrained for the shape, and no less room (a finger over
 // the table box, under the table guard plane), adds nothing and is left out too.
+// It also records the cull for UpdateConstraints (x->cull).
 void BuildConstraints(const FilterModel& m, const FilterState& s, FilterScratch* x) noexcept;
+
+// The same constraints as BuildConstraints, bitwise, from the pairs the last full
+// build left awake (x->cull), when the arm's motion since and the growth of each
+// link's reach cannot have brought an asleep pair within reach; otherwise (or with
+// no valid cull, or the grip rules changed) a full build. Only the shapes of awake
+// pairs are placed (x->placed holds the others' last placement). The clearances of
+// asleep pairs are their bounds at the full build less the motion since: still lower
+// bounds, weaker than a full build's, and only above every reach (so a clearance at
+// or below the stop distance is the full build's exactly).
+void UpdateConstraints(const FilterModel& m, const FilterState& s, FilterScratch* x) noexcept;
 
 // DLS damping for the smallest singular value sigma: 0 at or above
 // singularity_sigma, then singularity_lambda sqrt(1 - (sigma / sigma0)^2).

@@ -59,7 +59,9 @@ class SafetyFilter {
   // walls/boxes, and between shapes of links at least two apart (+inf when there are
   // none). Pairs too far apart for their constraint to bind this cycle count with
   // their bounding spheres' distance (or the exact one where that was needed to
-  // tell), a lower bound of their clearance.
+  // tell), a lower bound of their clearance; pairs a cycle left asleep
+  // (UpdateConstraints) with that bound at the last full build less the motion
+  // since, a weaker one. Exact wherever a constraint could bind.
   double zone_clearance() const { return scratch_.zone_clearance; }
   double self_clearance() const { return scratch_.self_clearance; }
   // Whether the gripper holds the object of graspable box b (config order): it
@@ -74,8 +76,14 @@ class SafetyFilter {
   // Whether shape k (config order) is rigid with the tool, so that its zone
   // constraints are met by a TCP translation rather than a joint-space projection.
   bool shape_rigid_with_tool(int k) const { return model_.shape_tool[static_cast<std::size_t>(k)]; }
-  // Shape k placed at the last cycle's reference (base frame).
-  const PlacedShape& placed(int k) const { return scratch_.placed[static_cast<std::size_t>(k)]; }
+  // Shape k placed at the last cycle's reference (base frame). (Placed here: a cycle
+  // places only the shapes of the pairs its build keeps awake.)
+  PlacedShape placed(int k) const {
+    const Shape& s = model_.config.shapes[static_cast<std::size_t>(k)];
+    PlacedShape p;
+    PlaceShape(s, LinkFrame(scratch_.frames, s.link), &p);
+    return p;
+  }
   // Damping for the smallest singular value sigma (filter_stages.h Damping).
   double Damping(double sigma) const noexcept { return safety::Damping(model_.config, sigma); }
 

@@ -201,6 +201,46 @@ TEST(FilterStages, EachLinksSphereIsAboutTheMeanOfItsShapesCentres) {
   m->~FilterModel();
 }
 
+TEST(FilterStages, TheLeversBoundHowFarALinksSphereMoves) {
+  // Points all over each link's sphere, at random poses, moved by random changes of
+  // one joint or all: none moves farther than sum_i |dq_i| lever[l][i], and a single
+  // joint's turn comes close to it (the bound is tight enough to be worth its skin).
+  // (The update's motion test rests on this; it fails when a lever is scaled down.)
+  const FilterModel m = MakeFilterModel(Robot(), Cell(), 0.004);
+  std::mt19937 rng(1402);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::normal_distribution<double> n(0.0, 1.0);
+  double tightest = 0.0;   // the largest displacement / bound seen
+  for (int trial = 0; trial < 4000; ++trial) {
+    Vector6d q, dq = Vector6d::Zero();
+    for (int i = 0; i < kNumJoints; ++i) q[i] = 0.5 * (m.robot.lower()[i] + m.robot.upper()[i]) +
+                                               0.5 * u(rng) * (m.robot.upper()[i] - m.robot.lower()[i]);
+    const double size = std::pow(10.0, -3.0 + 2.5 * (0.5 + 0.5 * u(rng)));   // 1 mrad .. 0.3 rad
+    if (trial % 2 == 0) {
+      dq[trial / 2 % kNumJoints] = size * u(rng);
+    } else {
+      for (int i = 0; i < kNumJoints; ++i) dq[i] = size * u(rng);
+    }
+    kinematics::ChainFrames a, b;
+    kinematics::ComputeFrames(m.robot, q, &a);
+    kinematics::ComputeFrames(m.robot, q + dq, &b);
+    for (int link = 0; link < kNumJoints; ++link) {
+      const auto l = static_cast<std::size_t>(link + 1);
+      double bound = 0.0;
+      for (int i = 0; i <= link; ++i) bound += std::abs(dq[i]) * m.lever[l][static_cast<std::size_t>(i)];
+      for (int k = 0; k < 8; ++k) {
+        const Vector3d dir(n(rng), n(rng), n(rng));
+        const Vector3d p = m.link_centre[l] + m.link_radius[l] * (k == 0 ? 1.0 : std::cbrt(0.5 + 0.5 * u(rng))) *
+                                                  dir.normalized();
+        const double moved = (LinkFrame(b, link) * p - LinkFrame(a, link) * p).norm();
+        ASSERT_LE(moved, bound + 1e-12) << "link " << link << " trial " << trial;
+        if (bound > 0.0) tightest = std::max(tightest, moved / bound);
+      }
+    }
+  }
+  EXPECT_GT(tightest, 0.9);
+}
+
 TEST(FilterStages, ConstraintsLeftOutCouldNotBindThisCycle) {
   // At random poses and last velocities on the real cell, every pair of the whole
   // geometry at its exact closest point (every shape vs every wall and box, grip rules
@@ -312,6 +352,85 @@ TEST(FilterStages, ACycleThatReusesTheLastBuildHasWhatAFreshBuildGives) {
     EXPECT_EQ(x.self_clearance, fresh.self_clearance);
   }
   EXPECT_GT(reused, 100);   // holds at rest did reuse the build
+}
+
+// The filter's scratch after a cycle against a fresh full build of the state the
+// cycle started from: the same constraints bitwise, the same Jacobian, and clearances
+// never below both the fresh ones and the stop distances, equal wherever the fresh
+// ones are at or below the stops. Returns whether the cycle's build was an update (the cull kept).
+bool ExpectAFullBuildsConstraints(const SafetyFilter& f, const FilterState& before, int cycle) {
+  FilterScratch fresh;
+  fresh.constraints.Reserve(f.filter_model().constraint_capacity);
+  PrepareCycle(f.filter_model(), before, &fresh);
+  const FilterScratch& x = f.scratch();
+  const SafetyConfig& c = f.config();
+  EXPECT_EQ(x.constraints.n, fresh.constraints.n) << "cycle " << cycle;
+  for (int k = 0; k < std::min(x.constraints.n, fresh.constraints.n); ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    EXPECT_EQ(x.constraints.c[i].g, fresh.constraints.c[i].g) << "cycle " << cycle;
+    EXPECT_EQ(x.constraints.c[i].allowed, fresh.constraints.c[i].allowed) << "cycle " << cycle;
+    EXPECT_EQ(x.constraints.self[i], fresh.constraints.self[i]);
+    EXPECT_EQ(x.constraints.tool[i], fresh.constraints.tool[i]);
+    EXPECT_EQ(x.constraints.normal[i], fresh.constraints.normal[i]);
+  }
+  EXPECT_EQ(x.jac, fresh.jac) << "cycle " << cycle;
+  // (both are lower bounds of the clearance; an update's asleep pairs count with
+  // their bound at the cull less the motion since, which is above their reach)
+  EXPECT_GE(x.zone_clearance, std::min(fresh.zone_clearance, c.wall_stop)) << "cycle " << cycle;
+  if (fresh.zone_clearance <= c.wall_stop) {
+    EXPECT_EQ(x.zone_clearance, fresh.zone_clearance) << "cycle " << cycle;
+  }
+  EXPECT_GE(x.self_clearance, std::min(fresh.self_clearance, c.self_stop)) << "cycle " << cycle;
+  if (fresh.self_clearance <= c.self_stop) {
+    EXPECT_EQ(x.self_clearance, fresh.self_clearance) << "cycle " << cycle;
+  }
+  return x.cull.q_ref != before.q_ref;
+}
+
+TEST(FilterStages, AnUpdateOfTheLastBuildsPairsHasWhatAFullBuildGives) {
+  // Random jogs from random poses (every direction, turns, full speed and slow, the
+  // gripper opening and closing), pressing into the walls, the boxes and the arm
+  // itself: every cycle that updates the last full build's awake pairs has exactly
+  // the constraints a full build gives. (It fails when the arm's motion since the
+  // full build is left out of the update's test; the motion bound itself is
+  // TheLeversBoundHowFarALinksSphereMoves's.)
+  SafetyFilter f;
+  f.Configure(Robot(), Cell(), 0.004);
+  const FilterModel& m = f.filter_model();
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int updates = 0, cycles = 0;
+  for (int run = 0; run < 24; ++run) {
+    RobotState start;
+    for (int i = 0; i < kNumJoints; ++i)
+      start.position[i] = m.robot.lower()[i] + (0.2 + 0.6 * u(rng)) * (m.robot.upper()[i] - m.robot.lower()[i]);
+    f.Reset(start);
+    MotionRequest r;
+    for (int i = 0; i < 500; ++i, ++cycles) {
+      if (i % 60 == 0) {   // a new request every 0.24 s
+        r = MotionRequest{};
+        const double pick = u(rng);
+        if (pick < 0.45) {
+          r.kind = MotionKind::kTwist;
+          for (int k = 0; k < 6; ++k) r.twist[k] = (2.0 * u(rng) - 1.0) * (k < 3 ? 0.3 : 0.8);
+        } else if (pick < 0.9) {
+          r.kind = MotionKind::kJointVelocity;
+          for (int k = 0; k < 6; ++k) r.joint_velocity[k] = (2.0 * u(rng) - 1.0) * m.joint_speed_limit[k];
+        }   // else a hold
+        if (u(rng) < 0.2) r.gripper = u(rng) < 0.5 ? GripperCommand::kGrab : GripperCommand::kRelease;
+      }
+      const FilterState before = f.state();
+      // (a cycle that keeps the last build whole builds nothing)
+      const bool kept = f.scratch().prepared && f.scratch().prepared_for.q_ref == before.q_ref &&
+                        f.scratch().prepared_for.qd_prev == before.qd_prev;
+      JointCommand cmd;
+      StepStatus st;
+      f.Filter(r, 1.0, i, &cmd, &st);
+      if (ExpectAFullBuildsConstraints(f, before, cycles) && !kept) ++updates;
+      if (::testing::Test::HasFailure()) return;
+    }
+  }
+  EXPECT_GT(updates, cycles / 4);   // the updates are under test, not only full builds
 }
 
 }  // namespace
