@@ -44,10 +44,11 @@ const Gestures& GestureRecognizer::Update(const HandFrame* fresh_frame) noexcept
   out_.frame_fresh = true;
   out_.frame_timestamp = f.timestamp;
   out_.tracking = f.both_present();
-  out_.sphere = ComputeSphere(f);
+  // each hand's angles once: the sphere's rotation is their mean
   for (int side = 0; side < 2; ++side)
     out_.hand_rotation[side] =
         f.hands[side].present ? HandAngles(f.hands[side]) : Vector3d::Zero();
+  out_.sphere = SphereFromAngles(f, out_.hand_rotation[0], out_.hand_rotation[1]);
   out_.clap = clap_.Update(f);
   out_.left_fist = fist_[0].Update(f.left());
   out_.right_fist = fist_[1].Update(f.right());

@@ -35,6 +35,12 @@ double MeanAngle(double a, double b) noexcept {
 }
 
 Sphere ComputeSphere(const HandFrame& frame) noexcept {
+  if (!frame.both_present()) return Sphere{};
+  return SphereFromAngles(frame, HandAngles(frame.left()), HandAngles(frame.right()));
+}
+
+Sphere SphereFromAngles(const HandFrame& frame, const Vector3d& left_angles,
+                        const Vector3d& right_angles) noexcept {
   Sphere s;
   if (!frame.both_present()) return s;
   const Hand& l = frame.left();
@@ -43,9 +49,7 @@ Sphere ComputeSphere(const HandFrame& frame) noexcept {
   s.center = 0.5 * (l.palm_position + r.palm_position);
   s.size = (l.palm_position - r.palm_position).norm();
   // mean of the two hands' angles, axis by axis
-  const Vector3d al = HandAngles(l);
-  const Vector3d ar = HandAngles(r);
-  for (int i = 0; i < 3; ++i) s.rotation[i] = MeanAngle(al[i], ar[i]);
+  for (int i = 0; i < 3; ++i) s.rotation[i] = MeanAngle(left_angles[i], right_angles[i]);
   return s;
 }
 

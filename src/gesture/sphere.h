@@ -27,4 +27,10 @@ double MeanAngle(double a, double b) noexcept;
 // MeanAngle of both hands' HandAngles (rad). An invalid sphere is Sphere{}.
 Sphere ComputeSphere(const HandFrame& frame) noexcept;
 
+// The same sphere from both hands' HandAngles already computed (the gesture stage
+// needs them anyway): bitwise ComputeSphere(frame) when left_angles and right_angles
+// are HandAngles(frame.left()) and HandAngles(frame.right()).
+Sphere SphereFromAngles(const HandFrame& frame, const Vector3d& left_angles,
+                        const Vector3d& right_angles) noexcept;
+
 }  // namespace handjog::gesture

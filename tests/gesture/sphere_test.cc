@@ -127,5 +127,21 @@ TEST(ComputeSphereTest, NeedsBothHands) {
   EXPECT_FALSE(ComputeSphere(HandFrame{}).valid);
 }
 
+TEST(SphereFromAnglesTest, FromBothHandsAnglesIsComputeSphere) {
+  HandFrame f = TwoHands(0, 0.13);
+  f.left().direction = Vector3d(0.3, 0.5, -0.8).normalized();
+  f.right().palm_normal = Vector3d(0.6, -0.7, 0.1).normalized();
+  const Sphere a = ComputeSphere(f);
+  const Sphere b = SphereFromAngles(f, HandAngles(f.left()), HandAngles(f.right()));
+  EXPECT_TRUE(b.valid);
+  EXPECT_EQ(b.center, a.center);
+  EXPECT_EQ(b.size, a.size);
+  EXPECT_EQ(b.rotation, a.rotation);
+  EXPECT_NE(b.rotation, Vector3d::Zero());
+  // one hand: no sphere, whatever the angles
+  f.right().present = false;
+  EXPECT_FALSE(SphereFromAngles(f, Vector3d::Ones(), Vector3d::Ones()).valid);
+}
+
 }  // namespace
 }  // namespace handjog::gesture
