@@ -32,9 +32,36 @@ struct SanitizerConfig {
 // Throws std::invalid_argument naming the field if a limit is not a positive finite number.
 void ValidateSanitizerConfig(const SanitizerConfig& config);
 
-// Stateless part of the checks (kOk, kNonFinite or kAbsurd; never kNotMonotonic).
+// Stateless part of the checks (kOk, kNonFinite or kAbsurd; never kNotMonotonic),
+// written plainly: the definition the Sanitizer's quicker check must equal.
 // Pure and real-time safe.
 FrameVerdict CheckFrameContents(const HandFrame& frame, const SanitizerConfig& config) noexcept;
+
+namespace internal {
+
+// The limits as bounds on squared norms, exact: for every non-negative double s,
+//   std::sqrt(s) <= max_distance_m            <=> s <= distance_sq
+//   std::sqrt(s) <= max_palm_speed_mps        <=> s <= speed_sq
+//   std::abs(std::sqrt(s) - 1) <= unit_tolerance <=> unit_lo_sq <= s <= unit_hi_sq
+// (a vector's norm() is the sqrt of its squaredNorm(); sqrt and the subtraction are
+// correctly rounded, hence monotone, so each side holds on an interval of s found by
+// bisection over the doubles). NaN and +inf satisfy none of the right-hand sides.
+struct SquaredLimits {
+  double distance_sq = 0.0;
+  double speed_sq = 0.0;
+  double unit_lo_sq = 0.0;
+  double unit_hi_sq = 0.0;
+};
+
+// Not real-time (a few hundred square roots); config as ValidateSanitizerConfig accepts.
+SquaredLimits SquareLimits(const SanitizerConfig& config) noexcept;
+
+// True only for a present hand that is finite and plausible (CheckFrameContents would
+// find nothing wrong with it), by squared norms: one pass, no square root. False says
+// only "look closer". Real-time safe.
+bool QuickSaneHand(const Hand& hand, const SquaredLimits& limits) noexcept;
+
+}  // namespace internal
 
 // Stateful sanitizer: the content checks plus strictly increasing timestamps against
 // the last accepted frame. One instance per frame stream.
@@ -48,7 +75,9 @@ class Sanitizer {
   void Configure(const SanitizerConfig& config);
 
   // Judges one frame; on kOk remembers its timestamp as the last accepted one.
-  // A rejected frame changes nothing. Real-time safe.
+  // A rejected frame changes nothing. The verdict is CheckFrameContents' (then the
+  // timestamp's): hands that pass internal::QuickSaneHand need no other check, and a
+  // frame with one that does not is judged by CheckFrameContents. Real-time safe.
   FrameVerdict Check(const HandFrame& frame) noexcept;
 
   // Forgets the last accepted timestamp (e.g. when the source restarts). Real-time safe.
@@ -62,6 +91,7 @@ class Sanitizer {
 
  private:
   SanitizerConfig config_{};
+  internal::SquaredLimits limits_ = internal::SquareLimits(SanitizerConfig{});
   bool has_last_ = false;
   TimeNs last_timestamp_ = 0;
 };

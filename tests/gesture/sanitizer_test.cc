@@ -1,6 +1,8 @@
 #include "gesture/sanitizer.h"
 
+#include <cmath>
 #include <limits>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -161,6 +163,64 @@ TEST(SanitizerTest, BadConfigThrowsNamingTheField) {
   c = SanitizerConfig{};
   c.unit_tolerance = kNaN;
   EXPECT_THROW(s.Configure(c), std::invalid_argument);
+}
+
+double Up(double x) { return std::nextafter(x, kInf); }
+double Down(double x) { return std::nextafter(x, 0.0); }
+
+// the squared bounds sit exactly on the plain checks' edges: the bound passes, the
+// next double beyond it fails
+void ExpectExactEdges(const SanitizerConfig& c) {
+  const internal::SquaredLimits l = internal::SquareLimits(c);
+  const auto unit_ok = [&](double s) { return std::abs(std::sqrt(s) - 1.0) <= c.unit_tolerance; };
+  EXPECT_LE(std::sqrt(l.distance_sq), c.max_distance_m) << c.max_distance_m;
+  EXPECT_GT(std::sqrt(Up(l.distance_sq)), c.max_distance_m) << c.max_distance_m;
+  EXPECT_LE(std::sqrt(l.speed_sq), c.max_palm_speed_mps) << c.max_palm_speed_mps;
+  EXPECT_GT(std::sqrt(Up(l.speed_sq)), c.max_palm_speed_mps) << c.max_palm_speed_mps;
+  EXPECT_TRUE(unit_ok(l.unit_hi_sq)) << c.unit_tolerance;
+  EXPECT_FALSE(unit_ok(Up(l.unit_hi_sq))) << c.unit_tolerance;
+  EXPECT_TRUE(unit_ok(l.unit_lo_sq)) << c.unit_tolerance;
+  if (l.unit_lo_sq > 0.0) {
+    EXPECT_FALSE(unit_ok(Down(l.unit_lo_sq))) << c.unit_tolerance;
+  }
+}
+
+TEST(SanitizerTest, SquaredLimitsAreTheExactEdgesOfTheNormChecks) {
+  ExpectExactEdges(SanitizerConfig{});
+  // extremes: a tolerance that admits a zero vector, limits whose squares overflow
+  // or underflow
+  ExpectExactEdges(SanitizerConfig{1e-200, 1e200, 1.5});
+  ExpectExactEdges(SanitizerConfig{1e300, 3e-160, 1e-300});
+  EXPECT_EQ(internal::SquareLimits(SanitizerConfig{1.0, 1.0, 1.5}).unit_lo_sq, 0.0);
+  // seeded random limits
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> exponent(-6.0, 6.0);
+  for (int i = 0; i < 2000; ++i) {
+    ExpectExactEdges(SanitizerConfig{std::pow(10.0, exponent(rng)), std::pow(10.0, exponent(rng)),
+                                     std::pow(10.0, -2.0 * std::abs(exponent(rng)))});
+  }
+}
+
+TEST(SanitizerTest, QuickCheckClearsExactlyTheSaneHands) {
+  // a hand on each edge, then one double past it
+  const SanitizerConfig c;
+  const internal::SquaredLimits l = internal::SquareLimits(c);
+  Hand h = TwoHands(0).left();
+  EXPECT_TRUE(internal::QuickSaneHand(h, l));
+  h.palm_velocity = Vector3d(c.max_palm_speed_mps, 0.0, 0.0);
+  EXPECT_TRUE(internal::QuickSaneHand(h, l));
+  h.palm_velocity.x() = Up(h.palm_velocity.x());
+  EXPECT_FALSE(internal::QuickSaneHand(h, l));
+  h = TwoHands(0).left();
+  h.fingers[4].tip_position = Vector3d(0.0, 0.0, -c.max_distance_m);
+  EXPECT_TRUE(internal::QuickSaneHand(h, l));
+  h.fingers[4].tip_position.z() = -Up(c.max_distance_m);
+  EXPECT_FALSE(internal::QuickSaneHand(h, l));
+  h = TwoHands(0).left();
+  h.fingers[2].direction = Vector3d(0.0, 1.0 - c.unit_tolerance, 0.0);
+  EXPECT_EQ(internal::QuickSaneHand(h, l), CheckFrameContents(HandFrame{0, 0, {h, Hand{}}}, c) == FrameVerdict::kOk);
+  h.confidence = kInf;  // bounded by nothing but finiteness
+  EXPECT_FALSE(internal::QuickSaneHand(h, l));
 }
 
 }  // namespace
