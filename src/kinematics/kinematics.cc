@@ -139,16 +139,57 @@ void ComputePlaneGradient(const JointScrews& s, int link, const Vector3d& n,
   }
 }
 
+bool Cholesky6::Compute(const Matrix6d& a) noexcept {
+  // column by column: L(j, j) from the pivot, then the column below it (Eigen's
+  // unblocked order, the same formulas)
+#pragma GCC unroll 6
+  for (int j = 0; j < kNumJoints; ++j) {
+    double pivot = a(j, j);
+#pragma GCC unroll 6
+    for (int k = 0; k < j; ++k) pivot -= l_[j][k] * l_[j][k];
+    if (pivot <= 0.0) return false;
+    const double d = std::sqrt(pivot);
+    l_[j][j] = d;
+    inv_diag_[j] = 1.0 / d;
+#pragma GCC unroll 6
+    for (int i = j + 1; i < kNumJoints; ++i) {
+      double v = a(i, j);
+#pragma GCC unroll 6
+      for (int k = 0; k < j; ++k) v -= l_[i][k] * l_[j][k];
+      l_[i][j] = v * inv_diag_[j];
+    }
+  }
+  return true;
+}
+
+Matrix6d DampedGram(const Matrix6d& jacobian, double lambda) noexcept {
+  Matrix6d a;
+  // rows dotted pairwise, the lower triangle mirrored: 21 products of six instead
+  // of 36 (fewer instructions than Eigen's vectorised lazy product)
+#pragma GCC unroll 6
+  for (int j = 0; j < kNumJoints; ++j) {
+#pragma GCC unroll 6
+    for (int i = j; i < kNumJoints; ++i) {
+      double v = 0.0;
+#pragma GCC unroll 6
+      for (int k = 0; k < kNumJoints; ++k) v += jacobian(i, k) * jacobian(j, k);
+      a(i, j) = v;
+      a(j, i) = v;
+    }
+    a(j, j) += lambda * lambda;
+  }
+  return a;
+}
+
 namespace {
 
 // (J J^T + lambda^2 I)^-1 b for the columns of b
 template <int N>
 Eigen::Matrix<double, 6, N> SolveDamped(const Matrix6d& jacobian, const Eigen::Matrix<double, 6, N>& b,
                                         double lambda) noexcept {
-  Matrix6d a = jacobian * jacobian.transpose();
-  a.diagonal().array() += lambda * lambda;
-  const Eigen::LLT<Matrix6d> llt(a);
-  if (llt.info() == Eigen::Success) return llt.solve(b);
+  const Matrix6d a = DampedGram(jacobian, lambda);
+  Cholesky6 llt;
+  if (llt.Compute(a)) return llt.Solve(b);
   return a.partialPivLu().solve(b);
 }
 
@@ -170,18 +211,23 @@ void DampedSolver::Factor(const Matrix6d& jacobian, double lambda) noexcept {
   // as SolveDamped: a Cholesky factor, the pivoted LU where that fails
   jacobian_ = jacobian;
   lambda_ = lambda;
-  Matrix6d a = jacobian * jacobian.transpose();
-  a.diagonal().array() += lambda * lambda;
-  llt_.compute(a);
-  cholesky_ = llt_.info() == Eigen::Success;
+  const Matrix6d a = DampedGram(jacobian, lambda);
+  cholesky_ = llt_.Compute(a);
   if (!cholesky_) lu_.compute(a);
   factored_ = true;
 }
 
 bool SingularValuesAbove(const Matrix6d& jacobian, double sigma) noexcept {
-  Matrix6d a = jacobian.transpose() * jacobian;
-  a.diagonal().array() -= sigma * sigma;
-  return Eigen::LLT<Matrix6d>(a).info() == Eigen::Success;
+  // J^T J - sigma^2 I, lower triangle only (all the factor reads): columns dotted
+  Matrix6d a;
+#pragma GCC unroll 6
+  for (int j = 0; j < kNumJoints; ++j) {
+#pragma GCC unroll 6
+    for (int i = j; i < kNumJoints; ++i) a(i, j) = jacobian.col(i).dot(jacobian.col(j));
+    a(j, j) -= sigma * sigma;
+  }
+  Cholesky6 llt;
+  return llt.Compute(a);
 }
 
 double MinSingularValue(const Matrix6d& jacobian) noexcept {

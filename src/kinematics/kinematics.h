@@ -75,6 +75,50 @@ Eigen::Matrix<double, 6, 3> DampedLeastSquares(const Matrix6d& jacobian,
                                                const Eigen::Matrix<double, 6, 3>& twists,
                                                double lambda) noexcept;
 
+// A Cholesky factor L L^T of a symmetric 6x6 matrix, written out for the fixed size
+// (Eigen's LLT takes its generic blocked solvers even at 6x6: about ten times the
+// instructions). Reads the lower triangle only. Compute is false where a pivot is not
+// positive (the matrix is not positive definite), as Eigen::LLT's NumericalIssue; a
+// NaN pivot passes, as there. Solve gives a^-1 b, to rounding what Eigen's LLT gives
+// (tests/kinematics/cholesky_test.cc), and is only meaningful after a true Compute.
+class Cholesky6 {
+ public:
+  bool Compute(const Matrix6d& a) noexcept;
+  template <int N>
+  Eigen::Matrix<double, 6, N> Solve(const Eigen::Matrix<double, 6, N>& b) const noexcept {
+    Eigen::Matrix<double, 6, N> x;
+#pragma GCC unroll 6
+    for (int c = 0; c < N; ++c) {
+      // forward: L y = b
+      double y[kNumJoints];
+#pragma GCC unroll 6
+      for (int i = 0; i < kNumJoints; ++i) {
+        double v = b(i, c);
+#pragma GCC unroll 6
+        for (int k = 0; k < i; ++k) v -= l_[i][k] * y[k];
+        y[i] = v * inv_diag_[i];
+      }
+      // back: L^T x = y
+#pragma GCC unroll 6
+      for (int i = kNumJoints - 1; i >= 0; --i) {
+        double v = y[i];
+#pragma GCC unroll 6
+        for (int k = i + 1; k < kNumJoints; ++k) v -= l_[k][i] * x(k, c);
+        x(i, c) = v * inv_diag_[i];
+      }
+    }
+    return x;
+  }
+
+ private:
+  double l_[kNumJoints][kNumJoints] = {};  // L, row-major, lower triangle
+  double inv_diag_[kNumJoints] = {};       // 1 / L(i, i)
+};
+
+// J J^T + lambda^2 I (symmetric, both triangles), the matrix damped least squares
+// factors.
+Matrix6d DampedGram(const Matrix6d& jacobian, double lambda) noexcept;
+
 // One factorisation of J J^T + lambda^2 I, solved for any twists afterwards:
 // Solve(b) = DampedLeastSquares(J, b, lambda), the same operations, without factoring
 // again (the cycle's twist and its unit translations share one). Fixed-size.
@@ -83,7 +127,7 @@ class DampedSolver {
   void Factor(const Matrix6d& jacobian, double lambda) noexcept;
   template <int N>
   Eigen::Matrix<double, 6, N> Solve(const Eigen::Matrix<double, 6, N>& twists) const noexcept {
-    if (cholesky_) return jacobian_.transpose() * llt_.solve(twists);
+    if (cholesky_) return jacobian_.transpose() * llt_.Solve(twists);
     return jacobian_.transpose() * lu_.solve(twists);
   }
   double lambda() const noexcept { return lambda_; }
@@ -101,7 +145,7 @@ class DampedSolver {
   bool factored_ = false;
   Matrix6d jacobian_ = Matrix6d::Zero();
   double lambda_ = 0.0;
-  Eigen::LLT<Matrix6d> llt_;
+  Cholesky6 llt_;
   Eigen::PartialPivLU<Matrix6d> lu_;
   bool cholesky_ = true;
 };
