@@ -560,7 +560,7 @@ void BenchThroughput(Figures* f) {
   f->Set("render_ms_per_frame", rendered.render_ms);
   f->Target("rtf_no_render", ">=", 50.0);
   f->Target("rtf_render", ">=", 5.0);
-  f->Target("stack_overhead_ratio", "<=", 1.1);
+  f->Target("stack_overhead_ratio", "<=", 1.05);   // issue 18
   f->Target("rtf_mcap_ratio", ">=", 0.9);
   f->Target("render_ms_per_frame", "<=", 20.0);
 }
