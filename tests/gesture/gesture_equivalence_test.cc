@@ -23,6 +23,7 @@
 #include "common/files.h"
 #include "gesture/gesture_recognizer.h"
 #include "gesture/sanitizer.h"
+#include "gesture/sphere.h"
 #include "gesture/thumb_shift_detector.h"
 #include "hand/trace.h"
 #include "test_frames.h"
@@ -79,16 +80,6 @@ Vector3d RefAngles(const Hand& h) {
   return Vector3d(RefAtan2(d.y(), -d.z()), RefAtan2(-d.x(), -d.z()), RefAtan2(n.x(), -n.y()));
 }
 
-double RefMean(double a, double b) {
-  constexpr double kPi = std::numbers::pi;
-  if (b - a > kPi) b -= 2.0 * kPi;
-  if (b - a < -kPi) b += 2.0 * kPi;
-  double m = 0.5 * (a + b);
-  if (m <= -kPi) m += 2.0 * kPi;
-  if (m > kPi) m -= 2.0 * kPi;
-  return m;
-}
-
 double RefThumbAngle(const Hand& h) {
   const Vector3d& t = h.fingers[0].direction;
   const Vector3d& d = h.direction;
@@ -128,7 +119,7 @@ class Reference {
       out_.sphere.size = (f.left().palm_position - f.right().palm_position).norm();
       const Vector3d al = RefAngles(f.left());
       const Vector3d ar = RefAngles(f.right());
-      for (int i = 0; i < 3; ++i) out_.sphere.rotation[i] = RefMean(al[i], ar[i]);
+      for (int i = 0; i < 3; ++i) out_.sphere.rotation[i] = MeanAngle(al[i], ar[i]);   // (no cut touched it; sphere_test's)
     }
     for (int s = 0; s < 2; ++s) {
       out_.hand_rotation[s] = f.hands[s].present ? RefAngles(f.hands[s]) : Vector3d::Zero();
