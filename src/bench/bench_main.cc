@@ -490,48 +490,54 @@ class CommandLog final : public scenario::LoopObserver {
   std::vector<JointCommand> commands;
 };
 
+// The commands the stack sent in one closed-loop run of the wall-stop trace (untimed).
+std::vector<JointCommand> RecordWallStopCommands(const WallStopRun& w) {
+  CommandLog log;
+  auto twin = backend::SimBackend::Load(w.spec.cell);
+  twin->Reset(w.spec.start_q);
+  stack::ControlStack stack;
+  stack.Configure(w.config);
+  hand::TraceSource source(w.trace);
+  scenario::RunClosedLoop(stack, source, *twin, scenario::LoopLink{}, SecondsToNs(w.trace.duration_s),
+                          SecondsToNs(0.004), {&log});
+  return std::move(log.commands);
+}
+
 // The twin alone: the same model and axis drives fed the very commands the stack
 // sent in the closed loop (so the physics, contacts and all, is the same), the
 // same number of physics steps, no stack, no hand source, no observers. Returns
-// seconds per run.
-double RawMujocoSeconds(int repeats) {
-  const WallStopRun w = LoadWallStop();
+// the run's seconds.
+double RawMujocoSeconds(const WallStopRun& w, const std::vector<JointCommand>& commands) {
   const TimeNs end = SecondsToNs(w.trace.duration_s);
   const TimeNs period = SecondsToNs(0.004);
-  CommandLog log;
-  {
-    auto twin = backend::SimBackend::Load(w.spec.cell);
-    twin->Reset(w.spec.start_q);
-    stack::ControlStack stack;
-    stack.Configure(w.config);
-    hand::TraceSource source(w.trace);
-    scenario::RunClosedLoop(stack, source, *twin, scenario::LoopLink{}, end, period, {&log});
+  auto twin = backend::SimBackend::Load(w.spec.cell);
+  twin->Reset(w.spec.start_q);
+  const TimeNs dt = twin->timestep();
+  const auto t0 = Clock::now();
+  std::size_t next = 0;
+  for (TimeNs t = 0; t <= end; t += dt) {
+    if (t % period == 0 && next < commands.size()) twin->WriteCommand(commands[next++]);
+    if (t == end) break;
+    twin->Step();
   }
-  double total = 0.0;
-  for (int k = 0; k < repeats; ++k) {
-    auto twin = backend::SimBackend::Load(w.spec.cell);
-    twin->Reset(w.spec.start_q);
-    const TimeNs dt = twin->timestep();
-    const auto t0 = Clock::now();
-    std::size_t next = 0;
-    for (TimeNs t = 0; t <= end; t += dt) {
-      if (t % period == 0 && next < log.commands.size()) twin->WriteCommand(log.commands[next++]);
-      if (t == end) break;
-      twin->Step();
-    }
-    total += Seconds(Clock::now() - t0);
-  }
-  return total / repeats;
+  return Seconds(Clock::now() - t0);
 }
 
 void BenchThroughput(Figures* f) {
-  // without and with the log in turns, one run each, so that the host's drift
-  // falls on both alike: the ratio is the median pair's
+  // the stack, raw MuJoCo on the stack's commands, and the stack with the log, in
+  // turns, one run each, so that the host's drift falls on all alike: each ratio is
+  // the median turn's
+  const WallStopRun wall_stop = LoadWallStop();
+  const std::vector<JointCommand> commands = RecordWallStopCommands(wall_stop);
   LoopRun closed, logged;
-  std::vector<double> mcap_ratio, mcap_cpu_ratio;
+  double raw = 0.0;
+  std::vector<double> mcap_ratio, mcap_cpu_ratio, overhead;
   for (int k = 0; k < 5; ++k) {
     const LoopRun a = RunWallStop(false, 1);
+    const double raw_s = RawMujocoSeconds(wall_stop, commands);
     const LoopRun b = RunWallStop(false, 1, render::RenderQuality::kFast, true);
+    raw += raw_s;
+    overhead.push_back(a.wall_s / raw_s);
     mcap_ratio.push_back(a.wall_s / b.wall_s);
     mcap_cpu_ratio.push_back(b.cpu_s / a.cpu_s);
     for (auto [sum, run] : {std::pair{&closed, &a}, std::pair{&logged, &b}}) {
@@ -541,7 +547,6 @@ void BenchThroughput(Figures* f) {
       sum->steps += run->steps;
     }
   }
-  const double raw = RawMujocoSeconds(5) * 5;  // the same five runs' worth of stepping
   const LoopRun rendered = RunWallStop(true, 1);
   // the still frames' quality (shadows, reflections, multisampling), for comparison
   const LoopRun stills = RunWallStop(true, 1, render::RenderQuality::kQuality);
@@ -556,7 +561,10 @@ void BenchThroughput(Figures* f) {
   f->Set("rtf_mcap_ratio_max", *std::max_element(mcap_ratio.begin(), mcap_ratio.end()));
   // what the log costs in CPU time, its thread included (1: nothing)
   f->Set("mcap_cpu_ratio", Median(mcap_cpu_ratio));
-  f->Set("stack_overhead_ratio", closed.wall_s / raw);
+  // the closed loop over raw MuJoCo, turn by turn
+  f->Set("stack_overhead_ratio", Median(overhead));
+  f->Set("stack_overhead_ratio_min", *std::min_element(overhead.begin(), overhead.end()));
+  f->Set("stack_overhead_ratio_max", *std::max_element(overhead.begin(), overhead.end()));
   f->Set("render_ms_per_frame", rendered.render_ms);
   f->Target("rtf_no_render", ">=", 50.0);
   f->Target("rtf_render", ">=", 5.0);
