@@ -29,9 +29,13 @@ using handjog::testing::TempDir;
 
 bool HaveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
 
-// handjog under its own virtual display (-a: a free display number)
-ChildProcess UnderXvfb(const std::vector<std::string>& args) {
-  std::vector<std::string> a = {"-a", "-s", "-screen 0 1280x1024x24 -nolisten tcp", HANDJOG_BINARY};
+// handjog under its own virtual display (-a: a free display number). The X
+// authority file lives in the test's own directory (-f): without one, xvfb-run makes
+// a temporary directory of its own, and when removing it fails it exits 5 in place of
+// handjog's exit code (seen once in a fresh-clone CI run on a loaded host).
+ChildProcess UnderXvfb(const fs::path& dir, const std::vector<std::string>& args) {
+  std::vector<std::string> a = {"-a", "-f", (dir / "Xauthority").string(), "-s",
+                                "-screen 0 1280x1024x24 -nolisten tcp", HANDJOG_BINARY};
   a.insert(a.end(), args.begin(), args.end());
   return ChildProcess("/usr/bin/xvfb-run", a);
 }
@@ -46,7 +50,7 @@ std::size_t Colours(const handjog::render::Image& img) {
 TEST(Window, RunViewShowsFramesWhileTheLoopRuns) {
   if (!HaveXvfb()) GTEST_SKIP() << "xvfb-run missing (scripts/install-deps.sh installs xvfb)";
   const fs::path dir = TempDir("run");
-  ChildProcess run = UnderXvfb({"run", "--input", "trace:" + kRoot + "/traces/wall_stop.yaml",
+  ChildProcess run = UnderXvfb(dir, {"run", "--input", "trace:" + kRoot + "/traces/wall_stop.yaml",
                                 "--view", "--duration", "3", "--out", dir.string()});
   run.Wait(Clock::now() + std::chrono::seconds(60));
   ASSERT_EQ(run.exit_code(), 0) << run.output();
@@ -73,7 +77,7 @@ TEST(Window, ViewPlaysAScenarioToItsVerdictAndSnapshotsAPicture) {
   if (!HaveXvfb()) GTEST_SKIP() << "xvfb-run missing (scripts/install-deps.sh installs xvfb)";
   const fs::path dir = TempDir("view");
   const fs::path png = dir / "last.png";
-  ChildProcess view = UnderXvfb({"view", kRoot + "/scenarios/wall_stop.yaml", "--speed", "50",
+  ChildProcess view = UnderXvfb(dir, {"view", kRoot + "/scenarios/wall_stop.yaml", "--speed", "50",
                                  "--width", "320", "--height", "240", "--snapshot", png.string()});
   view.Wait(Clock::now() + std::chrono::seconds(240));
   ASSERT_EQ(view.exit_code(), 0) << view.output();
@@ -91,7 +95,7 @@ TEST(Window, ViewOfAFailingScenarioShowsTheFailureInTheHud) {
   if (!HaveXvfb()) GTEST_SKIP() << "xvfb-run missing (scripts/install-deps.sh installs xvfb)";
   const fs::path dir = TempDir("view-fail");
   const fs::path png = dir / "last.png";
-  ChildProcess view = UnderXvfb({"view", kRoot + "/tests/fixtures/wall_stop_unguarded.yaml", "--speed",
+  ChildProcess view = UnderXvfb(dir, {"view", kRoot + "/tests/fixtures/wall_stop_unguarded.yaml", "--speed",
                                  "50", "--width", "640", "--height", "360", "--snapshot", png.string()});
   view.Wait(Clock::now() + std::chrono::seconds(240));
   EXPECT_EQ(view.exit_code(), 1) << view.output();
